@@ -1,0 +1,28 @@
+add_subdirectory(runtime)
+add_subdirectory(config)
+
+robot_library(report
+  SOURCES report/json_writer.cpp report/canvas.cpp report/font5x7.cpp report/process_memory.cpp
+  DEPS PNG::PNG)
+
+robot_library(robotd_core
+  SOURCES robotd/control_loop.cpp robotd/base_io_loop.cpp robotd/housekeeping_loop.cpp robotd/robot_system.cpp
+          robotd/run_report.cpp robotd/trajectory_plot.cpp robotd/sd_notify.cpp robotd/data_paths.cpp
+          robotd/stop_signals.cpp
+  DEPS robot::runtime robot::config robot::control robot::hal_sim robot::report)
+target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ROBOT_WITH_SYSTEMD=$<BOOL:${ROBOT_WITH_SYSTEMD}>)
+if(ROBOT_WITH_SYSTEMD)
+  target_link_libraries(robot_robotd_core PRIVATE PkgConfig::ROBOT_WITH_SYSTEMD_PC)
+endif()
+
+add_executable(robotd robotd/main.cpp $<TARGET_OBJECTS:robot_alloc_hooks>)
+robot_set_warnings(robotd)
+target_link_libraries(robotd PRIVATE robot::robotd_core)
+
+add_subdirectory(robot)
+
+install(TARGETS robotd robot RUNTIME DESTINATION bin)
+install(DIRECTORY config/ DESTINATION share/robotd/config FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/hal_sim/scenarios/ DESTINATION share/robotd/scenarios FILES_MATCHING PATTERN "*.yaml")
+install(FILES systemd/robotd.service DESTINATION lib/systemd/system)

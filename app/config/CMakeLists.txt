@@ -1,0 +1,3 @@
+robot_library(config
+  SOURCES config_map.cpp robot_config.cpp
+  DEPS robot::control robot::hal_sim yaml-cpp)

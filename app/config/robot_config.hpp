@@ -1,0 +1,60 @@
+#pragma once
+// Everything one robot's YAML file says, checked and with units in every name.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/safety_supervisor.hpp"
+#include "control/unicycle_controller.hpp"
+#include "control/waypoint_mission.hpp"
+#include "control/wheel_odometry.hpp"
+#include "hal_sim/sim_base_device.hpp"
+#include "hal_sim/sim_world.hpp"
+
+namespace robot::app {
+
+struct LoopSettings {
+  double rate_hz = 100;
+  int priority = 0;
+  int cpu = -1;
+};
+
+struct BaseSettings {
+  std::string driver = "sim";
+  double wheel_radius_m = 0.1;
+  double wheel_separation_m = 0.45;
+  double max_wheel_rate_radps = 12.0;
+};
+
+struct SimSettings {
+  std::uint64_t seed = 1;
+  double physics_rate_hz = 1000;
+  sim::SimBaseParams base;  // model and drive behaviour; geometry copied from BaseSettings
+  std::vector<sim::EStopEvent> estop_events;
+};
+
+struct RobotConfig {
+  std::string source_file;
+  std::string robot_name = "robot";
+  std::string scenario = "square";
+  BaseSettings base;
+  control::UnicycleGains gains;
+  control::UnicycleLimits limits;
+  control::SafetyLimits safety;
+  control::MissionParams mission;
+  std::vector<control::Waypoint> waypoints;
+  control::WheelOdometryParams odometry;
+  LoopSettings control_loop{100, 80, -1};
+  LoopSettings base_io_loop{100, 82, -1};
+  LoopSettings housekeeping_loop{10, 0, -1};
+  double watchdog_check_s = 0.5;
+  SimSettings sim;
+};
+
+// Loads and validates a robot file. Throws ConfigError naming file, line and key.
+RobotConfig load_robot_config(const std::string& file);
+
+// Applies a scenario file (mission and sim sections) over a loaded config.
+void apply_scenario(RobotConfig& cfg, const std::string& scenario_file);
+
+}  // namespace robot::app

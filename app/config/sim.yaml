@@ -1,0 +1,45 @@
+# The simulated robot that `robotd --sim` runs: a differential-drive base on hal_sim.
+# Every key carries its unit; unknown keys and out-of-range values are errors.
+robot:
+  name: sim-diffbot
+  scenario: square          # default scenario (hal_sim/scenarios/<name>.yaml)
+
+base:
+  driver: sim
+  wheel_radius_m: 0.1
+  wheel_separation_m: 0.45
+  max_wheel_rate_radps: 12.0
+
+limits:
+  max_speed_mps: 0.6
+  max_reverse_speed_mps: 0.0
+  max_accel_mps2: 0.5
+  max_decel_mps2: 0.8
+  max_yaw_rate_radps: 1.2
+  max_yaw_accel_radps2: 3.0
+  command_timeout_s: 0.25
+
+controller:
+  k_distance_per_s: 0.8     # k1: v = k1 * (d - d_desired)
+  k_heading_per_s: 2.5      # k2: omega = k2 * phi
+
+odometry:
+  slip_variance_per_m: 1.0e-4
+
+loops:
+  control: {rate_hz: 100, priority: 80, cpu: -1}
+  base_io: {rate_hz: 100, priority: 82, cpu: -1}
+  housekeeping: {rate_hz: 10}
+
+supervisor:
+  watchdog_check_s: 0.5
+
+sim:
+  seed: 1
+  physics_rate_hz: 1000
+  motor_time_constant_s: 0.05
+  max_wheel_accel_radps2: 20.0
+  wheel_slip_std: 0.02
+  encoder_counts_per_rev: 16384
+  drive_timeout_s: 0.5
+  velocity_noise_radps: 0.01

@@ -1,0 +1,39 @@
+#pragma once
+// The base I/O loop body: reads the drives' feedback and writes the latest command, every cycle
+// (the drives expect a steady stream; a command older than the timeout is replaced by a stop).
+#include <cstdint>
+
+#include "app/runtime/loop_body.hpp"
+#include "drivers/hal/base_command.hpp"
+#include "drivers/hal/device.hpp"
+#include "drivers/hal/mailbox.hpp"
+#include "drivers/hal/wheel_state.hpp"
+
+namespace robot::app {
+
+struct BaseIoCounters {
+  std::uint64_t readings = 0;
+  std::uint64_t no_data = 0;
+  std::uint64_t read_errors = 0;
+  std::uint64_t write_errors = 0;
+  std::uint64_t stale_commands = 0;
+};
+
+class BaseIoLoop final : public runtime::LoopBody {
+ public:
+  BaseIoLoop(hal::BaseDevice& base, hal::Mailbox<hal::WheelState>& wheels_out,
+             hal::Mailbox<hal::BaseCommand>& commands_in, double command_timeout_s);
+  void step(hal::timestamp_ns now) noexcept override;
+  const BaseIoCounters& counters() const { return counters_; }
+
+ private:
+  hal::BaseDevice& base_;
+  hal::Mailbox<hal::WheelState>& wheels_out_;
+  hal::Mailbox<hal::BaseCommand>& commands_in_;
+  hal::duration_ns command_timeout_ns_;
+  hal::BaseCommand last_cmd_{};
+  std::uint32_t stop_seq_ = 0;
+  BaseIoCounters counters_;
+};
+
+}  // namespace robot::app

@@ -1,0 +1,56 @@
+#pragma once
+// The control loop body: wheel odometry -> waypoint mission -> unicycle controller -> safety
+// supervisor -> diff-drive kinematics -> base command. Everything is allocated in the constructor.
+#include <cstdint>
+
+#include "app/config/robot_config.hpp"
+#include "app/robotd/loop_messages.hpp"
+#include "app/runtime/loop_body.hpp"
+#include "control/diff_drive_kinematics.hpp"
+#include "control/safety_supervisor.hpp"
+#include "control/unicycle_controller.hpp"
+#include "control/waypoint_mission.hpp"
+#include "control/wheel_odometry.hpp"
+#include "drivers/hal/base_command.hpp"
+#include "drivers/hal/device.hpp"
+#include "drivers/hal/mailbox.hpp"
+#include "drivers/hal/wheel_state.hpp"
+
+namespace robot::app {
+
+class ControlLoop final : public runtime::LoopBody {
+ public:
+  ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& wheels_in,
+              hal::Mailbox<hal::BaseCommand>& commands_out, hal::Mailbox<ControlSnapshot>& snapshot_out,
+              hal::DigitalInputDevice* inputs);
+  void step(hal::timestamp_ns now) noexcept override;
+
+  const control::WheelOdometry& odometry() const { return odometry_; }
+  const control::SafetySupervisor& safety() const { return safety_; }
+
+ private:
+  double period_s_;
+  hal::duration_ns wheel_timeout_ns_;
+  hal::Mailbox<hal::WheelState>& wheels_in_;
+  hal::Mailbox<hal::BaseCommand>& commands_out_;
+  hal::Mailbox<ControlSnapshot>& snapshot_out_;
+  hal::DigitalInputDevice* inputs_;
+
+  control::DiffDriveKinematics kinematics_;
+  control::WheelOdometry odometry_;
+  control::WaypointMission mission_;
+  control::UnicycleController controller_;
+  control::SafetySupervisor safety_;
+
+  hal::WheelState wheel_{};
+  hal::timestamp_ns last_wheel_ns_ = -1;
+  bool wheel_fault_ = false;
+  bool estop_ = false;
+  std::uint32_t seq_ = 0;
+  std::uint64_t cycle_ = 0;
+  std::uint64_t wheel_timeouts_ = 0;
+  bool wheel_stale_ = true;
+  hal::timestamp_ns mission_done_ns_ = 0;
+};
+
+}  // namespace robot::app

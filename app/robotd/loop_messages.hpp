@@ -1,0 +1,33 @@
+#pragma once
+// Records handed between robotd's loops through mailboxes.
+#include <cstdint>
+
+#include "control/pose2d.hpp"
+#include "control/safety_supervisor.hpp"
+#include "drivers/hal/time.hpp"
+
+namespace robot::app {
+
+// What the control loop did this cycle, for the housekeeping loop (status, recording, report).
+struct ControlSnapshot {
+  std::int64_t timestamp_ns = 0;  // robot monotonic clock, ns
+  std::uint64_t cycle = 0;
+  control::Pose2d odom_pose;
+  double odom_linear_mps = 0;
+  double odom_angular_radps = 0;
+  double odom_distance_m = 0;
+  double odom_position_sigma_m = 0;  // sqrt of the larger eigenvalue of the x/y covariance
+  bool odom_healthy = false;
+  double commanded_linear_mps = 0;   // after the safety supervisor
+  double commanded_angular_radps = 0;
+  control::SafetyState safety_state = control::SafetyState::CommandTimeout;
+  control::SafetyCounters safety;
+  std::uint32_t waypoint_index = 0;
+  std::uint32_t waypoints_total = 0;
+  bool mission_done = false;
+  hal::timestamp_ns mission_done_ns = 0;
+  std::uint64_t wheel_feedback_timeouts = 0;
+  std::uint64_t odometry_rejected_steps = 0;
+};
+
+}  // namespace robot::app

@@ -1,0 +1,164 @@
+// robotd: the robot controller. One process, fixed-rate loops; see DESIGN.md section 3.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "app/config/config_error.hpp"
+#include "app/config/robot_config.hpp"
+#include "app/robotd/data_paths.hpp"
+#include "app/robotd/robot_system.hpp"
+#include "app/robotd/run_report.hpp"
+#include "app/robotd/stop_signals.hpp"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRuntime = 1;
+constexpr int kExitConfig = 2;
+
+const char* kUsage =
+    "usage: robotd --sim [SCENARIO] | --config FILE\n"
+    "              [--duration S] [--seed N] [--report DIR] [--record FILE.mcap] [--realtime] [--quiet]\n"
+    "  --sim [SCENARIO]  simulated robot (app/config/sim.yaml) on the lockstep clock\n"
+    "  --config FILE     the robot described by FILE, on the wall clock with real-time threads\n"
+    "  --duration S      stop after S seconds (sim: default = when the mission is done)\n"
+    "  --seed N          simulator seed (same seed: same run, bit for bit)\n"
+    "  --report DIR      write DIR/report.json and DIR/trajectory.png\n"
+    "  --realtime        run the simulation on the wall clock with real threads\n"
+    "  --quiet           no live status line\n"
+    "exit: 0 ok, 1 runtime fault, 2 configuration error\n";
+
+struct Args {
+  bool sim = false;
+  std::string scenario;
+  std::string config_file;
+  double duration_s = 0;
+  bool have_seed = false;
+  unsigned long long seed = 0;
+  std::string report_dir;
+  std::string record_file;
+  bool realtime = false;
+  bool quiet = false;
+};
+
+[[noreturn]] void usage_error(const std::string& what) {
+  std::fprintf(stderr, "robotd: %s\n%s", what.c_str(), kUsage);
+  std::exit(kExitConfig);
+}
+
+double parse_double(const char* flag, const char* s) {
+  char* end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (!end || *end != '\0' || !(v > 0) || v > 1e7) usage_error(std::string(flag) + ": '" + s + "' is not a positive number of seconds");
+  return v;
+}
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto next = [&](const char* flag) -> const char* {
+      if (i + 1 >= argc) usage_error(std::string(flag) + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(kExitOk);
+    } else if (arg == "--sim") {
+      a.sim = true;
+      if (i + 1 < argc && argv[i + 1][0] != '-') a.scenario = argv[++i];
+    } else if (arg == "--config") {
+      a.config_file = next("--config");
+    } else if (arg == "--duration") {
+      a.duration_s = parse_double("--duration", next("--duration"));
+    } else if (arg == "--seed") {
+      const char* s = next("--seed");
+      char* end = nullptr;
+      a.seed = std::strtoull(s, &end, 10);
+      if (!end || *end != '\0' || s[0] == '-') usage_error(std::string("--seed: '") + s + "' is not a non-negative integer");
+      a.have_seed = true;
+    } else if (arg == "--report") {
+      a.report_dir = next("--report");
+    } else if (arg == "--record") {
+      a.record_file = next("--record");
+    } else if (arg == "--realtime") {
+      a.realtime = true;
+    } else if (arg == "--quiet") {
+      a.quiet = true;
+    } else {
+      usage_error("unknown argument '" + arg + "'");
+    }
+  }
+  if (a.sim == !a.config_file.empty()) usage_error("give exactly one of --sim or --config FILE");
+  if (!a.record_file.empty())
+    usage_error("--record: MCAP recording is not in this build yet (it arrives with the hal_sim recording work)");
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse_args(argc, argv);
+  robot::app::RobotConfig cfg;
+  try {
+    if (args.sim) {
+      const std::string file = robot::app::find_data_file("config", "sim.yaml");
+      if (file.empty()) usage_error("cannot find sim.yaml (set ROBOTD_DATA_DIR)");
+      cfg = robot::app::load_robot_config(file);
+      const std::string scenario_name = args.scenario.empty() ? cfg.scenario : args.scenario;
+      const std::string scenario_file = robot::app::resolve_scenario(scenario_name);
+      if (scenario_file.empty()) usage_error("unknown scenario '" + scenario_name + "' (no such file in hal_sim/scenarios/)");
+      robot::app::apply_scenario(cfg, scenario_file);
+    } else {
+      cfg = robot::app::load_robot_config(args.config_file);
+    }
+    if (args.have_seed) {
+      cfg.sim.seed = args.seed;
+      cfg.sim.base.seed = args.seed;
+    }
+  } catch (const robot::app::ConfigError& e) {
+    std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
+    return kExitConfig;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
+    return kExitConfig;
+  }
+
+  robot::app::RunOptions opt;
+  const bool realtime = !args.sim || args.realtime;
+  opt.mode = realtime ? robot::app::ExecutionMode::Realtime : robot::app::ExecutionMode::Lockstep;
+  opt.duration_s = args.duration_s;
+  opt.print_status = !args.quiet;
+  opt.lock_memory = true;  // as on the robot: every page resident from start-up, none faulted in later
+
+  try {
+    const std::atomic<bool>& stop = robot::app::install_stop_signals();
+    robot::app::RobotSystem sys(cfg, opt);
+    const std::string dev_err = sys.start_devices();
+    if (!dev_err.empty()) {
+      std::fprintf(stderr, "robotd: device start-up failed: %s\n", dev_err.c_str());
+      return kExitRuntime;
+    }
+    std::fprintf(stderr, "robotd: %s '%s' scenario '%s' seed %llu, %s\n", args.sim ? "simulating" : "running",
+                 cfg.robot_name.c_str(), cfg.scenario.c_str(), static_cast<unsigned long long>(cfg.sim.seed),
+                 realtime ? "real time" : "lockstep");
+    const robot::app::RunOutcome out = sys.run(stop);
+    if (!out.memory_lock_warning.empty()) std::fprintf(stderr, "robotd: warning: %s\n", out.memory_lock_warning.c_str());
+    std::fprintf(stderr, "robotd: stopped after %.2f s (%s, %.2f s wall)%s; %s\n", out.sim_time_s,
+                 realtime ? "wall clock" : "sim time", out.wall_time_s, out.stopped_by_signal ? " on signal" : "",
+                 out.zero_command_sent ? "zero command sent to the base" : "WARNING: zero command could not be sent");
+    if (!args.report_dir.empty()) {
+      const std::string err = robot::app::write_run_report(args.report_dir, sys, out);
+      if (!err.empty()) {
+        std::fprintf(stderr, "robotd: report: %s\n", err.c_str());
+        return kExitRuntime;
+      }
+      std::fprintf(stderr, "robotd: report written to %s/report.json\n", args.report_dir.c_str());
+    }
+    return out.zero_command_sent ? kExitOk : kExitRuntime;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "robotd: runtime fault: %s\n", e.what());
+    return kExitRuntime;
+  }
+}

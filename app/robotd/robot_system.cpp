@@ -1,0 +1,148 @@
+#include "app/robotd/robot_system.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "app/report/process_memory.hpp"
+#include "app/runtime/lockstep_executor.hpp"
+#include "app/runtime/realtime_executor.hpp"
+#include "app/runtime/thread_setup.hpp"
+
+namespace robot::app {
+
+namespace {
+std::size_t trajectory_capacity(const RobotConfig& cfg, const RunOptions& opt) {
+  const double seconds = opt.duration_s > 0 ? opt.duration_s : (opt.mode == ExecutionMode::Lockstep ? opt.max_sim_time_s : 3600.0);
+  return static_cast<std::size_t>(std::ceil(seconds * cfg.housekeeping_loop.rate_hz)) + 16;
+}
+
+runtime::LoopConfig loop_config(const char* name, const LoopSettings& s, bool critical) {
+  runtime::LoopConfig c;
+  c.name = name;
+  c.rate_hz = s.rate_hz;
+  c.priority = s.priority;
+  c.cpu = s.cpu;
+  c.realtime_critical = critical;
+  c.warmup_cycles = static_cast<std::uint64_t>(std::ceil(s.rate_hz));  // the first second
+  return c;
+}
+
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
+    : cfg_(cfg), opt_(opt), trajectory_(trajectory_capacity(cfg, opt)) {
+  world_ = std::make_unique<sim::SimWorld>(cfg_.sim.base);
+  world_->set_estop_events(cfg_.sim.estop_events);
+
+  physics_ = std::make_unique<SimPhysicsLoop>(*world_);
+  base_io_ = std::make_unique<BaseIoLoop>(world_->base(), wheels_, commands_, cfg_.safety.command_timeout_s);
+  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, &world_->inputs());
+  HousekeepingOptions hk;
+  hk.print_status = opt_.print_status;
+  hk.status_is_tty = isatty(STDOUT_FILENO) != 0;
+  hk.watchdog_check_s = cfg_.watchdog_check_s;
+  housekeeping_ = std::make_unique<HousekeepingLoop>(hk, snapshots_, &world_->ground_truth(), trajectory_, notifier_);
+
+  LoopSettings physics_settings{cfg_.sim.physics_rate_hz, cfg_.base_io_loop.priority, -1};
+  physics_runner_ = std::make_unique<runtime::LoopRunner>(*physics_, loop_config("sim_physics", physics_settings, false));
+  base_io_runner_ = std::make_unique<runtime::LoopRunner>(*base_io_, loop_config("base_io", cfg_.base_io_loop, true));
+  control_runner_ = std::make_unique<runtime::LoopRunner>(*control_, loop_config("control", cfg_.control_loop, true));
+  housekeeping_runner_ =
+      std::make_unique<runtime::LoopRunner>(*housekeeping_, loop_config("housekeeping", cfg_.housekeeping_loop, false));
+  housekeeping_->watch(*base_io_runner_);
+  housekeeping_->watch(*control_runner_);
+}
+
+RobotSystem::~RobotSystem() = default;
+
+std::string RobotSystem::start_devices() {
+  hal::Device* devices[] = {&world_->base(), &world_->inputs()};
+  for (hal::Device* d : devices) {
+    hal::Status s = d->configure();
+    if (s == hal::Status::Ok) s = d->activate();
+    if (s != hal::Status::Ok) return std::string(d->name()) + ": " + hal::to_string(s);
+  }
+  return {};
+}
+
+RunOutcome RobotSystem::run(const std::atomic<bool>& signal_stop) {
+  RunOutcome out;
+  if (opt_.lock_memory) {
+    const runtime::SetupResult r = runtime::lock_process_memory();
+    if (!r.ok) out.memory_lock_warning = r.message;
+  }
+  notifier_.notify("READY=1");
+  const double w0 = wall_seconds();
+  if (opt_.mode == ExecutionMode::Lockstep) {
+    run_lockstep(signal_stop, out);
+  } else {
+    run_realtime(signal_stop, out);
+  }
+  out.wall_time_s = wall_seconds() - w0;
+  out.stopped_by_signal = signal_stop.load();
+  notifier_.notify("STOPPING=1");
+  housekeeping_->finish_status();
+  // The last sample taken inside the running loops: memory in use while the robot runs, not
+  // what tear-down code touches afterwards.
+  out.rss_mb_at_end = housekeeping_->rss_mb_latest() >= 0 ? housekeeping_->rss_mb_latest() : resident_set_mb();
+  stop_base(out);
+  return out;
+}
+
+void RobotSystem::run_lockstep(const std::atomic<bool>& signal_stop, RunOutcome& out) {
+  runtime::LockstepExecutor exec(sim_clock_);
+  exec.add(*physics_runner_);
+  exec.add(*base_io_runner_);
+  exec.add(*control_runner_);
+  exec.add(*housekeeping_runner_);
+  const hal::timestamp_ns start = sim_clock_.now();
+  if (opt_.duration_s > 0) {
+    exec.run_until(start + hal::from_seconds(opt_.duration_s), signal_stop);
+  } else {
+    // No duration: run until the mission is over and the robot has settled for a second.
+    const hal::timestamp_ns cap = start + hal::from_seconds(opt_.max_sim_time_s);
+    hal::timestamp_ns t = start;
+    while (!signal_stop.load() && t < cap) {
+      t = exec.run_until(std::min(cap, t + hal::kNsPerS), signal_stop);
+      const ControlSnapshot& s = housekeeping_->snapshot();
+      if (s.mission_done && s.mission_done_ns > 0 && t - s.mission_done_ns >= hal::kNsPerS) break;
+    }
+  }
+  out.sim_time_s = hal::to_seconds(sim_clock_.now() - start);
+}
+
+void RobotSystem::run_realtime(const std::atomic<bool>& signal_stop, RunOutcome& out) {
+  std::atomic<bool> stop{false};
+  runtime::RealtimeExecutor exec;
+  exec.add(*physics_runner_);
+  exec.add(*base_io_runner_);
+  exec.add(*control_runner_);
+  exec.add(*housekeeping_runner_);
+  hal::MonotonicClock clock;
+  const hal::timestamp_ns start = clock.now() + 20 * hal::kNsPerMs;  // let every thread get ready
+  exec.start(start, stop);
+  const hal::timestamp_ns end = opt_.duration_s > 0 ? start + hal::from_seconds(opt_.duration_s) : INT64_MAX;
+  while (!signal_stop.load() && clock.now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  stop.store(true);
+  exec.join();
+  out.realtime_warnings = exec.warnings();
+  out.sim_time_s = hal::to_seconds(clock.now() - start);
+}
+
+void RobotSystem::stop_base(RunOutcome& out) {
+  // The loops are stopped: this thread is now the only writer to the base.
+  hal::BaseCommand zero{};
+  zero.sequence = 0xFFFFFFFFu;
+  out.zero_command_sent = world_->base().write(zero) == hal::Status::Ok;
+  world_->base().deactivate();
+  world_->inputs().deactivate();
+}
+
+}  // namespace robot::app

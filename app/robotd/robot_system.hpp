@@ -1,0 +1,89 @@
+#pragma once
+// robotd assembled: devices, loops and their runners, built once from a RobotConfig, then run
+// either in lockstep on the simulated clock or on real threads against the monotonic clock.
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "app/config/robot_config.hpp"
+#include "app/robotd/base_io_loop.hpp"
+#include "app/robotd/control_loop.hpp"
+#include "app/robotd/housekeeping_loop.hpp"
+#include "app/robotd/sd_notify.hpp"
+#include "app/robotd/sim_physics_loop.hpp"
+#include "app/robotd/trajectory_log.hpp"
+#include "app/runtime/loop_runner.hpp"
+#include "drivers/hal/clock.hpp"
+#include "hal_sim/sim_world.hpp"
+
+namespace robot::app {
+
+enum class ExecutionMode { Lockstep, Realtime };
+
+struct RunOptions {
+  ExecutionMode mode = ExecutionMode::Lockstep;
+  double duration_s = 0;        // <= 0: lockstep runs until the mission ends (capped), real time until stopped
+  double max_sim_time_s = 600;  // lockstep cap without --duration
+  bool print_status = true;
+  bool lock_memory = false;     // mlockall before the loops start
+};
+
+struct RunOutcome {
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+  bool stopped_by_signal = false;
+  bool zero_command_sent = false;
+  double rss_mb_at_end = -1;
+  int realtime_warnings = 0;
+  std::string memory_lock_warning;
+};
+
+class RobotSystem {
+ public:
+  RobotSystem(const RobotConfig& cfg, const RunOptions& opt);
+  ~RobotSystem();
+  RobotSystem(const RobotSystem&) = delete;
+  RobotSystem& operator=(const RobotSystem&) = delete;
+
+  // Brings the devices up; returns an empty string on success or what failed.
+  std::string start_devices();
+  // Runs until the duration ends, the mission ends (lockstep without duration) or `signal_stop`.
+  RunOutcome run(const std::atomic<bool>& signal_stop);
+
+  const RobotConfig& config() const { return cfg_; }
+  const RunOptions& options() const { return opt_; }
+  const runtime::LoopRunner& control_runner() const { return *control_runner_; }
+  const runtime::LoopRunner& base_io_runner() const { return *base_io_runner_; }
+  const runtime::LoopRunner& physics_runner() const { return *physics_runner_; }
+  const runtime::LoopRunner& housekeeping_runner() const { return *housekeeping_runner_; }
+  const HousekeepingLoop& housekeeping() const { return *housekeeping_; }
+  const BaseIoLoop& base_io() const { return *base_io_; }
+  const TrajectoryLog& trajectory() const { return trajectory_; }
+  sim::SimWorld& world() { return *world_; }
+  const SdNotifier& notifier() const { return notifier_; }
+
+ private:
+  void run_lockstep(const std::atomic<bool>& signal_stop, RunOutcome& out);
+  void run_realtime(const std::atomic<bool>& signal_stop, RunOutcome& out);
+  void stop_base(RunOutcome& out);
+
+  RobotConfig cfg_;
+  RunOptions opt_;
+  hal::SimClock sim_clock_;
+  std::unique_ptr<sim::SimWorld> world_;
+  hal::Mailbox<hal::WheelState> wheels_;
+  hal::Mailbox<hal::BaseCommand> commands_;
+  hal::Mailbox<ControlSnapshot> snapshots_;
+  TrajectoryLog trajectory_;
+  SdNotifier notifier_;
+  std::unique_ptr<SimPhysicsLoop> physics_;
+  std::unique_ptr<BaseIoLoop> base_io_;
+  std::unique_ptr<ControlLoop> control_;
+  std::unique_ptr<HousekeepingLoop> housekeeping_;
+  std::unique_ptr<runtime::LoopRunner> physics_runner_;
+  std::unique_ptr<runtime::LoopRunner> base_io_runner_;
+  std::unique_ptr<runtime::LoopRunner> control_runner_;
+  std::unique_ptr<runtime::LoopRunner> housekeeping_runner_;
+};
+
+}  // namespace robot::app

@@ -1,0 +1,140 @@
+#include "app/robotd/run_report.hpp"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "app/report/json_writer.hpp"
+#include "app/robotd/trajectory_plot.hpp"
+#include "app/runtime/alloc_counter.hpp"
+
+namespace robot::app {
+
+namespace {
+// Rounds to `decimals` places so that the shortest representation is short ("6.1", not "6.1000000000000005").
+double round_to(double v, int decimals) {
+  const double f = std::pow(10.0, decimals);
+  return std::round(v * f) / f;
+}
+
+void loop_section(JsonWriter& j, const char* key, const runtime::LoopRunner& r, ExecutionMode mode) {
+  const runtime::LoopStats& s = r.stats();
+  j.begin_object(key);
+  j.value("rate_hz", round_to(s.measured_rate_hz(r.config().rate_hz), 3));
+  j.value("nominal_rate_hz", r.config().rate_hz);
+  j.value("cycles", s.cycles);
+  j.value("late_p50_us", s.lateness.percentile_us(0.50));
+  j.value("late_p99_us", s.lateness.percentile_us(0.99));
+  j.value("late_p999_us", s.lateness.percentile_us(0.999));
+  j.value("late_max_us", s.lateness.max_us());
+  j.value("skipped_periods", s.skipped_periods);
+  j.value("warmup_cycles", r.config().warmup_cycles);
+  j.value("allocations_during_warmup", s.allocations_during_warmup);
+  j.value("allocations_after_warmup", s.allocations_after_warmup);
+  if (mode == ExecutionMode::Realtime) {  // wall-clock costs exist only on the wall clock
+    j.value("step_p50_us", s.step_duration.percentile_us(0.50));
+    j.value("step_p99_us", s.step_duration.percentile_us(0.99));
+    j.value("step_max_us", s.step_duration.max_us());
+  }
+  j.end_object();
+}
+
+
+}  // namespace
+
+std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
+  const RobotConfig& cfg = sys.config();
+  const HousekeepingLoop& hk = sys.housekeeping();
+  const ControlSnapshot& snap = hk.snapshot();
+  const bool lockstep = sys.options().mode == ExecutionMode::Lockstep;
+
+  JsonWriter j;
+  j.begin_object();
+  j.value("schema_version", 1);
+  j.value("robot", cfg.robot_name);
+  j.value("scenario", cfg.scenario);
+  j.value("mode", lockstep ? "lockstep" : "realtime");
+  j.value("seed", cfg.sim.seed);
+  j.value("sim_time_s", round_to(outcome.sim_time_s, 6));
+  j.value("stopped_by_signal", outcome.stopped_by_signal);
+
+  const control::Waypoint final_wp = cfg.waypoints.empty() ? control::Waypoint{} : cfg.waypoints.back();
+  if (hk.has_truth()) {
+    const sim::GroundTruth& gt = hk.truth();
+    j.value("distance_travelled_m", gt.distance_m);
+    j.value("final_goal_error_m", std::hypot(gt.pose.x_m - final_wp.x_m, gt.pose.y_m - final_wp.y_m));
+    j.value("odometry_final_error_m", std::hypot(gt.pose.x_m - snap.odom_pose.x_m, gt.pose.y_m - snap.odom_pose.y_m));
+  } else {
+    j.value("distance_travelled_m", snap.odom_distance_m);
+    j.null("final_goal_error_m");
+    j.null("odometry_final_error_m");
+  }
+  j.value("final_goal_error_odom_m", std::hypot(snap.odom_pose.x_m - final_wp.x_m, snap.odom_pose.y_m - final_wp.y_m));
+  j.value("odometry_position_sigma_m", snap.odom_position_sigma_m);
+
+  j.begin_object("mission");
+  j.value("waypoints", static_cast<std::uint64_t>(snap.waypoints_total));
+  j.value("waypoints_reached", static_cast<std::uint64_t>(snap.waypoint_index));
+  j.value("complete", snap.mission_done);
+  if (snap.mission_done && snap.mission_done_ns > 0)
+    j.value("time_s", hal::to_seconds(snap.mission_done_ns - sys.control_runner().stats().first_cycle_ns));
+  else
+    j.null("time_s");
+  j.end_object();
+
+  loop_section(j, "control_loop", sys.control_runner(), sys.options().mode);
+  loop_section(j, "base_io_loop", sys.base_io_runner(), sys.options().mode);
+  loop_section(j, "sim_physics_loop", sys.physics_runner(), sys.options().mode);
+  loop_section(j, "housekeeping_loop", sys.housekeeping_runner(), sys.options().mode);
+
+  j.begin_object("allocation_counting");
+  j.value("active", runtime::allocation_counting_active());
+  j.value("counts_malloc", runtime::malloc_counting_active());
+  j.end_object();
+
+  j.begin_object("safety");
+  j.value("state", control::to_string(snap.safety_state));
+  j.value("command_timeouts", snap.safety.timeouts);
+  j.value("estops", snap.safety.estops);
+  j.value("drive_faults", snap.safety.drive_faults);
+  j.value("clamped_commands", snap.safety.clamped);
+  j.value("wheel_feedback_timeouts", snap.wheel_feedback_timeouts);
+  j.end_object();
+
+  j.begin_object("base_io");
+  const BaseIoCounters& bc = sys.base_io().counters();
+  j.value("readings", bc.readings);
+  j.value("no_data", bc.no_data);
+  j.value("read_errors", bc.read_errors);
+  j.value("write_errors", bc.write_errors);
+  j.value("stale_commands", bc.stale_commands);
+  j.end_object();
+
+  j.value("watchdog_stalls", hk.watchdog_stalls());
+  j.value("trajectory_samples_overwritten", sys.trajectory().overwritten());
+  // Rounded to 0.01 MB (a few pages): page-level noise between identical runs is not information.
+  if (hk.rss_mb_sampled() >= 0) j.value("rss_mb_after_10s", round_to(hk.rss_mb_sampled(), 2)); else j.null("rss_mb_after_10s");
+  j.value("rss_mb_at_end", round_to(outcome.rss_mb_at_end, 2));
+  j.value("memory_locked", outcome.memory_lock_warning.empty() && sys.options().lock_memory);
+  j.value("zero_command_sent_at_stop", outcome.zero_command_sent);
+  j.end_object();
+  return j.str();
+}
+
+std::string write_run_report(const std::string& dir, const RobotSystem& sys, const RunOutcome& outcome) {
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) return "cannot create " + dir + ": " + std::strerror(errno);
+  const std::string json_path = dir + "/report.json";
+  {
+    std::ofstream f(json_path, std::ios::binary | std::ios::trunc);
+    f << run_report_json(sys, outcome);
+    if (!f) return "cannot write " + json_path;
+  }
+  std::string err;
+  if (!write_trajectory_plot(dir + "/trajectory.png", sys.config(), sys.trajectory(), &err)) return err;
+  return {};
+}
+
+}  // namespace robot::app

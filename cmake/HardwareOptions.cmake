@@ -1,0 +1,34 @@
+# One option() per optional hardware library: auto-detected, cleanly off when absent.
+# hal_sim needs none of them and is always built.
+find_package(PkgConfig QUIET)
+
+set(ROBOT_HARDWARE_LIBS "")
+
+# robot_hardware_option(OPTION PKGCONFIG_NAME DESCRIPTION)
+macro(robot_hardware_option opt pcname desc)
+  set(_found OFF)
+  if(PKG_CONFIG_FOUND)
+    pkg_check_modules(${opt}_PC QUIET IMPORTED_TARGET ${pcname})
+    if(${opt}_PC_FOUND)
+      set(_found ON)
+    endif()
+  endif()
+  option(${opt} "${desc}" ${_found})
+  if(${opt} AND NOT ${opt}_PC_FOUND)
+    message(FATAL_ERROR "${opt} is ON but ${pcname} was not found (install its -dev package or pass -D${opt}=OFF)")
+  endif()
+  list(APPEND ROBOT_HARDWARE_LIBS "${opt}")
+endmacro()
+
+robot_hardware_option(ROBOT_WITH_ARAVIS    aravis-0.8    "GigE Vision cameras through Aravis")
+robot_hardware_option(ROBOT_WITH_V4L2      libv4l2       "USB cameras through V4L2/libv4l2")
+robot_hardware_option(ROBOT_WITH_DC1394    libdc1394-2   "FireWire IIDC cameras through libdc1394")
+robot_hardware_option(ROBOT_WITH_LIBUSB    libusb-1.0    "Mesa SR3000 ToF camera over USB")
+robot_hardware_option(ROBOT_WITH_GPIOD     libgpiod      "E-stop and enable lines through libgpiod")
+robot_hardware_option(ROBOT_WITH_SYSTEMD   libsystemd    "sd_notify through libsystemd (a built-in notifier is used otherwise)")
+
+function(robot_print_hardware_summary)
+  foreach(opt ${ROBOT_HARDWARE_LIBS})
+    message(STATUS "  ${opt}: ${${opt}}")
+  endforeach()
+endfunction()

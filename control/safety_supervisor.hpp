@@ -1,0 +1,65 @@
+#pragma once
+// The last gate before the drives: clamps commands to the robot's limits, stops on a stale command,
+// and stops and latches on e-stop or a drive fault until an explicit reset with the cause cleared.
+#include <cstdint>
+
+#include "control/diff_drive_kinematics.hpp"
+#include "drivers/hal/time.hpp"
+
+namespace robot::control {
+
+struct SafetyLimits {
+  double max_speed_mps = 1.0;
+  double max_yaw_rate_radps = 2.0;
+  double command_timeout_s = 0.3;
+};
+
+enum class SafetyState : std::uint8_t { Ok, CommandTimeout, EStopLatched, DriveFaultLatched };
+
+constexpr const char* to_string(SafetyState s) {
+  switch (s) {
+    case SafetyState::Ok: return "ok";
+    case SafetyState::CommandTimeout: return "command_timeout";
+    case SafetyState::EStopLatched: return "estop_latched";
+    case SafetyState::DriveFaultLatched: return "drive_fault_latched";
+  }
+  return "unknown";
+}
+
+struct SafetyOutput {
+  BodyVelocity command;
+  bool enable = false;  // false: drives go to quick stop
+  SafetyState state = SafetyState::CommandTimeout;
+  bool clamped = false;
+};
+
+struct SafetyCounters {
+  std::uint64_t timeouts = 0;
+  std::uint64_t estops = 0;
+  std::uint64_t drive_faults = 0;
+  std::uint64_t clamped = 0;
+  std::uint64_t rejected_non_finite = 0;
+};
+
+class SafetySupervisor {
+ public:
+  void configure(const SafetyLimits& l) { limits_ = l; reset(); }
+  void reset();
+  void on_command(const BodyVelocity& cmd, hal::timestamp_ns stamp);
+  SafetyOutput step(hal::timestamp_ns now, bool estop_pressed, bool drive_fault);
+  // Clears a latch; succeeds only once the cause (pressed e-stop, faulted drive) has gone.
+  bool request_reset(bool estop_pressed, bool drive_fault);
+
+  SafetyState state() const { return state_; }
+  const SafetyCounters& counters() const { return counters_; }
+
+ private:
+  SafetyLimits limits_;
+  BodyVelocity cmd_;
+  hal::timestamp_ns cmd_stamp_ = 0;
+  bool have_cmd_ = false;
+  SafetyState state_ = SafetyState::CommandTimeout;
+  SafetyCounters counters_;
+};
+
+}  // namespace robot::control

@@ -1,0 +1,2 @@
+# drivers/hal is the floor; device families get a folder each as they arrive.
+add_subdirectory(hal)

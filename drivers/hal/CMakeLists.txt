@@ -1,0 +1,1 @@
+robot_library(hal SOURCES clock.cpp)

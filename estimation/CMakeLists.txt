@@ -1,0 +1,1 @@
+# One folder per estimation method, plus vision/, filters/ and render/, as the issues add them.

@@ -1,0 +1,22 @@
+#include "hal_sim/sim_digital_inputs.hpp"
+
+namespace robot::sim {
+
+hal::Status SimDigitalInputs::activate() noexcept {
+  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
+  state_ = hal::DeviceState::Active;
+  return hal::Status::Ok;
+}
+
+hal::Status SimDigitalInputs::read(hal::DigitalInputs& out) noexcept {
+  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  out.timestamp_ns = now_.load(std::memory_order_relaxed);
+  out.sequence = ++seq_;
+  out.estop_pressed = estop_.load(std::memory_order_relaxed);
+  out.enable_switch = true;
+  if (out.estop_pressed != last_estop_) counters_.increment(0);
+  last_estop_ = out.estop_pressed;
+  return hal::Status::Ok;
+}
+
+}  // namespace robot::sim

@@ -1,0 +1,33 @@
+#pragma once
+// Simulated e-stop and enable inputs. The scenario (or a test) presses and releases them.
+#include <atomic>
+#include <span>
+
+#include "drivers/hal/counters.hpp"
+#include "drivers/hal/device.hpp"
+
+namespace robot::sim {
+
+class SimDigitalInputs final : public hal::DigitalInputDevice {
+ public:
+  const char* name() const noexcept override { return "sim_inputs"; }
+  hal::Status configure() noexcept override { state_ = hal::DeviceState::Configured; return hal::Status::Ok; }
+  hal::Status activate() noexcept override;
+  hal::Status deactivate() noexcept override { state_ = hal::DeviceState::Configured; return hal::Status::Ok; }
+  hal::DeviceState state() const noexcept override { return state_; }
+  std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
+  hal::Status read(hal::DigitalInputs& out) noexcept override;
+
+  void set_estop(bool pressed) noexcept { estop_.store(pressed, std::memory_order_relaxed); }
+  void set_time(hal::timestamp_ns now) noexcept { now_.store(now, std::memory_order_relaxed); }
+
+ private:
+  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
+  std::atomic<bool> estop_{false};
+  std::atomic<hal::timestamp_ns> now_{0};
+  std::uint32_t seq_ = 0;
+  bool last_estop_ = false;
+  hal::CounterSet<1> counters_{{"estop_edges"}};
+};
+
+}  // namespace robot::sim

@@ -1,0 +1,55 @@
+#pragma once
+// The simulated world: owns every simulated device and advances them on the simulator's time.
+// Sensors (cameras, ToF, IMU) plug in as SimSensor and are stepped after the base, so each sees the
+// pose of the same instant. Ground truth is published through a mailbox for one reader (the recorder).
+#include <cstdint>
+#include <vector>
+
+#include "drivers/hal/mailbox.hpp"
+#include "hal_sim/sim_base_device.hpp"
+#include "hal_sim/sim_digital_inputs.hpp"
+
+namespace robot::sim {
+
+struct GroundTruth {
+  std::int64_t timestamp_ns = 0;  // robot monotonic clock, ns
+  BasePose pose;
+  double linear_mps = 0;
+  double angular_radps = 0;
+  double distance_m = 0;
+};
+
+class SimSensor {
+ public:
+  virtual ~SimSensor() = default;
+  virtual void sim_step(hal::timestamp_ns now, const GroundTruth& truth) noexcept = 0;
+};
+
+struct EStopEvent {
+  double at_s = 0;
+  double duration_s = 0;
+};
+
+class SimWorld {
+ public:
+  explicit SimWorld(const SimBaseParams& base);
+  void add_sensor(SimSensor& s) { sensors_.push_back(&s); }            // start-up only
+  void set_estop_events(const std::vector<EStopEvent>& e) { estop_events_ = e; }  // start-up only
+  // One physics step ending at `now`.
+  void step(hal::timestamp_ns now) noexcept;
+
+  SimBaseDevice& base() { return base_; }
+  SimDigitalInputs& inputs() { return inputs_; }
+  hal::Mailbox<GroundTruth>& ground_truth() { return truth_out_; }
+
+ private:
+  SimBaseDevice base_;
+  SimDigitalInputs inputs_;
+  std::vector<SimSensor*> sensors_;
+  std::vector<EStopEvent> estop_events_;
+  hal::Mailbox<GroundTruth> truth_out_;
+  hal::timestamp_ns last_ns_ = -1;
+  hal::timestamp_ns start_ns_ = 0;
+};
+
+}  // namespace robot::sim
