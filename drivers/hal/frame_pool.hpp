@@ -15,10 +15,16 @@ namespace robot::hal {
 
 template <typename Meta>
 class FramePool {
-  enum SlotState : std::uint8_t { kFree, kWriting, kReady, kReading };
+  // State and commit order share one atomic word, so a CAS that takes "the oldest ready frame"
+  // fails if that slot was reclaimed and recommitted in between (no ABA).
+  enum SlotState : std::uint64_t { kFree = 0, kWriting = 1, kReady = 2, kReading = 3 };
+  static constexpr std::uint64_t kStateMask = 0x3;
+  static std::uint64_t word(std::uint64_t order, SlotState st) { return (order << 2) | st; }
+  static SlotState state_of(std::uint64_t w) { return static_cast<SlotState>(w & kStateMask); }
+  static std::uint64_t order_of(std::uint64_t w) { return w >> 2; }
+
   struct Slot {
-    std::atomic<std::uint8_t> state{kFree};
-    std::atomic<std::uint64_t> order{0};  // commit order, for oldest/latest
+    std::atomic<std::uint64_t> word{0};
     Meta meta{};
     std::uint8_t* bytes = nullptr;
   };
@@ -45,18 +51,22 @@ class FramePool {
     std::uint8_t* bytes() const { return pool_->slots_[slot_].bytes; }
     std::size_t size_bytes() const { return pool_->bytes_per_slot_; }
 
-    // Publishes a written frame to consumers. The lease becomes empty.
+    // Publishes a written frame to consumers. The lease becomes empty. (On a read lease: release.)
     void commit() {
-      if (!pool_ || pool_->slots_[slot_].state.load() != kWriting) return;
+      if (!pool_) return;
       Slot& s = pool_->slots_[slot_];
-      s.order.store(pool_->next_order_.fetch_add(1, std::memory_order_relaxed) + 1, std::memory_order_relaxed);
-      s.state.store(kReady, std::memory_order_release);
+      if (state_of(s.word.load(std::memory_order_relaxed)) != kWriting) {
+        release();
+        return;
+      }
+      const std::uint64_t order = pool_->next_order_.fetch_add(1, std::memory_order_relaxed) + 1;
+      s.word.store(word(order, kReady), std::memory_order_release);
       pool_ = nullptr;
     }
     // Gives the slot back (an uncommitted write is discarded).
     void release() {
       if (!pool_) return;
-      pool_->slots_[slot_].state.store(kFree, std::memory_order_release);
+      pool_->slots_[slot_].word.store(word(0, kFree), std::memory_order_release);
       pool_ = nullptr;
     }
 
@@ -85,12 +95,16 @@ class FramePool {
   // A slot to write into: a free one, else the oldest unread frame (counted as dropped).
   // Invalid only when every slot is being written or read.
   Lease acquire_for_write() {
-    for (std::size_t i = 0; i < slot_count_; ++i)
-      if (try_take(i, kFree, kWriting)) return Lease(this, i);
-    for (int attempt = 0; attempt < 4; ++attempt) {
-      const std::size_t oldest = find_ready(/*latest=*/false);
+    for (std::size_t i = 0; i < slot_count_; ++i) {
+      std::uint64_t expected = word(0, kFree);
+      if (slots_[i].word.compare_exchange_strong(expected, word(0, kWriting), std::memory_order_acq_rel))
+        return Lease(this, i);
+    }
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      std::uint64_t seen = 0;
+      const std::size_t oldest = find_ready(/*latest=*/false, seen);
       if (oldest == kNone) break;
-      if (try_take(oldest, kReady, kWriting)) {
+      if (slots_[oldest].word.compare_exchange_strong(seen, word(0, kWriting), std::memory_order_acq_rel)) {
         dropped_.fetch_add(1, std::memory_order_relaxed);
         return Lease(this, oldest);
       }
@@ -111,28 +125,36 @@ class FramePool {
  private:
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
-  bool try_take(std::size_t i, std::uint8_t from, std::uint8_t to) {
-    std::uint8_t expected = from;
-    return slots_[i].state.compare_exchange_strong(expected, to, std::memory_order_acq_rel);
-  }
-  std::size_t find_ready(bool latest) const {
+  std::size_t find_ready(bool latest, std::uint64_t& seen_word) const {
     std::size_t best = kNone;
-    std::uint64_t best_order = 0;
     for (std::size_t i = 0; i < slot_count_; ++i) {
-      if (slots_[i].state.load(std::memory_order_acquire) != kReady) continue;
-      const std::uint64_t o = slots_[i].order.load(std::memory_order_relaxed);
-      if (best == kNone || (latest ? o > best_order : o < best_order)) {
+      const std::uint64_t w = slots_[i].word.load(std::memory_order_acquire);
+      if (state_of(w) != kReady) continue;
+      if (best == kNone || (latest ? order_of(w) > order_of(seen_word) : order_of(w) < order_of(seen_word))) {
         best = i;
-        best_order = o;
+        seen_word = w;
       }
     }
     return best;
   }
   Lease acquire_ready(bool latest) {
-    for (int attempt = 0; attempt < 4; ++attempt) {
-      const std::size_t i = find_ready(latest);
+    for (int attempt = 0; attempt < 16; ++attempt) {
+      std::uint64_t seen = 0;
+      const std::size_t i = find_ready(latest, seen);
       if (i == kNone) return {};
-      if (try_take(i, kReady, kReading)) return Lease(this, i);
+      if (!slots_[i].word.compare_exchange_strong(seen, word(order_of(seen), kReading), std::memory_order_acq_rel))
+        continue;
+      // The scan is not atomic: a slot scanned while still being written may have been committed
+      // before the one we took. Oldest-first consumers must never go back in time, so check again.
+      if (!latest) {
+        std::uint64_t older = 0;
+        const std::size_t j = find_ready(false, older);
+        if (j != kNone && order_of(older) < order_of(seen)) {
+          slots_[i].word.store(word(order_of(seen), kReady), std::memory_order_release);
+          continue;
+        }
+      }
+      return Lease(this, i);
     }
     return {};
   }
