@@ -1,0 +1,21 @@
+add_library(robot_test_support STATIC support/run_process.cpp)
+target_include_directories(robot_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+robot_set_warnings(robot_test_support)
+
+robot_test(app_test
+  SOURCES app/config_test.cpp app/json_writer_test.cpp app/canvas_test.cpp app/sd_notify_test.cpp
+  DEPS robot::robotd_core robot_test_support)
+target_compile_definitions(app_test PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+robot_test(robotd_integration_test
+  SOURCES integration/robotd_sim_test.cpp integration/robotd_config_errors_test.cpp
+          integration/robotd_realtime_test.cpp integration/robot_tool_test.cpp
+  DEPS robot_test_support
+  LABELS integration TIMEOUT 300)
+target_compile_definitions(robotd_integration_test PRIVATE
+  ROBOTD_BIN="$<TARGET_FILE:robotd>" ROBOT_BIN="$<TARGET_FILE:robot>" ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(robotd_integration_test robotd robot)
+
+# The dependency rule of DESIGN.md section 1, checked on every include line.
+add_test(NAME architecture.dependency_rule COMMAND ${PROJECT_SOURCE_DIR}/tests/check_dependency_rule.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture.dependency_rule PROPERTIES LABELS unit)

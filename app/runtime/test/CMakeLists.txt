@@ -1,0 +1,6 @@
+robot_test(runtime_test SOURCES lateness_histogram_test.cpp lockstep_executor_test.cpp realtime_executor_test.cpp
+  DEPS robot::runtime)
+
+# The allocation-free proof: linked with the counting allocator.
+robot_test(allocation_free_test SOURCES allocation_free_test.cpp $<TARGET_OBJECTS:robot_alloc_hooks>
+  DEPS robot::runtime robot::robotd_core)

@@ -1,0 +1,98 @@
+// robotd --sim end to end: the mission, the report, determinism, the e-stop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/support/mini_json.hpp"
+#include "tests/support/run_process.hpp"
+
+using robot::test::Json;
+using robot::test::JsonParser;
+using robot::test::read_file;
+using robot::test::run_args;
+using robot::test::run_process;
+
+namespace {
+struct SimRun {
+  robot::test::ProcessResult proc;
+  std::string report_text;
+  Json report;
+};
+
+SimRun run_sim(std::vector<std::string> extra) {
+  const std::string dir = robot::test::make_temp_dir("sim");
+  std::vector<std::string> argv = {ROBOTD_BIN, "--sim"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  argv.insert(argv.end(), {"--report", dir, "--quiet"});
+  SimRun r;
+  r.proc = robot::test::run_args(argv);
+  r.report_text = read_file(dir + "/report.json");
+  if (!r.report_text.empty()) r.report = JsonParser::parse(r.report_text);
+  return r;
+}
+}  // namespace
+
+TEST(RobotdSim, SixtySecondMissionMeetsTheFoundationTargets) {
+  const SimRun r = run_sim({"--duration", "60"});
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  const Json& j = r.report;
+  EXPECT_EQ(j["mode"].str, "lockstep");
+  EXPECT_DOUBLE_EQ(j["sim_time_s"].num, 60.0);
+  EXPECT_GT(j["distance_travelled_m"].num, 5.0);
+  EXPECT_TRUE(j.at("mission.complete").b);
+  EXPECT_LT(j["final_goal_error_m"].num, 0.10);
+  EXPECT_NEAR(j.at("control_loop.rate_hz").num, 100.0, 0.01);
+  EXPECT_EQ(j.at("control_loop.late_p99_us").num, 0.0);  // lockstep: zero by definition
+  ASSERT_TRUE(j.at("allocation_counting.active").b);
+  EXPECT_EQ(j.at("control_loop.allocations_after_warmup").num, 0.0);
+  EXPECT_EQ(j.at("base_io_loop.allocations_after_warmup").num, 0.0);
+  EXPECT_EQ(j.at("sim_physics_loop.allocations_after_warmup").num, 0.0);
+  const double rss10 = j["rss_mb_after_10s"].num, rss_end = j["rss_mb_at_end"].num;
+  EXPECT_GT(rss10, 0.0);
+  EXPECT_LE(std::abs(rss_end - rss10), 0.01 * rss10);
+  EXPECT_TRUE(j["zero_command_sent_at_stop"].b);
+  EXPECT_EQ(j.at("safety.estops").num, 0.0);
+}
+
+TEST(RobotdSim, SameSeedGivesByteIdenticalReports) {
+  const SimRun a = run_sim({"--duration", "20", "--seed", "7"});
+  const SimRun b = run_sim({"--duration", "20", "--seed", "7"});
+  ASSERT_EQ(a.proc.exit_code, 0) << a.proc.err;
+  ASSERT_FALSE(a.report_text.empty());
+  EXPECT_EQ(a.report_text, b.report_text);
+  const SimRun c = run_sim({"--duration", "20", "--seed", "8"});
+  EXPECT_NE(a.report["distance_travelled_m"].num, c.report["distance_travelled_m"].num);
+}
+
+TEST(RobotdSim, WithoutDurationStopsWhenTheMissionIsDone) {
+  const SimRun r = run_sim({});
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  EXPECT_TRUE(r.report.at("mission.complete").b);
+  EXPECT_LT(r.report["sim_time_s"].num, r.report.at("mission.time_s").num + 2.5);
+}
+
+TEST(RobotdSim, EStopStopsTheRobotAndLatches) {
+  const SimRun r = run_sim({"estop", "--duration", "20"});
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  EXPECT_EQ(r.report["scenario"].str, "estop");
+  EXPECT_EQ(r.report.at("safety.estops").num, 1.0);
+  EXPECT_EQ(r.report.at("safety.state").str, "estop_latched");
+  EXPECT_FALSE(r.report.at("mission.complete").b);
+  // Pressed at 5 s while driving at up to 0.6 m/s: it went no further than ~3 m, then stayed.
+  EXPECT_LT(r.report["distance_travelled_m"].num, 3.3);
+}
+
+TEST(RobotdSim, WritesAPlotNextToTheReport) {
+  const std::string dir = robot::test::make_temp_dir("plot");
+  const auto p = run_args({ROBOTD_BIN, "--sim", "--duration", "5", "--report", dir, "--quiet"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const std::string png = read_file(dir + "/trajectory.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+TEST(RobotdSim, UnknownScenarioIsAConfigError) {
+  const auto p = run_args({ROBOTD_BIN, "--sim", "no_such_world", "--duration", "1"});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("unknown scenario 'no_such_world'"), std::string::npos) << p.err;
+}
