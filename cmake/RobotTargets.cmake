@@ -25,9 +25,9 @@ function(robot_library name)
   add_library(robot::${name} ALIAS robot_${name})
 endfunction()
 
-# robot_test(NAME SOURCES... DEPS ... LABELS ...)
+# robot_test(NAME SOURCES... DEPS ... [LABELS one_label] [TIMEOUT s] [ENV NAME=VALUE] [PREFIX name.])
 function(robot_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;ENV;PREFIX" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   robot_set_warnings(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
@@ -38,7 +38,23 @@ function(robot_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
-  gtest_discover_tests(${name}
-    PROPERTIES LABELS "${ARG_LABELS}" SKIP_RETURN_CODE 77 TIMEOUT ${ARG_TIMEOUT}
-    DISCOVERY_TIMEOUT 30)
+  set(_props LABELS "${ARG_LABELS}" SKIP_RETURN_CODE 77 TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_ENV)
+    list(APPEND _props ENVIRONMENT "${ARG_ENV}")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ${_props} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 30)
+endfunction()
+
+# robot_tsan_test(NAME SOURCES... DEPS ...): the same test sources built with ThreadSanitizer, so
+# the lock-free handoffs are checked for races in every ordinary test run (not only in the tsan
+# preset). Skipped inside sanitizer presets, where the flags would clash.
+function(robot_tsan_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  if(CMAKE_CXX_FLAGS MATCHES "sanitize" OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    return()
+  endif()
+  robot_test(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} LABELS unit PREFIX "tsan."
+    ENV "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
+  target_compile_options(${name} PRIVATE -fsanitize=thread -O1 -g)
+  target_link_options(${name} PRIVATE -fsanitize=thread)
 endfunction()

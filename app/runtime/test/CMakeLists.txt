@@ -4,3 +4,8 @@ robot_test(runtime_test SOURCES lateness_histogram_test.cpp lockstep_executor_te
 # The allocation-free proof: linked with the counting allocator.
 robot_test(allocation_free_test SOURCES allocation_free_test.cpp $<TARGET_OBJECTS:robot_alloc_hooks>
   DEPS robot::runtime robot::robotd_core)
+robot_tsan_test(runtime_tsan_test
+  SOURCES realtime_executor_test.cpp ../realtime_executor.cpp ../loop_runner.cpp ../lateness_histogram.cpp
+          ../thread_setup.cpp ../alloc_counter.cpp ../alloc_counter_state.cpp ${PROJECT_SOURCE_DIR}/drivers/hal/clock.cpp
+  DEPS Threads::Threads)
+target_include_directories(runtime_tsan_test PRIVATE ${PROJECT_SOURCE_DIR})
