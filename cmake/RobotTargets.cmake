@@ -55,6 +55,7 @@ function(robot_tsan_test name)
   endif()
   robot_test(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} LABELS unit PREFIX "tsan."
     ENV "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -fsanitize=thread -O1 -g)
   target_link_options(${name} PRIVATE -fsanitize=thread)
 endfunction()

@@ -3,7 +3,7 @@ target_include_directories(robot_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 robot_set_warnings(robot_test_support)
 
 robot_test(app_test
-  SOURCES app/config_test.cpp app/json_writer_test.cpp app/canvas_test.cpp app/sd_notify_test.cpp
+  SOURCES app/config_test.cpp app/json_writer_test.cpp app/canvas_test.cpp app/sd_notify_test.cpp app/watchdog_test.cpp
   DEPS robot::robotd_core robot_test_support)
 target_compile_definitions(app_test PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

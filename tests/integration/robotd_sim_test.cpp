@@ -54,12 +54,31 @@ TEST(RobotdSim, SixtySecondMissionMeetsTheFoundationTargets) {
   EXPECT_EQ(j.at("safety.estops").num, 0.0);
 }
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+// Sanitizer runtimes map shadow memory at randomised places, so resident memory varies between
+// runs there; everything the robot computed must still be identical.
+static std::string without_rss(const std::string& report) {
+  std::string out;
+  std::size_t pos = 0;
+  while (pos < report.size()) {
+    const std::size_t nl = report.find('\n', pos);
+    const std::string line = report.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos + 1);
+    if (line.find("\"rss_mb_") == std::string::npos) out += line;
+    if (nl == std::string::npos) break;
+    pos = nl + 1;
+  }
+  return out;
+}
+#else
+static std::string without_rss(const std::string& report) { return report; }
+#endif
+
 TEST(RobotdSim, SameSeedGivesByteIdenticalReports) {
   const SimRun a = run_sim({"--duration", "20", "--seed", "7"});
   const SimRun b = run_sim({"--duration", "20", "--seed", "7"});
   ASSERT_EQ(a.proc.exit_code, 0) << a.proc.err;
   ASSERT_FALSE(a.report_text.empty());
-  EXPECT_EQ(a.report_text, b.report_text);
+  EXPECT_EQ(without_rss(a.report_text), without_rss(b.report_text));
   const SimRun c = run_sim({"--duration", "20", "--seed", "8"});
   EXPECT_NE(a.report["distance_travelled_m"].num, c.report["distance_travelled_m"].num);
 }

@@ -8,4 +8,3 @@ robot_tsan_test(runtime_tsan_test
   SOURCES realtime_executor_test.cpp ../realtime_executor.cpp ../loop_runner.cpp ../lateness_histogram.cpp
           ../thread_setup.cpp ../alloc_counter.cpp ../alloc_counter_state.cpp ${PROJECT_SOURCE_DIR}/drivers/hal/clock.cpp
   DEPS Threads::Threads)
-target_include_directories(runtime_tsan_test PRIVATE ${PROJECT_SOURCE_DIR})

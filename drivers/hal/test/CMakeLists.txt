@@ -2,4 +2,3 @@ robot_test(hal_test SOURCES frame_pool_test.cpp spsc_queue_test.cpp mailbox_test
   DEPS robot::hal Threads::Threads)
 robot_tsan_test(hal_tsan_test SOURCES spsc_queue_test.cpp mailbox_test.cpp frame_pool_test.cpp ../clock.cpp
   DEPS Threads::Threads)
-target_include_directories(hal_tsan_test PRIVATE ${PROJECT_SOURCE_DIR})
