@@ -80,7 +80,7 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   j.value("waypoints_reached", static_cast<std::uint64_t>(snap.waypoint_index));
   j.value("complete", snap.mission_done);
   if (snap.mission_done && snap.mission_done_ns > 0)
-    j.value("time_s", hal::to_seconds(snap.mission_done_ns - sys.control_runner().stats().first_cycle_ns));
+    j.value("time_s", round_to(hal::to_seconds(snap.mission_done_ns - sys.control_runner().stats().first_cycle_ns), 6));
   else
     j.null("time_s");
   j.end_object();
