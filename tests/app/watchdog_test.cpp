@@ -1,14 +1,8 @@
 // The housekeeping loop feeds the systemd watchdog only while every watched loop advances.
 #include <gtest/gtest.h>
-#include <sys/socket.h>
-#include <sys/un.h>
-#include <unistd.h>
-
-#include <cstring>
-#include <string>
 
 #include "app/robotd/housekeeping_loop.hpp"
-#include "tests/support/run_process.hpp"
+#include "tests/support/notify_socket.hpp"
 
 using namespace robot;
 
@@ -17,27 +11,11 @@ struct Nop : runtime::LoopBody {
   void step(hal::timestamp_ns) noexcept override {}
 };
 
-int count_datagrams(int fd, const char* text) {
-  int n = 0;
-  char buf[64];
-  while (true) {
-    std::memset(buf, 0, sizeof buf);
-    const ssize_t r = recv(fd, buf, sizeof buf - 1, MSG_DONTWAIT);
-    if (r <= 0) return n;
-    n += std::strcmp(buf, text) == 0;
-  }
-}
 }  // namespace
 
 TEST(Watchdog, FedOnlyWhileEveryLoopAdvances) {
-  const std::string path = test::make_temp_dir("wd") + "/notify.sock";
-  const int fd = socket(AF_UNIX, SOCK_DGRAM, 0);
-  ASSERT_GE(fd, 0);
-  sockaddr_un addr{};
-  addr.sun_family = AF_UNIX;
-  std::strncpy(addr.sun_path, path.c_str(), sizeof addr.sun_path - 1);
-  ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-  setenv("NOTIFY_SOCKET", path.c_str(), 1);
+  test::NotifySocket sock;
+  ASSERT_TRUE(sock.bound());
 
   app::SdNotifier notifier;
   hal::Mailbox<app::ControlSnapshot> snaps;
@@ -62,19 +40,15 @@ TEST(Watchdog, FedOnlyWhileEveryLoopAdvances) {
     hk.step(t);
   };
   for (int i = 0; i < 20; ++i) tick(true);  // 2 s healthy: fed every 0.5 s
-  EXPECT_GE(count_datagrams(fd, "WATCHDOG=1"), 3);
+  EXPECT_GE(sock.count("WATCHDOG=1"), 3);
   EXPECT_EQ(hk.watchdog_stalls(), 0u);
   // Loop b sticks. The first check after that may still see progress made before it stuck;
   // from the next check on the watchdog must starve.
   for (int i = 0; i < 6; ++i) tick(false);
-  count_datagrams(fd, "WATCHDOG=1");
+  sock.count("WATCHDOG=1");
   for (int i = 0; i < 20; ++i) tick(false);
-  EXPECT_EQ(count_datagrams(fd, "WATCHDOG=1"), 0);
+  EXPECT_EQ(sock.count("WATCHDOG=1"), 0);
   EXPECT_GE(hk.watchdog_stalls(), 3u);
   for (int i = 0; i < 10; ++i) tick(true);  // recovered
-  EXPECT_GE(count_datagrams(fd, "WATCHDOG=1"), 1);
-
-  unsetenv("NOTIFY_SOCKET");
-  close(fd);
-  unlink(path.c_str());
+  EXPECT_GE(sock.count("WATCHDOG=1"), 1);
 }
