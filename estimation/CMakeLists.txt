@@ -1,1 +1,2 @@
 # One folder per estimation method, plus vision/, filters/ and render/, as the issues add them.
+add_subdirectory(render)
