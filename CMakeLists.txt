@@ -21,6 +21,7 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
+include(RobotOpenCV)
 
 option(ROBOT_BUILD_TESTS "Build the test suite" ON)
 option(ROBOT_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)

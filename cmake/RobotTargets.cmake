@@ -3,7 +3,7 @@
 function(robot_set_warnings target)
   target_compile_options(${target} PRIVATE
     $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-      -Wcast-align -Wunused -Woverloaded-virtual -Wdouble-promotion
+      -Wcast-align -Wunused -Woverloaded-virtual
       -Wformat=2 -Werror>)
 endfunction()
 

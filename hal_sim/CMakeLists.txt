@@ -1,6 +1,9 @@
 robot_library(hal_sim
   SOURCES diff_drive_model.cpp sim_base_device.cpp sim_digital_inputs.cpp sim_world.cpp
-  DEPS robot::hal)
+          world/world_builder.cpp world/actors.cpp
+          sensors/sim_camera.cpp sensors/sim_stereo_camera.cpp sensors/sim_tof.cpp sensors/sim_imu.cpp
+  DEPS robot::hal robot::estimation_render
+  PRIVATE_DEPS OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)
 endif()

@@ -40,6 +40,7 @@ class SimBaseDevice final : public hal::BaseDevice {
   // Physics side (the simulator's loop): advances the model to `now`.
   void physics_step(hal::timestamp_ns now, double dt_s) noexcept;
   const DiffDriveTruth& truth() const { return model_.truth(); }
+  const DiffDriveModelParams& params_model() const { return params_.model; }
 
  private:
   SimBaseParams params_;

@@ -20,9 +20,26 @@ void SimWorld::step(hal::timestamp_ns now) noexcept {
 
   if (dt > 0) base_.physics_step(now, dt);
   const DiffDriveTruth& bt = base_.truth();
-  GroundTruth gt{now, bt.pose, bt.linear_mps, bt.angular_radps, bt.distance_m};
+  GroundTruth gt;
+  gt.timestamp_ns = now;
+  gt.pose = bt.pose;
+  gt.linear_mps = bt.linear_mps;
+  gt.angular_radps = bt.angular_radps;
+  gt.distance_m = bt.distance_m;
+  // Accelerations from the wheels' (smooth, motor-lagged) motion: the slip model's step-to-step
+  // noise is not a physical acceleration an IMU would feel.
+  const auto& mp = base_.params_model();
+  const double v_wheel = 0.5 * mp.wheel_radius_m * (bt.wheel_rate_radps[0] + bt.wheel_rate_radps[1]);
+  const double w_wheel = mp.wheel_radius_m * (bt.wheel_rate_radps[1] - bt.wheel_rate_radps[0]) / mp.wheel_separation_m;
+  if (dt > 0) {
+    gt.linear_accel_mps2 = (v_wheel - last_v_) / dt;
+    gt.angular_accel_radps2 = (w_wheel - last_w_) / dt;
+  }
+  last_v_ = v_wheel;
+  last_w_ = w_wheel;
   for (SimSensor* s : sensors_) s->sim_step(now, gt);
   truth_out_.publish(gt);
+  for (auto& m : subscribers_) m.publish(gt);
 }
 
 }  // namespace robot::sim

@@ -3,6 +3,7 @@
 // Sensors (cameras, ToF, IMU) plug in as SimSensor and are stepped after the base, so each sees the
 // pose of the same instant. Ground truth is published through a mailbox for one reader (the recorder).
 #include <cstdint>
+#include <deque>
 #include <vector>
 
 #include "drivers/hal/mailbox.hpp"
@@ -16,6 +17,8 @@ struct GroundTruth {
   BasePose pose;
   double linear_mps = 0;
   double angular_radps = 0;
+  double linear_accel_mps2 = 0;   // along base x, from the wheels' motion
+  double angular_accel_radps2 = 0;
   double distance_m = 0;
 };
 
@@ -41,6 +44,8 @@ class SimWorld {
   SimBaseDevice& base() { return base_; }
   SimDigitalInputs& inputs() { return inputs_; }
   hal::Mailbox<GroundTruth>& ground_truth() { return truth_out_; }
+  // Another reader of ground truth (each mailbox has one reader); start-up only.
+  hal::Mailbox<GroundTruth>& add_truth_subscriber() { return subscribers_.emplace_back(); }
 
  private:
   SimBaseDevice base_;
@@ -48,6 +53,8 @@ class SimWorld {
   std::vector<SimSensor*> sensors_;
   std::vector<EStopEvent> estop_events_;
   hal::Mailbox<GroundTruth> truth_out_;
+  std::deque<hal::Mailbox<GroundTruth>> subscribers_;  // deque: references stay valid
+  double last_v_ = 0, last_w_ = 0;
   hal::timestamp_ns last_ns_ = -1;
   hal::timestamp_ns start_ns_ = 0;
 };

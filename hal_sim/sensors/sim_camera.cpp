@@ -1,0 +1,80 @@
+#include "hal_sim/sensors/sim_camera.hpp"
+
+namespace robot::sim {
+
+SensorTruth make_sensor_truth(hal::timestamp_ns t, std::uint32_t seq, const Eigen::Isometry3d& T) {
+  SensorTruth s;
+  s.timestamp_ns = t;
+  s.sequence = seq;
+  for (int i = 0; i < 3; ++i) s.position_m[i] = T.translation()[i];
+  const Eigen::Quaterniond q(T.linear());
+  s.orientation_xyzw[0] = q.x();
+  s.orientation_xyzw[1] = q.y();
+  s.orientation_xyzw[2] = q.z();
+  s.orientation_xyzw[3] = q.w();
+  return s;
+}
+
+SimCamera::SimCamera(const CameraSpec& spec, const SimContext& ctx) : spec_(spec), ctx_(ctx) {}
+
+hal::Status SimCamera::configure() noexcept {
+  if (!ctx_.scene || !ctx_.actors || spec_.width <= 0 || spec_.height <= 0) return hal::Status::InvalidArgument;
+  try {
+    renderer_.configure(spec_.intrinsics(), ctx_.scene->rects.size() + ctx_.actors->max_rects());
+    dynamic_.reserve(ctx_.actors->max_rects());
+    if (pool_.configure(4, static_cast<std::size_t>(spec_.width) * static_cast<std::size_t>(spec_.height)) != hal::Status::Ok)
+      return hal::Status::InvalidArgument;
+  } catch (const std::bad_alloc&) {
+    return hal::Status::Fault;
+  }
+  state_ = hal::DeviceState::Configured;
+  return hal::Status::Ok;
+}
+
+hal::Status SimCamera::activate() noexcept {
+  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
+  state_ = hal::DeviceState::Active;
+  return hal::Status::Ok;
+}
+
+hal::Status SimCamera::deactivate() noexcept {
+  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
+  state_ = hal::DeviceState::Configured;
+  return hal::Status::Ok;
+}
+
+hal::Status SimCamera::read(hal::ImagePool::Lease& out) noexcept {
+  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  out = pool_.acquire_oldest();
+  return out.valid() ? hal::Status::Ok : hal::Status::NoData;
+}
+
+void SimCamera::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
+  if (state_ != hal::DeviceState::Active) return;
+  const double t = ctx_.scenario_time_s(now);
+  dynamic_.clear();
+  ctx_.actors->rects_at(t, dynamic_);
+  const Eigen::Isometry3d T_world_cam = world_to_base(truth.pose) * spec_.mount.base_to_optical();
+  renderer_.render(*ctx_.scene, dynamic_, T_world_cam);
+
+  hal::ImagePool::Lease lease = pool_.acquire_for_write();
+  if (!lease.valid()) return;  // every slot is being read: the frame is lost (counted by the pool)
+  ++seq_;
+  hal::ImageFrame& f = lease.meta();
+  f.timestamp_ns = now;
+  f.sequence = seq_;
+  f.device_id = spec_.device_id;
+  f.image = {lease.bytes(), spec_.width, spec_.height, spec_.width, hal::PixelFormat::Mono8};
+  const Light light = light_at(ctx_.lighting, t);
+  renderer_.to_grey(lease.bytes(), spec_.width, static_cast<float>(light.gain), static_cast<float>(light.offset),
+                    static_cast<float>(spec_.noise_std), ctx_.seed * 0x9E3779B97F4A7C15ULL + spec_.device_id * 1000003ULL + seq_);
+  lease.commit();
+  counters_.increment(Counter::Frames);
+  if (pool_.dropped() != dropped_seen_) {
+    counters_.increment(Counter::Dropped, pool_.dropped() - dropped_seen_);
+    dropped_seen_ = pool_.dropped();
+  }
+  truth_out_.try_push(make_sensor_truth(now, seq_, T_world_cam));
+}
+
+}  // namespace robot::sim
