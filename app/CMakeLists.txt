@@ -8,7 +8,7 @@ robot_library(report
 robot_library(robotd_core
   SOURCES robotd/control_loop.cpp robotd/base_io_loop.cpp robotd/housekeeping_loop.cpp robotd/robot_system.cpp
           robotd/run_report.cpp robotd/trajectory_plot.cpp robotd/sd_notify.cpp robotd/data_paths.cpp
-          robotd/stop_signals.cpp
+          robotd/stop_signals.cpp robotd/sim_sensor_suite.cpp robotd/sim_config.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::report)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOT_WITH_SYSTEMD=$<BOOL:${ROBOT_WITH_SYSTEMD}>)

@@ -166,6 +166,20 @@ std::vector<double> ConfigMap::numbers(const std::string& key, std::size_t count
   return out;
 }
 
+std::vector<double> ConfigMap::number_list(const std::string& key, std::size_t min_count, std::size_t max_count,
+                                           double min, double max) {
+  const YAML::Node n = child(key);
+  std::vector<double> out;
+  if (!n.IsDefined() || n.IsNull()) {
+    if (min_count > 0) fail(key, "required key is missing (a list of numbers)");
+    return out;
+  }
+  if (!n.IsSequence() || n.size() < min_count || n.size() > max_count)
+    fail_at(n, key, "must be a list of " + std::to_string(min_count) + " to " + std::to_string(max_count) + " numbers");
+  for (std::size_t i = 0; i < n.size(); ++i) out.push_back(parse_number(n[i], key + "[" + std::to_string(i) + "]", min, max));
+  return out;
+}
+
 ConfigMap ConfigMap::map(const std::string& key, bool required) {
   const YAML::Node n = child(key);
   if (required && (!n.IsDefined() || n.IsNull())) fail(key, "required section is missing");
@@ -183,6 +197,13 @@ std::vector<ConfigMap> ConfigMap::maps(const std::string& key, std::size_t max_c
     if (!n[i].IsMap()) fail_at(n[i], key + "[" + std::to_string(i) + "]", "must be a mapping of keys");
     out.emplace_back(n[i], file_, full_key(key) + "[" + std::to_string(i) + "]");
   }
+  return out;
+}
+
+std::vector<std::string> ConfigMap::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (auto it = node_.begin(); it != node_.end(); ++it) out.push_back(it->first.Scalar());
   return out;
 }
 

@@ -31,10 +31,15 @@ class ConfigMap {
   // A fixed-length list of numbers.
   std::vector<double> numbers(const std::string& key, std::size_t count, const std::vector<double>& def,
                               double min, double max);
+  // A list of between min_count and max_count numbers (required when min_count > 0).
+  std::vector<double> number_list(const std::string& key, std::size_t min_count, std::size_t max_count, double min,
+                                  double max);
   ConfigMap map(const std::string& key, bool required = false);
   // A list of mappings (each read with its own ConfigMap).
   std::vector<ConfigMap> maps(const std::string& key, std::size_t max_count);
   bool has(const std::string& key) const;
+  // The keys present in the file, in file order (for maps whose keys are names, like textures).
+  std::vector<std::string> keys() const;
 
   // Throws for the first key present in the file that no read asked for.
   void finish() const;

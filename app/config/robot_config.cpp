@@ -1,8 +1,10 @@
 #include "app/config/robot_config.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "app/config/config_map.hpp"
+#include "app/config/world_config.hpp"
 
 namespace robot::app {
 
@@ -120,6 +122,7 @@ RobotConfig load_robot_config(const std::string& file) {
     m.finish();
   }
   read_sim(root.map("sim"), cfg);
+  read_sensors(root.map("sensors"), cfg.sensors);
   root.finish();
 
   auto& mp = cfg.sim.base.model;
@@ -139,6 +142,16 @@ void apply_scenario(RobotConfig& cfg, const std::string& scenario_file) {
   root.string("description", "");
   read_mission(root.map("mission", true), cfg, /*required=*/true);
   read_sim(root.map("sim"), cfg);
+  read_sensors(root.map("sensors"), cfg.sensors);
+  cfg.world = sim::WorldSpec{};
+  read_world(root.map("world"), cfg.world);
+  {
+    // A scenario may set the robot's speed limit (e.g. the corridor run at 0.6 m/s).
+    ConfigMap m = root.map("limits");
+    cfg.limits.max_speed_mps = m.number("max_speed_mps", cfg.limits.max_speed_mps, 0.01, 10);
+    cfg.safety.max_speed_mps = std::max(cfg.safety.max_speed_mps, cfg.limits.max_speed_mps * 1.1);
+    m.finish();
+  }
   root.finish();
   cfg.sim.base.seed = cfg.sim.seed;
 }

@@ -9,7 +9,9 @@
 #include "control/waypoint_mission.hpp"
 #include "control/wheel_odometry.hpp"
 #include "hal_sim/sim_base_device.hpp"
+#include "hal_sim/sensors/sensor_specs.hpp"
 #include "hal_sim/sim_world.hpp"
+#include "hal_sim/world/world_spec.hpp"
 
 namespace robot::app {
 
@@ -49,6 +51,8 @@ struct RobotConfig {
   LoopSettings housekeeping_loop{10, 0, -1};
   double watchdog_check_s = 0.5;
   SimSettings sim;
+  sim::SensorSpecs sensors;  // simulated sensors (robot file, overridden by the scenario)
+  sim::WorldSpec world;      // from the scenario
 };
 
 // Loads and validates a robot file. Throws ConfigError naming file, line and key.

@@ -43,3 +43,49 @@ sim:
   encoder_counts_per_rev: 16384
   drive_timeout_s: 0.5
   velocity_noise_radps: 0.01
+
+# Simulated sensors and where they sit on the robot (base_link: x forward, y left, z up; pitch > 0
+# tilts down). Scenarios switch on the ones they exercise and may move them.
+sensors:
+  mono_camera:     # obstacle-detection camera, tilted towards the floor ahead
+    enabled: false
+    width_px: 640
+    height_px: 480
+    hfov_deg: 60
+    rate_hz: 15
+    noise_std: 1.5
+    distortion_k1_k2_p1_p2_k3: [-0.12, 0.03, 0.0004, -0.0003, 0.0]
+    position_m: [0.20, 0.0, 1.15]
+    rpy_deg: [0, 30, 0]
+  forward_camera:  # path-following camera
+    enabled: false
+    width_px: 320
+    height_px: 240
+    hfov_deg: 70
+    rate_hz: 15
+    position_m: [0.25, 0.0, 0.65]
+    rpy_deg: [0, 0, 0]
+  stereo:          # rectified pair for person localisation
+    enabled: false
+    width_px: 320
+    height_px: 240
+    hfov_deg: 62
+    rate_hz: 12.5
+    baseline_m: 0.12
+    position_m: [0.22, 0.06, 1.0]
+    rpy_deg: [0, 5, 0]
+  tof:             # Mesa SR3000
+    enabled: false
+    width_px: 176
+    height_px: 144
+    hfov_deg: 47.5
+    vfov_deg: 39.6
+    rate_hz: 25
+    modulation_hz: 20.0e6
+    position_m: [0.25, 0.0, 0.45]
+    rpy_deg: [0, 10, 0]
+  imu:             # Xsens MTi
+    enabled: false
+    rate_hz: 100
+    position_m: [0.0, 0.05, 0.30]
+    rpy_deg: [0, 0, 0]

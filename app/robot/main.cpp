@@ -1,17 +1,24 @@
 // robot: offline tools that run robotd's library code on files.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
 #include "app/report/json_writer.hpp"
+#include "app/robot/sim_preview.hpp"
+#include "app/robotd/robot_system.hpp"
+#include "app/robotd/sim_config.hpp"
+#include "hal_sim/world/world_builder.hpp"
 
 namespace {
 
 const char* kUsage =
     "usage: robot <subcommand> [ARGS] [--json]\n"
     "  check-config FILE   validate a robot configuration file (exit 2 if it is wrong)\n"
+    "  sim SCENARIO [--seconds S] [--seed N] --preview OUT.png\n"
+    "                      run a scenario in lockstep and write a contact sheet of what the sensors see\n"
     "With --json the last line of stdout is one JSON object.\n";
 
 int check_config(const std::string& file, bool json) {
@@ -39,19 +46,81 @@ int check_config(const std::string& file, bool json) {
   }
 }
 
+int sim(const std::string& scenario, double seconds, long long seed, const std::string& preview) {
+  if (preview.empty()) {
+    std::fprintf(stderr, "robot sim: give --preview OUT.png (MCAP recording with --out is not in this build yet)\n");
+    return 2;
+  }
+  robot::app::RobotConfig cfg;
+  try {
+    cfg = robot::app::load_sim_config(scenario);
+  } catch (const robot::app::ConfigError& e) {
+    std::fprintf(stderr, "robot: %s\n", e.what());
+    return 2;
+  }
+  if (seed >= 0) cfg.sim.seed = cfg.sim.base.seed = static_cast<std::uint64_t>(seed);
+  robot::app::RunOptions opt;
+  opt.print_status = false;
+  opt.duration_s = seconds;
+  try {
+    robot::app::RobotSystem sys(cfg, opt);
+    const std::string err = sys.start_devices();
+    if (!err.empty()) {
+      std::fprintf(stderr, "robot sim: device start-up failed: %s\n", err.c_str());
+      return 1;
+    }
+    const std::string perr = robot::app::write_sim_preview(sys, seconds, preview);
+    if (!perr.empty()) {
+      std::fprintf(stderr, "robot sim: %s\n", perr.c_str());
+      return 1;
+    }
+    std::printf("robot sim: %s preview written to %s\n", scenario.c_str(), preview.c_str());
+    return 0;
+  } catch (const robot::sim::WorldError& e) {
+    std::fprintf(stderr, "robot: scenario '%s': %s\n", scenario.c_str(), e.what());
+    return 2;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool json = false;
   std::string sub;
   std::string positional;
+  std::string preview;
+  double seconds = 6.0;
+  long long seed = -1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    auto value = [&](const char* flag) -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "robot: %s needs a value\n", flag);
+        std::exit(2);
+      }
+      return argv[++i];
+    };
     if (a == "--json") json = true;
+    else if (a == "--preview") preview = value("--preview");
+    else if (a == "--seconds") {
+      const std::string v = value("--seconds");
+      char* end = nullptr;
+      seconds = std::strtod(v.c_str(), &end);
+      if (!end || *end || !(seconds > 0) || seconds > 1e6) { std::fprintf(stderr, "robot: --seconds: '%s' is not a positive number\n", v.c_str()); return 2; }
+    } else if (a == "--seed") {
+      const std::string v = value("--seed");
+      char* end = nullptr;
+      seed = std::strtoll(v.c_str(), &end, 10);
+      if (!end || *end || seed < 0) { std::fprintf(stderr, "robot: --seed: '%s' is not a non-negative integer\n", v.c_str()); return 2; }
+    }
     else if (a == "--help" || a == "-h") { std::fputs(kUsage, stdout); return 0; }
     else if (sub.empty()) sub = a;
     else if (positional.empty()) positional = a;
     else { std::fprintf(stderr, "robot: unexpected argument '%s'\n%s", a.c_str(), kUsage); return 2; }
+  }
+  if (sub == "sim") {
+    if (positional.empty()) { std::fprintf(stderr, "robot: sim needs a SCENARIO\n"); return 2; }
+    return sim(positional, seconds, seed, preview);
   }
   if (sub == "check-config") {
     if (positional.empty()) { std::fprintf(stderr, "robot: check-config needs a FILE\n"); return 2; }

@@ -2,14 +2,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
-#include "app/robotd/data_paths.hpp"
+#include "app/robotd/sim_config.hpp"
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/run_report.hpp"
 #include "app/robotd/stop_signals.hpp"
+#include "hal_sim/world/world_builder.hpp"
 
 namespace {
 
@@ -103,13 +105,7 @@ int main(int argc, char** argv) {
   robot::app::RobotConfig cfg;
   try {
     if (args.sim) {
-      const std::string file = robot::app::find_data_file("config", "sim.yaml");
-      if (file.empty()) usage_error("cannot find sim.yaml (set ROBOTD_DATA_DIR)");
-      cfg = robot::app::load_robot_config(file);
-      const std::string scenario_name = args.scenario.empty() ? cfg.scenario : args.scenario;
-      const std::string scenario_file = robot::app::resolve_scenario(scenario_name);
-      if (scenario_file.empty()) usage_error("unknown scenario '" + scenario_name + "' (no such file in hal_sim/scenarios/)");
-      robot::app::apply_scenario(cfg, scenario_file);
+      cfg = robot::app::load_sim_config(args.scenario);
     } else {
       cfg = robot::app::load_robot_config(args.config_file);
     }
@@ -132,9 +128,19 @@ int main(int argc, char** argv) {
   opt.print_status = !args.quiet;
   opt.lock_memory = true;  // as on the robot: every page resident from start-up, none faulted in later
 
+  std::unique_ptr<robot::app::RobotSystem> system;
+  try {
+    system = std::make_unique<robot::app::RobotSystem>(cfg, opt);
+  } catch (const robot::sim::WorldError& e) {
+    std::fprintf(stderr, "robotd: configuration error: scenario '%s': %s\n", cfg.scenario.c_str(), e.what());
+    return kExitConfig;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "robotd: start-up failed: %s\n", e.what());
+    return kExitRuntime;
+  }
   try {
     const std::atomic<bool>& stop = robot::app::install_stop_signals();
-    robot::app::RobotSystem sys(cfg, opt);
+    robot::app::RobotSystem& sys = *system;
     const std::string dev_err = sys.start_devices();
     if (!dev_err.empty()) {
       std::fprintf(stderr, "robotd: device start-up failed: %s\n", dev_err.c_str());

@@ -40,6 +40,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
     : cfg_(cfg), opt_(opt), trajectory_(trajectory_capacity(cfg, opt)) {
   world_ = std::make_unique<sim::SimWorld>(cfg_.sim.base);
   world_->set_estop_events(cfg_.sim.estop_events);
+  sensors_ = std::make_unique<SimSensorSuite>(cfg_, *world_);
 
   physics_ = std::make_unique<SimPhysicsLoop>(*world_);
   base_io_ = std::make_unique<BaseIoLoop>(world_->base(), wheels_, commands_, cfg_.safety.command_timeout_s);
@@ -69,7 +70,25 @@ std::string RobotSystem::start_devices() {
     if (s == hal::Status::Ok) s = d->activate();
     if (s != hal::Status::Ok) return std::string(d->name()) + ": " + hal::to_string(s);
   }
-  return {};
+  return sensors_->start();
+}
+
+std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
+  // Order = order at equal timestamps in lockstep: the world moves, sensors see it, the robot reacts.
+  std::vector<runtime::LoopRunner*> r = {physics_runner_.get()};
+  for (runtime::LoopRunner* s : sensors_->runners()) r.push_back(s);
+  r.push_back(base_io_runner_.get());
+  r.push_back(control_runner_.get());
+  r.push_back(housekeeping_runner_.get());
+  return r;
+}
+
+void RobotSystem::advance_lockstep(double seconds, const std::atomic<bool>& stop) {
+  if (!lockstep_) {
+    lockstep_ = std::make_unique<runtime::LockstepExecutor>(sim_clock_);
+    for (runtime::LoopRunner* r : all_runners()) lockstep_->add(*r);
+  }
+  lockstep_->run_until(sim_clock_.now() + hal::from_seconds(seconds), stop);
 }
 
 RunOutcome RobotSystem::run(const std::atomic<bool>& signal_stop) {
@@ -97,11 +116,11 @@ RunOutcome RobotSystem::run(const std::atomic<bool>& signal_stop) {
 }
 
 void RobotSystem::run_lockstep(const std::atomic<bool>& signal_stop, RunOutcome& out) {
-  runtime::LockstepExecutor exec(sim_clock_);
-  exec.add(*physics_runner_);
-  exec.add(*base_io_runner_);
-  exec.add(*control_runner_);
-  exec.add(*housekeeping_runner_);
+  if (!lockstep_) {
+    lockstep_ = std::make_unique<runtime::LockstepExecutor>(sim_clock_);
+    for (runtime::LoopRunner* r : all_runners()) lockstep_->add(*r);
+  }
+  runtime::LockstepExecutor& exec = *lockstep_;
   const hal::timestamp_ns start = sim_clock_.now();
   if (opt_.duration_s > 0) {
     exec.run_until(start + hal::from_seconds(opt_.duration_s), signal_stop);
@@ -121,10 +140,7 @@ void RobotSystem::run_lockstep(const std::atomic<bool>& signal_stop, RunOutcome&
 void RobotSystem::run_realtime(const std::atomic<bool>& signal_stop, RunOutcome& out) {
   std::atomic<bool> stop{false};
   runtime::RealtimeExecutor exec;
-  exec.add(*physics_runner_);
-  exec.add(*base_io_runner_);
-  exec.add(*control_runner_);
-  exec.add(*housekeeping_runner_);
+  for (runtime::LoopRunner* r : all_runners()) exec.add(*r);
   hal::MonotonicClock clock;
   const hal::timestamp_ns start = clock.now() + 20 * hal::kNsPerMs;  // let every thread get ready
   exec.start(start, stop);
@@ -143,6 +159,7 @@ void RobotSystem::stop_base(RunOutcome& out) {
   out.zero_command_sent = world_->base().write(zero) == hal::Status::Ok;
   world_->base().deactivate();
   world_->inputs().deactivate();
+  sensors_->stop();
 }
 
 }  // namespace robot::app

@@ -11,6 +11,8 @@
 #include "app/robotd/housekeeping_loop.hpp"
 #include "app/robotd/sd_notify.hpp"
 #include "app/robotd/sim_physics_loop.hpp"
+#include "app/robotd/sim_sensor_suite.hpp"
+#include "app/runtime/lockstep_executor.hpp"
 #include "app/robotd/trajectory_log.hpp"
 #include "app/runtime/loop_runner.hpp"
 #include "drivers/hal/clock.hpp"
@@ -49,6 +51,9 @@ class RobotSystem {
   std::string start_devices();
   // Runs until the duration ends, the mission ends (lockstep without duration) or `signal_stop`.
   RunOutcome run(const std::atomic<bool>& signal_stop);
+  // Lockstep only, for tools that look at the robot between steps: advances sim time by `seconds`.
+  void advance_lockstep(double seconds, const std::atomic<bool>& stop);
+  double sim_time_s() const { return hal::to_seconds(sim_clock_.now()); }
 
   const RobotConfig& config() const { return cfg_; }
   const RunOptions& options() const { return opt_; }
@@ -60,17 +65,22 @@ class RobotSystem {
   const BaseIoLoop& base_io() const { return *base_io_; }
   const TrajectoryLog& trajectory() const { return trajectory_; }
   sim::SimWorld& world() { return *world_; }
+  SimSensorSuite& sensors() { return *sensors_; }
+  const SimSensorSuite& sensors() const { return *sensors_; }
   const SdNotifier& notifier() const { return notifier_; }
 
  private:
   void run_lockstep(const std::atomic<bool>& signal_stop, RunOutcome& out);
   void run_realtime(const std::atomic<bool>& signal_stop, RunOutcome& out);
   void stop_base(RunOutcome& out);
+  std::vector<runtime::LoopRunner*> all_runners();
 
   RobotConfig cfg_;
   RunOptions opt_;
   hal::SimClock sim_clock_;
   std::unique_ptr<sim::SimWorld> world_;
+  std::unique_ptr<SimSensorSuite> sensors_;
+  std::unique_ptr<runtime::LockstepExecutor> lockstep_;
   hal::Mailbox<hal::WheelState> wheels_;
   hal::Mailbox<hal::BaseCommand> commands_;
   hal::Mailbox<ControlSnapshot> snapshots_;

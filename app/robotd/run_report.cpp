@@ -113,6 +113,16 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   j.value("stale_commands", bc.stale_commands);
   j.end_object();
 
+  j.begin_object("sensors");
+  {
+    for (const hal::Device* d : sys.sensors().devices()) {
+      j.begin_object(d->name());
+      for (const hal::NamedCounter& c : d->counters()) j.value(c.name, c.get());
+      j.end_object();
+    }
+  }
+  j.end_object();
+
   j.value("watchdog_stalls", hk.watchdog_stalls());
   j.value("trajectory_samples_overwritten", sys.trajectory().overwritten());
   // Rounded to 0.01 MB (a few pages): page-level noise between identical runs is not information.

@@ -26,7 +26,7 @@ constexpr std::uint32_t kPersonIdBase = 1000, kArmIdBase = 2000, kMoverIdBase = 
 
 class Actors {
  public:
-  // Resolves texture names once; throws std::runtime_error for an unknown one.
+  // Resolves texture names once; throws WorldError for an unknown one.
   explicit Actors(const WorldSpec& spec);
   PersonState person(std::size_t i, double t_s) const;
   ArmState arm(std::size_t i, double t_s) const;

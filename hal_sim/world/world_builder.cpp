@@ -17,14 +17,14 @@ std::string default_image_dir() {
 int texture_index(const WorldSpec& spec, const std::string& name) {
   for (std::size_t i = 0; i < spec.textures.size(); ++i)
     if (spec.textures[i].name == name) return static_cast<int>(i);
-  throw std::runtime_error("unknown texture '" + name + "'");
+  throw WorldError("unknown texture '" + name + "'");
 }
 
 namespace {
 render::Texture load_photo(const std::string& dir, const std::string& file) {
   const std::string path = file.find('/') == std::string::npos ? dir + "/" + file : file;
   cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (img.empty()) throw std::runtime_error("texture image '" + path + "' is missing or unreadable");
+  if (img.empty()) throw WorldError("texture image '" + path + "' is missing or unreadable");
   // Keep textures to a sensible size; the mip chain handles distance.
   const int longest = std::max(img.cols, img.rows);
   if (longest > 1024) cv::resize(img, img, cv::Size(), 1024.0 / longest, 1024.0 / longest, cv::INTER_AREA);

@@ -1,0 +1,12 @@
+#pragma once
+#include <string>
+
+#include "app/config/robot_config.hpp"
+
+namespace robot::app {
+
+// The simulated robot (the shipped sim.yaml) in a scenario (a name among the shipped scenarios or a
+// path; empty = the robot's default). Throws ConfigError naming the file and what is wrong.
+RobotConfig load_sim_config(const std::string& scenario);
+
+}  // namespace robot::app

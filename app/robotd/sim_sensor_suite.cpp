@@ -1,0 +1,68 @@
+#include "app/robotd/sim_sensor_suite.hpp"
+
+#include "hal_sim/world/world_builder.hpp"
+
+namespace robot::app {
+
+SimSensorSuite::SimSensorSuite(const RobotConfig& cfg, sim::SimWorld& world)
+    : scene_(sim::build_world(cfg.world)), actors_(std::make_unique<sim::Actors>(cfg.world)) {
+  ctx_.scene = &scene_;
+  ctx_.actors = actors_.get();
+  ctx_.lighting = cfg.world.lighting;
+  ctx_.start_ns = 0;
+  ctx_.seed = cfg.sim.seed;
+  const sim::SensorSpecs& s = cfg.sensors;
+  if (s.mono.enabled) {
+    mono_ = std::make_unique<sim::SimCamera>(s.mono, ctx_);
+    add_loop(*mono_, "mono_camera", s.mono.rate_hz, world);
+  }
+  if (s.forward.enabled) {
+    forward_ = std::make_unique<sim::SimCamera>(s.forward, ctx_);
+    add_loop(*forward_, "forward_camera", s.forward.rate_hz, world);
+  }
+  if (s.stereo.enabled) {
+    stereo_ = std::make_unique<sim::SimStereoCamera>(s.stereo, ctx_);
+    add_loop(*stereo_, "stereo", s.stereo.rate_hz, world);
+  }
+  if (s.tof.enabled) {
+    tof_ = std::make_unique<sim::SimTof>(s.tof, ctx_);
+    add_loop(*tof_, "tof", s.tof.rate_hz, world);
+  }
+  if (s.imu.enabled) {
+    imu_ = std::make_unique<sim::SimImu>(s.imu, cfg.sim.seed);
+    add_loop(*imu_, "imu", s.imu.rate_hz, world);
+  }
+}
+
+template <typename Sensor>
+void SimSensorSuite::add_loop(Sensor& s, const char* name, double rate_hz, sim::SimWorld& world) {
+  bodies_.push_back(std::make_unique<SimSensorLoop<Sensor>>(s, world.add_truth_subscriber()));
+  runtime::LoopConfig c;
+  c.name = name;
+  c.rate_hz = rate_hz;
+  c.warmup_cycles = static_cast<std::uint64_t>(std::ceil(rate_hz));
+  c.realtime_critical = false;
+  runners_.push_back(std::make_unique<runtime::LoopRunner>(*bodies_.back(), c));
+  devices_.push_back(&s);
+}
+
+std::string SimSensorSuite::start() {
+  for (hal::Device* d : devices_) {
+    hal::Status st = d->configure();
+    if (st == hal::Status::Ok) st = d->activate();
+    if (st != hal::Status::Ok) return std::string(d->name()) + ": " + hal::to_string(st);
+  }
+  return {};
+}
+
+void SimSensorSuite::stop() {
+  for (hal::Device* d : devices_) d->deactivate();
+}
+
+std::vector<runtime::LoopRunner*> SimSensorSuite::runners() {
+  std::vector<runtime::LoopRunner*> out;
+  for (auto& r : runners_) out.push_back(r.get());
+  return out;
+}
+
+}  // namespace robot::app

@@ -1,0 +1,60 @@
+#pragma once
+// The simulated sensors of one robot in one scenario: the rendered world they share, each enabled
+// sensor as a HAL device, and a loop per sensor at its own rate. Built once at start-up.
+#include <memory>
+#include <vector>
+
+#include "app/config/robot_config.hpp"
+#include "app/robotd/sim_sensor_loop.hpp"
+#include "app/runtime/loop_runner.hpp"
+#include "estimation/render/scene.hpp"
+#include "hal_sim/sensors/sim_camera.hpp"
+#include "hal_sim/sensors/sim_imu.hpp"
+#include "hal_sim/sensors/sim_stereo_camera.hpp"
+#include "hal_sim/sensors/sim_tof.hpp"
+#include "hal_sim/sim_world.hpp"
+#include "hal_sim/world/actors.hpp"
+
+namespace robot::app {
+
+class SimSensorSuite {
+ public:
+  // Throws sim::WorldError if the scenario's world cannot be built.
+  SimSensorSuite(const RobotConfig& cfg, sim::SimWorld& world);
+  // configure + activate every sensor; empty string or what failed.
+  std::string start();
+  void stop();
+  std::vector<runtime::LoopRunner*> runners();
+
+  sim::SimCamera* mono() { return mono_.get(); }
+  sim::SimCamera* forward() { return forward_.get(); }
+  sim::SimStereoCamera* stereo() { return stereo_.get(); }
+  sim::SimTof* tof() { return tof_.get(); }
+  sim::SimImu* imu() { return imu_.get(); }
+  // Every enabled sensor, for reports and status (null entries skipped).
+  std::vector<const hal::Device*> devices() const {
+    std::vector<const hal::Device*> out;
+    for (const hal::Device* d : devices_) out.push_back(d);
+    return out;
+  }
+  const render::Scene& scene() const { return scene_; }
+  const sim::Actors& actors() const { return *actors_; }
+  const sim::SimContext& context() const { return ctx_; }
+
+ private:
+  template <typename Sensor>
+  void add_loop(Sensor& s, const char* name, double rate_hz, sim::SimWorld& world);
+
+  render::Scene scene_;
+  std::unique_ptr<sim::Actors> actors_;
+  sim::SimContext ctx_;
+  std::unique_ptr<sim::SimCamera> mono_, forward_;
+  std::unique_ptr<sim::SimStereoCamera> stereo_;
+  std::unique_ptr<sim::SimTof> tof_;
+  std::unique_ptr<sim::SimImu> imu_;
+  std::vector<std::unique_ptr<runtime::LoopBody>> bodies_;
+  std::vector<std::unique_ptr<runtime::LoopRunner>> runners_;
+  std::vector<hal::Device*> devices_;
+};
+
+}  // namespace robot::app
