@@ -101,6 +101,8 @@ Args parse_args(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First, so that a stop request during start-up is honoured rather than killing the process.
+  const std::atomic<bool>& stop = robot::app::install_stop_signals();
   const Args args = parse_args(argc, argv);
   robot::app::RobotConfig cfg;
   try {
@@ -139,7 +141,6 @@ int main(int argc, char** argv) {
     return kExitRuntime;
   }
   try {
-    const std::atomic<bool>& stop = robot::app::install_stop_signals();
     robot::app::RobotSystem& sys = *system;
     const std::string dev_err = sys.start_devices();
     if (!dev_err.empty()) {
