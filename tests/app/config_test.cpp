@@ -4,6 +4,8 @@
 
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
+#include "hal_sim/world/actors.hpp"
+#include "hal_sim/world/world_builder.hpp"
 #include "tests/support/run_process.hpp"
 
 using robot::app::ConfigError;
@@ -57,6 +59,33 @@ TEST(RobotConfig, ShippedSimConfigAndScenariosLoad) {
   EXPECT_EQ(cfg.waypoints.size(), 5u);
   robot::app::apply_scenario(cfg, std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/estop.yaml");
   EXPECT_EQ(cfg.sim.estop_events.size(), 1u);
+}
+
+TEST(RobotConfig, EveryShippedScenarioLoadsAndBuildsItsWorld) {
+  for (const char* name : {"square", "estop", "corridor", "follow", "teach_repeat", "tof_square", "arm", "patrol"}) {
+    auto cfg = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+    robot::app::apply_scenario(cfg, std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/" + name + ".yaml");
+    EXPECT_EQ(cfg.scenario, name);
+    const robot::render::Scene scene = robot::sim::build_world(cfg.world);
+    const robot::sim::Actors actors(cfg.world);
+    if (std::string(name) != "square" && std::string(name) != "estop") {
+      EXPECT_GT(scene.rects.size() + actors.max_rects(), 5u) << name;
+    }
+  }
+}
+
+TEST(RobotConfig, ScenarioWorldErrorsNameTheKey) {
+  const std::string path = robot::test::make_temp_dir("scn") + "/bad.yaml";
+  robot::test::write_file(path,
+                          "name: bad\nmission:\n  waypoints_m: [[1, 0]]\nworld:\n  textures:\n    a: {procedural: {seed: 1}}\n"
+                          "  walls:\n    - {from_m: [0, 0], to_m: [1, 0], texture: b}\n");
+  auto cfg = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+  try {
+    robot::app::apply_scenario(cfg, path);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("world.walls[0].texture: texture 'b' is not defined"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RobotConfig, UnknownKeyIsNamedWithItsLine) {

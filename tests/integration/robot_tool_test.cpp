@@ -37,3 +37,18 @@ TEST(RobotTool, CheckConfigJsonOnABadFileExitsTwo) {
 TEST(RobotTool, UnknownSubcommandExitsTwo) {
   EXPECT_EQ(run_args({ROBOT_BIN, "frobnicate"}).exit_code, 2);
 }
+
+TEST(RobotTool, SimPreviewWritesAContactSheet) {
+  const std::string out = robot::test::make_temp_dir("preview") + "/p.png";
+  const auto p = run_args({ROBOT_BIN, "sim", "follow", "--seconds", "3", "--preview", out});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const std::string png = robot::test::read_file(out);
+  ASSERT_GT(png.size(), 20000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+TEST(RobotTool, SimWithAnUnknownScenarioExitsTwo) {
+  const auto p = run_args({ROBOT_BIN, "sim", "atlantis", "--preview", "/tmp/x.png"});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("unknown scenario 'atlantis'"), std::string::npos) << p.err;
+}
