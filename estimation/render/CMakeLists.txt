@@ -4,3 +4,4 @@ robot_library(estimation_render
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)
 endif()
+target_compile_options(robot_estimation_render PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O3>)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace robot::render {
@@ -14,6 +15,17 @@ std::uint64_t mix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
+}
+
+// log2 to about 0.01: the exponent bits plus a quadratic fit of the mantissa (mip selection only).
+inline float fast_log2(float v) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const float e = static_cast<float>(static_cast<int>((bits >> 23) & 0xFF) - 127);
+  bits = (bits & 0x007FFFFF) | 0x3F800000;
+  float m;
+  std::memcpy(&m, &bits, sizeof m);  // mantissa in [1, 2)
+  return e + (-0.34484843F * m + 2.02466578F) * m - 0.67487759F;
 }
 
 // Fixed light direction for a little face shading (surfaces facing up and to one side are lighter).
@@ -48,6 +60,13 @@ void Renderer::configure(const CameraIntrinsics& k, std::size_t max_rects) {
   const std::size_t out = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
   albedo_.assign(ideal, 0.0F);
   acc_.assign(ideal, 0.0F);
+  ray_norm_.resize(ideal);
+  for (int y = 0; y < ih_; ++y)
+    for (int x = 0; x < iw_; ++x) {
+      const double dx = (x - icx_) / k.fx, dy = (y - icy_) / k.fy;
+      ray_norm_[static_cast<std::size_t>(y) * static_cast<std::size_t>(iw_) + static_cast<std::size_t>(x)] =
+          static_cast<float>(std::sqrt(dx * dx + dy * dy + 1.0));
+    }
   z_.assign(ideal, kInf);
   cos_.assign(ideal, 0.0F);
   id_.assign(ideal, 0);
@@ -207,7 +226,18 @@ void Renderer::draw_rect(const Scene& scene, const TexturedRect& r, const Eigen:
     const int full0 = static_cast<int>(std::ceil(lmax + 0.5)), full1 = static_cast<int>(std::floor(rmin - 0.5));
     const double yc = y;
     const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(iw_);
-    for (int x = x0; x <= x1; ++x) {
+    // Everything per pixel is linear in x along the row: step it instead of recomputing. Single
+    // precision is plenty here (sub-millimetre at 50 m) and twice as fast.
+    const float fnA = static_cast<float>(nA), fuA = static_cast<float>(uA), fvA = static_cast<float>(vA);
+    const float fnum = static_cast<float>(num), fou = static_cast<float>(ou), fov = static_cast<float>(ov);
+    const float fsu = static_cast<float>(r.size_u_m), fsv = static_cast<float>(r.size_v_m);
+    const float inv_n = static_cast<float>(1.0 / n_norm), flod_k = static_cast<float>(lod_k);
+    const float ftpm = static_cast<float>(tpm), tou = static_cast<float>(r.texture_offset_u), tov = static_cast<float>(r.texture_offset_v);
+    constexpr float kNearF = static_cast<float>(kNear);
+    float denom = static_cast<float>(nA * x0 + nB * yc + nC);
+    float uray = static_cast<float>(uA * x0 + uB * yc + uC);
+    float vray = static_cast<float>(vA * x0 + vB * yc + vC);
+    for (int x = x0; x <= x1; ++x, denom += fnA, uray += fuA, vray += fvA) {
       float cover = 1.0F;
       if (x < full0 || x > full1) {
         double c = 0;
@@ -217,29 +247,26 @@ void Renderer::draw_rect(const Scene& scene, const TexturedRect& r, const Eigen:
         if (cover <= 1e-4F) continue;
       }
       const std::size_t i = row + static_cast<std::size_t>(x);
-      const double denom = nA * x + nB * yc + nC;
-      if (denom == 0.0) continue;
-      const double t = num / denom;  // z depth of the hit
-      if (t < kNear) continue;
-      const bool nearer = static_cast<float>(t) < z_[i];
+      if (denom == 0.0F) continue;
+      const float t = fnum / denom;  // z depth of the hit
+      if (t < kNearF) continue;
+      const bool nearer = t < z_[i];
       if (!nearer && acc_[i] >= 0.999F) continue;  // hidden behind a fully covering surface
-      const double su = std::clamp(t * (uA * x + uB * yc + uC) - ou, 0.0, r.size_u_m);
-      const double sv = std::clamp(t * (vA * x + vB * yc + vC) - ov, 0.0, r.size_v_m);
-      const double dx = (x - icx_) * ifx, dy = (yc - icy_) * ify;
-      const double dnorm = std::sqrt(dx * dx + dy * dy + 1.0);
-      const double cosi = std::abs(denom) / (n_norm * dnorm);
+      const float su = std::clamp(t * uray - fou, 0.0F, fsu);
+      const float sv = std::clamp(t * vray - fov, 0.0F, fsv);
+      const float dnorm = ray_norm_[i];
+      const float cosi = std::abs(denom) * inv_n / dnorm;
       // Texels under one pixel: grows with distance and with grazing incidence.
-      const double footprint = t * dnorm * lod_k / std::max(cosi, 0.05);
-      const float lod = footprint > 1.0 ? static_cast<float>(std::log2(footprint)) : 0.0F;
-      const float a = shade * tex.sample(static_cast<float>(su * tpm + r.texture_offset_u),
-                                         static_cast<float>(sv * tpm + r.texture_offset_v), lod);
+      const float footprint = t * flod_k * dnorm / std::max(cosi, 0.05F);
+      const float lod = footprint > 1.0F ? fast_log2(footprint) : 0.0F;
+      const float a = shade * tex.sample(su * ftpm + tou, sv * ftpm + tov, lod);
       if (nearer) {
         // In front of what is there: this surface covers `cover` of the pixel, the rest shows through.
         albedo_[i] = cover * a + (1.0F - cover) * albedo_[i];
         acc_[i] = cover + (1.0F - cover) * acc_[i];
         if (cover >= 0.5F || !std::isfinite(z_[i])) {
-          z_[i] = static_cast<float>(t);
-          cos_[i] = static_cast<float>(cosi);
+          z_[i] = t;
+          cos_[i] = cosi;
           id_[i] = r.object_id;
         }
       } else {
@@ -261,9 +288,9 @@ void Renderer::remap() {
   const std::size_t n = out_albedo_.size();
   if (map_.empty()) {  // no distortion: the canvas is the image
     std::copy(albedo_.begin(), albedo_.end(), out_albedo_.begin());
-    std::copy(z_.begin(), z_.end(), out_z_.begin());
-    std::copy(cos_.begin(), cos_.end(), out_cos_.begin());
-    std::copy(id_.begin(), id_.end(), out_id_.begin());
+    if (want_depth_) std::copy(z_.begin(), z_.end(), out_z_.begin());
+    if (want_cos_) std::copy(cos_.begin(), cos_.end(), out_cos_.begin());
+    if (want_id_) std::copy(id_.begin(), id_.end(), out_id_.begin());
     return;
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -280,28 +307,28 @@ void Renderer::remap() {
     const float a = albedo_[j] + e.ax * (albedo_[j + 1] - albedo_[j]);
     const float b = albedo_[j + w] + e.ax * (albedo_[j + w + 1] - albedo_[j + w]);
     out_albedo_[i] = a + e.ay * (b - a);
+    if (!(want_depth_ | want_cos_ | want_id_)) continue;
     const std::size_t nearest = j + (e.ax > 0.5F ? 1 : 0) + (e.ay > 0.5F ? w : 0);
-    out_z_[i] = z_[nearest];
-    out_cos_[i] = cos_[nearest];
-    out_id_[i] = id_[nearest];
+    if (want_depth_) out_z_[i] = z_[nearest];
+    if (want_cos_) out_cos_[i] = cos_[nearest];
+    if (want_id_) out_id_[i] = id_[nearest];
   }
 }
 
 void Renderer::to_grey(std::uint8_t* out, int stride_bytes, float gain, float offset, float noise_std,
                        std::uint64_t noise_seed) const {
-  const std::size_t mask = noise_.size() - 1;
-  std::size_t k = static_cast<std::size_t>(mix(noise_seed)) & mask;
-  const std::size_t step = (static_cast<std::size_t>(mix(noise_seed + 1)) & mask) | 1;  // odd: visits every entry
+  // Each row reads a contiguous run of the noise table from its own seeded start, so the loop
+  // vectorises and the pattern never repeats within a frame.
+  const std::size_t span = noise_.size() - static_cast<std::size_t>(k_.width);
+  const float scale = gain * 255.0F;
   for (int y = 0; y < k_.height; ++y) {
     std::uint8_t* row = out + static_cast<std::ptrdiff_t>(y) * stride_bytes;
     const float* a = out_albedo_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(k_.width);
+    const float* nz = noise_.data() + static_cast<std::size_t>(mix(noise_seed * 0x100000001B3ULL + static_cast<std::uint64_t>(y)) % span);
+    const float sigma = noise_std;
     for (int x = 0; x < k_.width; ++x) {
-      float v = gain * a[x] * 255.0F + offset;
-      if (noise_std > 0) {
-        v += noise_std * noise_[k];
-        k = (k + step) & mask;
-      }
-      row[x] = static_cast<std::uint8_t>(std::clamp(v + 0.5F, 0.0F, 255.0F));
+      const float v = scale * a[x] + offset + sigma * nz[x] + 0.5F;
+      row[x] = static_cast<std::uint8_t>(v < 0.0F ? 0.0F : (v > 255.0F ? 255.0F : v));
     }
   }
 }

@@ -25,6 +25,14 @@ class Renderer {
   // Allocates every buffer; max_rects bounds static + dynamic rectangles per frame.
   void configure(const CameraIntrinsics& k, std::size_t max_rects = 4096);
 
+  // Which per-pixel outputs besides albedo the last render remaps to the output image (all by
+  // default); a grey camera needs none of them and saves their cost.
+  void set_outputs(bool depth, bool incidence, bool object_ids) {
+    want_depth_ = depth;
+    want_cos_ = incidence;
+    want_id_ = object_ids;
+  }
+
   // Renders the scene seen from T_world_cam (camera optical frame: z forward, x right, y down).
   // Returns false if more than max_rects rectangles were given (the frame is still drawn, truncated).
   bool render(const Scene& scene, std::span<const TexturedRect> dynamic, const Eigen::Isometry3d& T_world_cam);
@@ -54,6 +62,7 @@ class Renderer {
   int margin_ = 0, iw_ = 0, ih_ = 0;  // ideal canvas
   double icx_ = 0, icy_ = 0;
   std::vector<float> albedo_, acc_, z_, cos_;  // acc_: coverage composited so far (0..1)
+  std::vector<float> ray_norm_;                // |(x, y, 1)| of each canvas pixel's ray
   std::vector<std::uint32_t> id_;
   std::vector<float> out_albedo_, out_z_, out_cos_;
   std::vector<std::uint32_t> out_id_;
@@ -66,6 +75,7 @@ class Renderer {
   std::vector<float> noise_;
   std::size_t max_rects_ = 0;
   RenderStats stats_;
+  bool want_depth_ = true, want_cos_ = true, want_id_ = true;
 };
 
 }  // namespace robot::render

@@ -6,7 +6,11 @@
 namespace robot::render {
 
 Texture::Texture(int width, int height, std::vector<std::uint8_t> pixels, bool repeat) : repeat_(repeat) {
-  levels_.push_back({width, height, std::move(pixels)});
+  Level base;
+  base.w = width;
+  base.h = height;
+  base.px = std::move(pixels);
+  levels_.push_back(std::move(base));
   while (levels_.back().w > 1 && levels_.back().h > 1) {
     const Level& src = levels_.back();
     Level dst;
@@ -21,39 +25,12 @@ Texture::Texture(int width, int height, std::vector<std::uint8_t> pixels, bool r
       }
     levels_.push_back(std::move(dst));
   }
-}
-
-float Texture::sample_level(int level, float u, float v) const {
-  const Level& L = levels_[static_cast<std::size_t>(level)];
-  // Texel centres sit at integer + 0.5.
-  float fu = u - 0.5F, fv = v - 0.5F;
-  const float flu = std::floor(fu), flv = std::floor(fv);
-  const float au = fu - flu, av = fv - flv;
-  int x0 = static_cast<int>(flu), y0 = static_cast<int>(flv);
-  int x1 = x0 + 1, y1 = y0 + 1;
-  if (repeat_) {
-    auto wrap = [](int a, int n) { a %= n; return a < 0 ? a + n : a; };
-    x0 = wrap(x0, L.w); x1 = wrap(x1, L.w); y0 = wrap(y0, L.h); y1 = wrap(y1, L.h);
-  } else {
-    x0 = std::clamp(x0, 0, L.w - 1); x1 = std::clamp(x1, 0, L.w - 1);
-    y0 = std::clamp(y0, 0, L.h - 1); y1 = std::clamp(y1, 0, L.h - 1);
+  for (std::size_t l = 0; l < levels_.size(); ++l) {
+    Level& L = levels_[l];
+    L.wmask = (L.w & (L.w - 1)) == 0 ? L.w - 1 : -1;
+    L.hmask = (L.h & (L.h - 1)) == 0 ? L.h - 1 : -1;
+    L.inv_scale = 1.0F / static_cast<float>(1u << l);
   }
-  const auto px = [&](int x, int y) { return static_cast<float>(L.px[static_cast<std::size_t>(y) * static_cast<std::size_t>(L.w) + static_cast<std::size_t>(x)]); };
-  const float top = px(x0, y0) + au * (px(x1, y0) - px(x0, y0));
-  const float bot = px(x0, y1) + au * (px(x1, y1) - px(x0, y1));
-  return (top + av * (bot - top)) * (1.0F / 255.0F);
-}
-
-float Texture::sample(float u, float v, float lod) const {
-  const float maxl = static_cast<float>(levels_.size() - 1);
-  lod = std::clamp(lod, 0.0F, maxl);
-  const int l0 = static_cast<int>(lod);
-  const float f = lod - static_cast<float>(l0);
-  const float s0 = static_cast<float>(1 << l0);
-  const float a = sample_level(l0, u / s0, v / s0);
-  if (f < 1e-3F || l0 + 1 >= static_cast<int>(levels_.size())) return a;
-  const float b = sample_level(l0 + 1, u / (2 * s0), v / (2 * s0));
-  return a + f * (b - a);
 }
 
 }  // namespace robot::render

@@ -21,6 +21,7 @@ hal::Status SimCamera::configure() noexcept {
   if (!ctx_.scene || !ctx_.actors || spec_.width <= 0 || spec_.height <= 0) return hal::Status::InvalidArgument;
   try {
     renderer_.configure(spec_.intrinsics(), ctx_.scene->rects.size() + ctx_.actors->max_rects());
+    renderer_.set_outputs(/*depth=*/true, /*incidence=*/false, /*object_ids=*/false);
     dynamic_.reserve(ctx_.actors->max_rects());
     if (pool_.configure(4, static_cast<std::size_t>(spec_.width) * static_cast<std::size_t>(spec_.height)) != hal::Status::Ok)
       return hal::Status::InvalidArgument;

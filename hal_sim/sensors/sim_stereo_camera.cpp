@@ -16,6 +16,8 @@ hal::Status SimStereoCamera::configure() noexcept {
     const std::size_t rects = ctx_.scene->rects.size() + ctx_.actors->max_rects();
     left_.configure(intrinsics(), rects);
     right_.configure(intrinsics(), rects);
+    left_.set_outputs(true, false, false);
+    right_.set_outputs(false, false, false);
     dynamic_.reserve(ctx_.actors->max_rects());
     if (pool_.configure(4, 2 * static_cast<std::size_t>(spec_.width) * static_cast<std::size_t>(spec_.height)) != hal::Status::Ok)
       return hal::Status::InvalidArgument;

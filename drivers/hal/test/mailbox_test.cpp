@@ -42,15 +42,16 @@ TEST(Mailbox, ReaderNeverSeesATornOrOlderRecord) {
   });
   std::uint64_t last = 0, fresh = 0;
   Record r;
-  while (!done.load()) {
-    if (!m.read(r)) continue;
-    ++fresh;
-    for (auto c : r.copy) ASSERT_EQ(c, r.seq);
-    ASSERT_GT(r.seq, last);
-    last = r.seq;
+  for (;;) {
+    const bool finished = done.load();  // read first: after that, the newest value is the last one
+    if (m.read(r)) {
+      ++fresh;
+      for (auto c : r.copy) ASSERT_EQ(c, r.seq);
+      ASSERT_GT(r.seq, last);
+      last = r.seq;
+    }
+    if (finished && last == 300000u) break;
   }
   writer.join();
-  m.read(r);
-  EXPECT_EQ(r.seq, 300000u);
   EXPECT_GT(fresh, 0u);
 }
