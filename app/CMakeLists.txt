@@ -1,5 +1,6 @@
 add_subdirectory(runtime)
 add_subdirectory(config)
+add_subdirectory(recording)
 
 robot_library(report
   SOURCES report/json_writer.cpp report/canvas.cpp report/font5x7.cpp report/process_memory.cpp
@@ -8,8 +9,8 @@ robot_library(report
 robot_library(robotd_core
   SOURCES robotd/control_loop.cpp robotd/base_io_loop.cpp robotd/housekeeping_loop.cpp robotd/robot_system.cpp
           robotd/run_report.cpp robotd/trajectory_plot.cpp robotd/sd_notify.cpp robotd/data_paths.cpp
-          robotd/stop_signals.cpp robotd/sim_sensor_suite.cpp robotd/sim_config.cpp
-  DEPS robot::runtime robot::config robot::control robot::hal_sim robot::report)
+          robotd/stop_signals.cpp robotd/sim_sensor_suite.cpp robotd/sim_config.cpp robotd/recorder_loop.cpp
+  DEPS robot::runtime robot::config robot::control robot::hal_sim robot::report robot::recording)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOT_WITH_SYSTEMD=$<BOOL:${ROBOT_WITH_SYSTEMD}>)
 if(ROBOT_WITH_SYSTEMD)

@@ -1,4 +1,8 @@
 // robot: offline tools that run robotd's library code on files.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -7,6 +11,7 @@
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
 #include "app/report/json_writer.hpp"
+#include "app/robot/mcap_info.hpp"
 #include "app/robot/sim_preview.hpp"
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/sim_config.hpp"
@@ -17,8 +22,10 @@ namespace {
 const char* kUsage =
     "usage: robot <subcommand> [ARGS] [--json]\n"
     "  check-config FILE   validate a robot configuration file (exit 2 if it is wrong)\n"
-    "  sim SCENARIO [--seconds S] [--seed N] --preview OUT.png\n"
-    "                      run a scenario in lockstep and write a contact sheet of what the sensors see\n"
+    "  sim SCENARIO [--seconds S] [--seed N] [--out FILE.mcap] [--preview OUT.png]\n"
+    "                      run a scenario in lockstep; record every sensor and ground truth to MCAP,\n"
+    "                      and/or write a contact sheet of what the sensors see\n"
+    "  info FILE.mcap      channels, message counts, rates, time range; says if the file was cut off\n"
     "With --json the last line of stdout is one JSON object.\n";
 
 int check_config(const std::string& file, bool json) {
@@ -46,9 +53,27 @@ int check_config(const std::string& file, bool json) {
   }
 }
 
-int sim(const std::string& scenario, double seconds, long long seed, const std::string& preview) {
-  if (preview.empty()) {
-    std::fprintf(stderr, "robot sim: give --preview OUT.png (MCAP recording with --out is not in this build yet)\n");
+// Advances the simulation second by second, with a progress bar when stdout is a terminal.
+void run_with_progress(robot::app::RobotSystem& sys, double seconds) {
+  const bool tty = isatty(STDOUT_FILENO) != 0;
+  std::atomic<bool> stop{false};
+  double done = 0;
+  while (done < seconds - 1e-9) {
+    const double step = std::min(1.0, seconds - done);
+    sys.advance_lockstep(step, stop);
+    done += step;
+    if (tty) {
+      const int filled = static_cast<int>(40 * done / seconds);
+      std::printf("\r[%.*s%*s] %5.1f / %.1f s", filled, "########################################", 40 - filled, "", done, seconds);
+      std::fflush(stdout);
+    }
+  }
+  if (tty) std::printf("\n");
+}
+
+int sim(const std::string& scenario, double seconds, long long seed, const std::string& preview, const std::string& out) {
+  if (preview.empty() && out.empty()) {
+    std::fprintf(stderr, "robot sim: give --out FILE.mcap and/or --preview OUT.png\n");
     return 2;
   }
   robot::app::RobotConfig cfg;
@@ -62,6 +87,7 @@ int sim(const std::string& scenario, double seconds, long long seed, const std::
   robot::app::RunOptions opt;
   opt.print_status = false;
   opt.duration_s = seconds;
+  opt.record_path = out;
   try {
     robot::app::RobotSystem sys(cfg, opt);
     const std::string err = sys.start_devices();
@@ -69,12 +95,25 @@ int sim(const std::string& scenario, double seconds, long long seed, const std::
       std::fprintf(stderr, "robot sim: device start-up failed: %s\n", err.c_str());
       return 1;
     }
-    const std::string perr = robot::app::write_sim_preview(sys, seconds, preview);
-    if (!perr.empty()) {
-      std::fprintf(stderr, "robot sim: %s\n", perr.c_str());
-      return 1;
+    if (!preview.empty()) {
+      const std::string perr = robot::app::write_sim_preview(sys, seconds, preview);
+      if (!perr.empty()) {
+        std::fprintf(stderr, "robot sim: %s\n", perr.c_str());
+        return 1;
+      }
+      std::printf("robot sim: %s preview written to %s\n", scenario.c_str(), preview.c_str());
+    } else {
+      run_with_progress(sys, seconds);
     }
-    std::printf("robot sim: %s preview written to %s\n", scenario.c_str(), preview.c_str());
+    const robot::app::RunOutcome outcome = sys.finish_run();
+    if (!out.empty()) {
+      if (!outcome.recording_error.empty()) {
+        std::fprintf(stderr, "robot sim: recording: %s\n", outcome.recording_error.c_str());
+        return 1;
+      }
+      std::printf("robot sim: %s, %.1f s, seed %llu: %llu messages written to %s\n", scenario.c_str(), seconds,
+                  static_cast<unsigned long long>(cfg.sim.seed), static_cast<unsigned long long>(outcome.recorded_messages), out.c_str());
+    }
     return 0;
   } catch (const robot::sim::WorldError& e) {
     std::fprintf(stderr, "robot: scenario '%s': %s\n", scenario.c_str(), e.what());
@@ -89,6 +128,7 @@ int main(int argc, char** argv) {
   std::string sub;
   std::string positional;
   std::string preview;
+  std::string out_file;
   double seconds = 6.0;
   long long seed = -1;
   for (int i = 1; i < argc; ++i) {
@@ -102,6 +142,7 @@ int main(int argc, char** argv) {
     };
     if (a == "--json") json = true;
     else if (a == "--preview") preview = value("--preview");
+    else if (a == "--out") out_file = value("--out");
     else if (a == "--seconds") {
       const std::string v = value("--seconds");
       char* end = nullptr;
@@ -120,7 +161,11 @@ int main(int argc, char** argv) {
   }
   if (sub == "sim") {
     if (positional.empty()) { std::fprintf(stderr, "robot: sim needs a SCENARIO\n"); return 2; }
-    return sim(positional, seconds, seed, preview);
+    return sim(positional, seconds, seed, preview, out_file);
+  }
+  if (sub == "info") {
+    if (positional.empty()) { std::fprintf(stderr, "robot: info needs a FILE.mcap\n"); return 2; }
+    return robot::app::mcap_info(positional, json);
   }
   if (sub == "check-config") {
     if (positional.empty()) { std::fprintf(stderr, "robot: check-config needs a FILE\n"); return 2; }

@@ -7,6 +7,7 @@
 #include "drivers/hal/base_command.hpp"
 #include "drivers/hal/device.hpp"
 #include "drivers/hal/mailbox.hpp"
+#include "drivers/hal/spsc_queue.hpp"
 #include "drivers/hal/wheel_state.hpp"
 
 namespace robot::app {
@@ -25,6 +26,8 @@ class BaseIoLoop final : public runtime::LoopBody {
              hal::Mailbox<hal::BaseCommand>& commands_in, double command_timeout_s);
   void step(hal::timestamp_ns now) noexcept override;
   const BaseIoCounters& counters() const { return counters_; }
+  // Also queue every reading here (for the recorder); start-up only.
+  void set_recording_feed(hal::SpscQueue<hal::WheelState, 512>* q) { feed_ = q; }
 
  private:
   hal::BaseDevice& base_;
@@ -34,6 +37,7 @@ class BaseIoLoop final : public runtime::LoopBody {
   hal::BaseCommand last_cmd_{};
   std::uint32_t stop_seq_ = 0;
   BaseIoCounters counters_;
+  hal::SpscQueue<hal::WheelState, 512>* feed_ = nullptr;
 };
 
 }  // namespace robot::app

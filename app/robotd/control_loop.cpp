@@ -95,6 +95,7 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   snap.wheel_feedback_timeouts = wheel_timeouts_;
   snap.odometry_rejected_steps = odometry_.rejected_steps();
   snapshot_out_.publish(snap);
+  if (feed_) feed_->try_push(snap);
 }
 
 }  // namespace robot::app

@@ -14,6 +14,7 @@
 #include "drivers/hal/base_command.hpp"
 #include "drivers/hal/device.hpp"
 #include "drivers/hal/mailbox.hpp"
+#include "drivers/hal/spsc_queue.hpp"
 #include "drivers/hal/wheel_state.hpp"
 
 namespace robot::app {
@@ -27,6 +28,8 @@ class ControlLoop final : public runtime::LoopBody {
 
   const control::WheelOdometry& odometry() const { return odometry_; }
   const control::SafetySupervisor& safety() const { return safety_; }
+  // Also queue every snapshot here (for the recorder); start-up only.
+  void set_recording_feed(hal::SpscQueue<ControlSnapshot, 512>* q) { feed_ = q; }
 
  private:
   double period_s_;
@@ -51,6 +54,7 @@ class ControlLoop final : public runtime::LoopBody {
   std::uint64_t wheel_timeouts_ = 0;
   bool wheel_stale_ = true;
   hal::timestamp_ns mission_done_ns_ = 0;
+  hal::SpscQueue<ControlSnapshot, 512>* feed_ = nullptr;
 };
 
 }  // namespace robot::app

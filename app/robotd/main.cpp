@@ -93,8 +93,6 @@ Args parse_args(int argc, char** argv) {
     }
   }
   if (a.sim == !a.config_file.empty()) usage_error("give exactly one of --sim or --config FILE");
-  if (!a.record_file.empty())
-    usage_error("--record: MCAP recording is not in this build yet (it arrives with the hal_sim recording work)");
   return a;
 }
 
@@ -129,6 +127,7 @@ int main(int argc, char** argv) {
   opt.duration_s = args.duration_s;
   opt.print_status = !args.quiet;
   opt.lock_memory = true;  // as on the robot: every page resident from start-up, none faulted in later
+  opt.record_path = args.record_file;
 
   std::unique_ptr<robot::app::RobotSystem> system;
   try {
@@ -155,6 +154,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "robotd: stopped after %.2f s (%s, %.2f s wall)%s; %s\n", out.sim_time_s,
                  realtime ? "wall clock" : "sim time", out.wall_time_s, out.stopped_by_signal ? " on signal" : "",
                  out.zero_command_sent ? "zero command sent to the base" : "WARNING: zero command could not be sent");
+    if (!args.record_file.empty()) {
+      if (!out.recording_error.empty()) {
+        std::fprintf(stderr, "robotd: recording: %s\n", out.recording_error.c_str());
+        return kExitRuntime;
+      }
+      std::fprintf(stderr, "robotd: recorded %llu messages to %s\n", static_cast<unsigned long long>(out.recorded_messages),
+                   args.record_file.c_str());
+    }
     if (!args.report_dir.empty()) {
       const std::string err = robot::app::write_run_report(args.report_dir, sys, out);
       if (!err.empty()) {

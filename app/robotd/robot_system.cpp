@@ -70,7 +70,22 @@ std::string RobotSystem::start_devices() {
     if (s == hal::Status::Ok) s = d->activate();
     if (s != hal::Status::Ok) return std::string(d->name()) + ": " + hal::to_string(s);
   }
-  return sensors_->start();
+  const std::string sensors = sensors_->start();
+  if (!sensors.empty() || opt_.record_path.empty()) return sensors;
+  writer_ = std::make_unique<recording::McapWriter>();
+  const std::string err = open_recording(*writer_, opt_.record_path);
+  if (!err.empty()) return "recording: " + err;
+  wheel_feed_ = std::make_unique<WheelQueue>();
+  snapshot_feed_ = std::make_unique<SnapshotQueue>();
+  base_io_->set_recording_feed(wheel_feed_.get());
+  control_->set_recording_feed(snapshot_feed_.get());
+  recorder_ = std::make_unique<RecorderLoop>(*writer_, *sensors_, *wheel_feed_, *snapshot_feed_, world_->add_truth_subscriber());
+  runtime::LoopConfig rc;
+  rc.name = "recorder";
+  rc.rate_hz = opt_.record_rate_hz;
+  rc.realtime_critical = false;
+  recorder_runner_ = std::make_unique<runtime::LoopRunner>(*recorder_, rc);
+  return {};
 }
 
 std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
@@ -79,6 +94,7 @@ std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
   for (runtime::LoopRunner* s : sensors_->runners()) r.push_back(s);
   r.push_back(base_io_runner_.get());
   r.push_back(control_runner_.get());
+  if (recorder_runner_) r.push_back(recorder_runner_.get());
   r.push_back(housekeeping_runner_.get());
   return r;
 }
@@ -111,7 +127,7 @@ RunOutcome RobotSystem::run(const std::atomic<bool>& signal_stop) {
   // The last sample taken inside the running loops: memory in use while the robot runs, not
   // what tear-down code touches afterwards.
   out.rss_mb_at_end = housekeeping_->rss_mb_latest() >= 0 ? housekeeping_->rss_mb_latest() : resident_set_mb();
-  stop_base(out);
+  finish_outputs(out);
   return out;
 }
 
@@ -150,6 +166,22 @@ void RobotSystem::run_realtime(const std::atomic<bool>& signal_stop, RunOutcome&
   exec.join();
   out.realtime_warnings = exec.warnings();
   out.sim_time_s = hal::to_seconds(clock.now() - start);
+}
+
+RunOutcome RobotSystem::finish_run() {
+  RunOutcome out;
+  out.sim_time_s = sim_time_s();
+  out.rss_mb_at_end = resident_set_mb();
+  finish_outputs(out);
+  return out;
+}
+
+void RobotSystem::finish_outputs(RunOutcome& out) {
+  stop_base(out);
+  if (recorder_) {
+    out.recording_error = recorder_->finish(opt_.mode == ExecutionMode::Lockstep ? sim_clock_.now() : hal::MonotonicClock().now());
+    out.recorded_messages = recorder_->messages();
+  }
 }
 
 void RobotSystem::stop_base(RunOutcome& out) {

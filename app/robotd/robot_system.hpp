@@ -9,6 +9,7 @@
 #include "app/robotd/base_io_loop.hpp"
 #include "app/robotd/control_loop.hpp"
 #include "app/robotd/housekeeping_loop.hpp"
+#include "app/robotd/recorder_loop.hpp"
 #include "app/robotd/sd_notify.hpp"
 #include "app/robotd/sim_physics_loop.hpp"
 #include "app/robotd/sim_sensor_suite.hpp"
@@ -28,6 +29,8 @@ struct RunOptions {
   double max_sim_time_s = 600;  // lockstep cap without --duration
   bool print_status = true;
   bool lock_memory = false;     // mlockall before the loops start
+  std::string record_path;      // MCAP file to record to (empty: no recording)
+  double record_rate_hz = 100;
 };
 
 struct RunOutcome {
@@ -38,6 +41,8 @@ struct RunOutcome {
   double rss_mb_at_end = -1;
   int realtime_warnings = 0;
   std::string memory_lock_warning;
+  std::string recording_error;
+  std::uint64_t recorded_messages = 0;
 };
 
 class RobotSystem {
@@ -47,13 +52,15 @@ class RobotSystem {
   RobotSystem(const RobotSystem&) = delete;
   RobotSystem& operator=(const RobotSystem&) = delete;
 
-  // Brings the devices up; returns an empty string on success or what failed.
+  // Brings the devices up (and opens the recording); returns an empty string or what failed.
   std::string start_devices();
   // Runs until the duration ends, the mission ends (lockstep without duration) or `signal_stop`.
   RunOutcome run(const std::atomic<bool>& signal_stop);
   // Lockstep only, for tools that look at the robot between steps: advances sim time by `seconds`.
   void advance_lockstep(double seconds, const std::atomic<bool>& stop);
   double sim_time_s() const { return hal::to_seconds(sim_clock_.now()); }
+  // After advance_lockstep(): stops the base and finishes the recording, as run() does at its end.
+  RunOutcome finish_run();
 
   const RobotConfig& config() const { return cfg_; }
   const RunOptions& options() const { return opt_; }
@@ -73,6 +80,7 @@ class RobotSystem {
   void run_lockstep(const std::atomic<bool>& signal_stop, RunOutcome& out);
   void run_realtime(const std::atomic<bool>& signal_stop, RunOutcome& out);
   void stop_base(RunOutcome& out);
+  void finish_outputs(RunOutcome& out);
   std::vector<runtime::LoopRunner*> all_runners();
 
   RobotConfig cfg_;
@@ -94,6 +102,12 @@ class RobotSystem {
   std::unique_ptr<runtime::LoopRunner> base_io_runner_;
   std::unique_ptr<runtime::LoopRunner> control_runner_;
   std::unique_ptr<runtime::LoopRunner> housekeeping_runner_;
+  // Recording (only with a record path).
+  std::unique_ptr<recording::McapWriter> writer_;
+  std::unique_ptr<WheelQueue> wheel_feed_;
+  std::unique_ptr<SnapshotQueue> snapshot_feed_;
+  std::unique_ptr<RecorderLoop> recorder_;
+  std::unique_ptr<runtime::LoopRunner> recorder_runner_;
 };
 
 }  // namespace robot::app

@@ -1,0 +1,197 @@
+#include "app/recording/ros_messages.hpp"
+
+#include <cmath>
+
+#include "app/recording/cdr.hpp"
+
+namespace robot::recording {
+
+#define ROBOT_SEP "================================================================================\n"
+
+#define ROBOT_HEADER_DEPS                                   \
+  ROBOT_SEP "MSG: std_msgs/Header\n"                        \
+            "builtin_interfaces/Time stamp\n"               \
+            "string frame_id\n" ROBOT_SEP                   \
+            "MSG: builtin_interfaces/Time\n"                \
+            "int32 sec\n"                                   \
+            "uint32 nanosec\n"
+#define ROBOT_POSE_DEPS                                     \
+  ROBOT_SEP "MSG: geometry_msgs/Pose\n"                     \
+            "Point position\n"                              \
+            "Quaternion orientation\n" ROBOT_SEP            \
+            "MSG: geometry_msgs/Point\n"                    \
+            "float64 x\nfloat64 y\nfloat64 z\n" ROBOT_SEP   \
+            "MSG: geometry_msgs/Quaternion\n"               \
+            "float64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n"
+
+const RosSchema kImageSchema{"sensor_msgs/msg/Image",
+                             "std_msgs/Header header\nuint32 height\nuint32 width\nstring encoding\nuint8 is_bigendian\n"
+                             "uint32 step\nuint8[] data\n" ROBOT_HEADER_DEPS};
+const RosSchema kImuSchema{"sensor_msgs/msg/Imu",
+                           "std_msgs/Header header\ngeometry_msgs/Quaternion orientation\nfloat64[9] orientation_covariance\n"
+                           "geometry_msgs/Vector3 angular_velocity\nfloat64[9] angular_velocity_covariance\n"
+                           "geometry_msgs/Vector3 linear_acceleration\nfloat64[9] linear_acceleration_covariance\n" ROBOT_HEADER_DEPS
+                           ROBOT_SEP "MSG: geometry_msgs/Quaternion\nfloat64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n" ROBOT_SEP
+                           "MSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n"};
+const RosSchema kOdometrySchema{"nav_msgs/msg/Odometry",
+                                "std_msgs/Header header\nstring child_frame_id\ngeometry_msgs/PoseWithCovariance pose\n"
+                                "geometry_msgs/TwistWithCovariance twist\n" ROBOT_HEADER_DEPS ROBOT_SEP
+                                "MSG: geometry_msgs/PoseWithCovariance\nPose pose\nfloat64[36] covariance\n" ROBOT_POSE_DEPS ROBOT_SEP
+                                "MSG: geometry_msgs/TwistWithCovariance\nTwist twist\nfloat64[36] covariance\n" ROBOT_SEP
+                                "MSG: geometry_msgs/Twist\nVector3 linear\nVector3 angular\n" ROBOT_SEP
+                                "MSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n"};
+const RosSchema kPoseStampedSchema{"geometry_msgs/msg/PoseStamped",
+                                   "std_msgs/Header header\nPose pose\n" ROBOT_HEADER_DEPS ROBOT_POSE_DEPS};
+const RosSchema kJointStateSchema{"sensor_msgs/msg/JointState",
+                                  "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
+                                  ROBOT_HEADER_DEPS};
+const RosSchema kBaseCommandSchema{"robotd_msgs/msg/BaseCommand",
+                                   "# Wheel angular rate targets for a differential-drive base (left, right).\n"
+                                   "std_msgs/Header header\nfloat64[2] wheel_rate_radps\nbool enable\n" ROBOT_HEADER_DEPS};
+
+namespace {
+void header(CdrWriter& w, std::int64_t stamp_ns, const char* frame) {
+  w.stamp(stamp_ns);
+  w.str(frame);
+}
+void pose(CdrWriter& w, const Pose3& p) {
+  for (double v : p.position) w.put<double>(v);
+  for (double v : p.orientation_xyzw) w.put<double>(v);
+}
+}  // namespace
+
+Pose3 planar_pose(double x, double y, double yaw) {
+  Pose3 p;
+  p.position[0] = x;
+  p.position[1] = y;
+  p.orientation_xyzw[2] = std::sin(0.5 * yaw);
+  p.orientation_xyzw[3] = std::cos(0.5 * yaw);
+  return p;
+}
+
+void encode_image(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, int width, int height,
+                  const char* encoding, int step_bytes, const std::uint8_t* data) {
+  CdrWriter w(out);
+  header(w, stamp_ns, frame_id);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(height));
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(width));
+  w.str(encoding);
+  w.put<std::uint8_t>(0);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(step_bytes));
+  w.bytes(data, static_cast<std::size_t>(step_bytes) * static_cast<std::size_t>(height));
+}
+
+void encode_imu(std::vector<std::uint8_t>& out, const hal::ImuSample& s, const char* frame_id, double gyro_var,
+                double accel_var) {
+  CdrWriter w(out);
+  header(w, s.timestamp_ns, frame_id);
+  for (double v : s.orientation_xyzw) w.put<double>(v);
+  for (int i = 0; i < 9; ++i) w.put<double>(s.has_orientation ? (i % 4 == 0 ? 1e-4 : 0.0) : (i == 0 ? -1.0 : 0.0));
+  for (double v : s.rate_of_turn_radps) w.put<double>(v);
+  for (int i = 0; i < 9; ++i) w.put<double>(i % 4 == 0 ? gyro_var : 0.0);
+  for (double v : s.acceleration_mps2) w.put<double>(v);
+  for (int i = 0; i < 9; ++i) w.put<double>(i % 4 == 0 ? accel_var : 0.0);
+}
+
+void encode_odometry(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const char* child,
+                     const Pose3& p, const double lin[3], const double ang[3], const double cov[9]) {
+  CdrWriter w(out);
+  header(w, stamp_ns, frame_id);
+  w.str(child);
+  pose(w, p);
+  // 6x6 over (x, y, z, roll, pitch, yaw): planar entries from cov, the others "unknown" (large).
+  const int map[3] = {0, 1, 5};
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) {
+      double v = (r == c) ? 1e6 : 0.0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (map[i] == r && map[j] == c) v = cov ? cov[i * 3 + j] : (r == c ? 1e6 : 0.0);
+      w.put<double>(v);
+    }
+  for (int i = 0; i < 3; ++i) w.put<double>(lin[i]);
+  for (int i = 0; i < 3; ++i) w.put<double>(ang[i]);
+  for (int i = 0; i < 36; ++i) w.put<double>(i % 7 == 0 ? 1e-3 : 0.0);
+}
+
+void encode_pose_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const Pose3& p) {
+  CdrWriter w(out);
+  header(w, stamp_ns, frame_id);
+  pose(w, p);
+}
+
+void encode_joint_state(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const std::vector<std::string>& names,
+                        const double* position, const double* velocity, std::size_t n) {
+  CdrWriter w(out);
+  header(w, stamp_ns, "");
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(names.size()));
+  for (const std::string& s : names) w.str(s);
+  w.sequence(position, n);
+  w.sequence(velocity, velocity ? n : 0);
+  w.put<std::uint32_t>(0);  // effort: none
+}
+
+void encode_base_command(std::vector<std::uint8_t>& out, const hal::BaseCommand& c) {
+  CdrWriter w(out);
+  header(w, c.timestamp_ns, "base_link");
+  w.put<double>(c.wheel_rate_radps[0]);
+  w.put<double>(c.wheel_rate_radps[1]);
+  w.put<std::uint8_t>(c.enable ? 1 : 0);
+}
+
+bool decode_joint_state(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::vector<double>& position,
+                        std::vector<double>& velocity) {
+  CdrReader r(data, n);
+  std::string frame;
+  std::uint32_t count = 0;
+  if (!r.stamp(stamp_ns) || !r.str(frame) || !r.get(count) || count > 64) return false;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    std::string name;
+    if (!r.str(name)) return false;
+  }
+  auto seq = [&](std::vector<double>& v) {
+    std::uint32_t k = 0;
+    if (!r.get(k) || k > 64) return false;
+    v.resize(k);
+    for (double& x : v)
+      if (!r.get(x)) return false;
+    return true;
+  };
+  return seq(position) && seq(velocity) && r.ok();
+}
+
+bool decode_imu(const std::uint8_t* data, std::size_t n, hal::ImuSample& s) {
+  CdrReader r(data, n);
+  std::string frame;
+  double skip = 0;
+  if (!r.stamp(s.timestamp_ns) || !r.str(frame)) return false;
+  for (double& v : s.orientation_xyzw) r.get(v);
+  for (int i = 0; i < 9; ++i) r.get(skip);
+  for (double& v : s.rate_of_turn_radps) r.get(v);
+  for (int i = 0; i < 9; ++i) r.get(skip);
+  for (double& v : s.acceleration_mps2) r.get(v);
+  for (int i = 0; i < 9; ++i) r.get(skip);
+  return r.ok();
+}
+
+bool decode_pose_stamped(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& p) {
+  CdrReader r(data, n);
+  std::string frame;
+  if (!r.stamp(stamp_ns) || !r.str(frame)) return false;
+  for (double& v : p.position) r.get(v);
+  for (double& v : p.orientation_xyzw) r.get(v);
+  return r.ok();
+}
+
+bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width,
+                         std::uint32_t& height, std::string& encoding) {
+  CdrReader r(data, n);
+  std::string frame;
+  std::uint8_t be = 0;
+  std::uint32_t step = 0, len = 0;
+  if (!r.stamp(stamp_ns) || !r.str(frame) || !r.get(height) || !r.get(width) || !r.str(encoding) || !r.get(be) || !r.get(step))
+    return false;
+  return r.bytes(len) != nullptr && len == step * height;
+}
+
+}  // namespace robot::recording

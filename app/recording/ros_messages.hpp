@@ -1,0 +1,53 @@
+#pragma once
+// ROS 2 message types robotd records, as ros2msg schema text and CDR serialisers, so Foxglove and
+// the ROS 2 tools open the logs. The project's own types (robotd_msgs/...) are declared the same way.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "drivers/hal/base_command.hpp"
+#include "drivers/hal/imu_sample.hpp"
+#include "drivers/hal/wheel_state.hpp"
+
+namespace robot::recording {
+
+struct RosSchema {
+  const char* name;
+  const char* text;
+};
+
+extern const RosSchema kImageSchema;        // sensor_msgs/msg/Image
+extern const RosSchema kImuSchema;          // sensor_msgs/msg/Imu
+extern const RosSchema kOdometrySchema;     // nav_msgs/msg/Odometry
+extern const RosSchema kPoseStampedSchema;  // geometry_msgs/msg/PoseStamped
+extern const RosSchema kJointStateSchema;   // sensor_msgs/msg/JointState
+extern const RosSchema kBaseCommandSchema;  // robotd_msgs/msg/BaseCommand
+
+struct Pose3 {
+  double position[3] = {0, 0, 0};
+  double orientation_xyzw[4] = {0, 0, 0, 1};
+};
+
+void encode_image(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, int width, int height,
+                  const char* encoding, int step_bytes, const std::uint8_t* data);
+void encode_imu(std::vector<std::uint8_t>& out, const hal::ImuSample& s, const char* frame_id, double gyro_var,
+                double accel_var);
+// twist in the child frame; cov_xyyaw: covariance of (x, y, yaw), the rest marked unknown (large).
+void encode_odometry(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const char* child,
+                     const Pose3& pose, const double twist_linear[3], const double twist_angular[3], const double cov_xyyaw[9]);
+void encode_pose_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const Pose3& pose);
+void encode_joint_state(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const std::vector<std::string>& names,
+                        const double* position, const double* velocity, std::size_t n);
+void encode_base_command(std::vector<std::uint8_t>& out, const hal::BaseCommand& c);
+
+// Decoding of what replay needs (returns false on a malformed message).
+bool decode_joint_state(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::vector<double>& position,
+                        std::vector<double>& velocity);
+bool decode_imu(const std::uint8_t* data, std::size_t n, hal::ImuSample& s);
+bool decode_pose_stamped(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& pose);
+bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width,
+                         std::uint32_t& height, std::string& encoding);
+
+Pose3 planar_pose(double x, double y, double yaw);
+
+}  // namespace robot::recording

@@ -1,0 +1,178 @@
+#include "app/robotd/recorder_loop.hpp"
+
+#include <cmath>
+
+#include "app/recording/ros_messages.hpp"
+
+namespace robot::app {
+
+namespace rec = robot::recording;
+
+std::string open_recording(rec::McapWriter& writer, const std::string& path) { return writer.open(path, "ros2"); }
+
+namespace {
+rec::Pose3 pose_of(const sim::SensorTruth& t) {
+  rec::Pose3 p;
+  for (int i = 0; i < 3; ++i) p.position[i] = t.position_m[i];
+  for (int i = 0; i < 4; ++i) p.orientation_xyzw[i] = t.orientation_xyzw[i];
+  return p;
+}
+}  // namespace
+
+std::uint16_t RecorderLoop::channel(rec::McapWriter& w, const rec::RosSchema& s, const std::string& topic) {
+  // One schema record per type, shared by its channels.
+  auto it = schema_ids_.find(&s);
+  if (it == schema_ids_.end()) it = schema_ids_.emplace(&s, w.add_schema(s.name, "ros2msg", s.text)).first;
+  return w.add_channel(it->second, topic, "cdr");
+}
+
+RecorderLoop::RecorderLoop(rec::McapWriter& writer, SimSensorSuite& sensors, WheelQueue& wheels, SnapshotQueue& snapshots,
+                           hal::Mailbox<sim::GroundTruth>& truth)
+    : writer_(writer), sensors_(sensors), wheels_(wheels), snapshots_(snapshots), truth_(truth) {
+  if (sensors.mono()) {
+    mono_ = channel(writer, rec::kImageSchema, "/camera/mono/image");
+    mono_pose_ = channel(writer, rec::kPoseStampedSchema, "/ground_truth/camera/mono/pose");
+  }
+  if (sensors.forward()) {
+    fwd_ = channel(writer, rec::kImageSchema, "/camera/forward/image");
+    fwd_pose_ = channel(writer, rec::kPoseStampedSchema, "/ground_truth/camera/forward/pose");
+  }
+  if (sensors.stereo()) {
+    left_ = channel(writer, rec::kImageSchema, "/stereo/left/image");
+    right_ = channel(writer, rec::kImageSchema, "/stereo/right/image");
+    stereo_pose_ = channel(writer, rec::kPoseStampedSchema, "/ground_truth/stereo/left/pose");
+  }
+  if (sensors.tof()) {
+    tof_depth_ = channel(writer, rec::kImageSchema, "/tof/depth");
+    tof_amp_ = channel(writer, rec::kImageSchema, "/tof/amplitude");
+    tof_pose_ = channel(writer, rec::kPoseStampedSchema, "/ground_truth/tof/pose");
+  }
+  if (sensors.imu()) imu_ = channel(writer, rec::kImuSchema, "/imu");
+  wheels_ch_ = channel(writer, rec::kJointStateSchema, "/wheels/joint_states");
+  odom_ = channel(writer, rec::kOdometrySchema, "/odom");
+  gt_odom_ = channel(writer, rec::kOdometrySchema, "/ground_truth/odom");
+  for (std::size_t i = 0; i < sensors.actors().people(); ++i)
+    people_ch_.push_back(channel(writer, rec::kOdometrySchema, "/ground_truth/people/" + std::to_string(i)));
+  for (std::size_t i = 0; i < sensors.actors().arms(); ++i)
+    arm_ch_.push_back(channel(writer, rec::kJointStateSchema, "/ground_truth/arms/" + std::to_string(i) + "/joints"));
+  for (int j = 0; j < 8; ++j) arm_joint_names_.push_back("joint" + std::to_string(j));
+  seq_.assign(256, 0);
+}
+
+void RecorderLoop::write(std::uint16_t ch, std::int64_t stamp_ns) {
+  const auto t = static_cast<std::uint64_t>(stamp_ns < 0 ? 0 : stamp_ns);
+  if (!writer_.write(ch, ++seq_[ch % seq_.size()], t, t, buf_.data(), buf_.size())) ++write_errors_;
+}
+
+void RecorderLoop::record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame) {
+  if (!cam) return;
+  hal::ImagePool::Lease lease;
+  while (cam->read(lease) == hal::Status::Ok) {
+    const hal::ImageFrame& f = lease.meta();
+    rec::encode_image(buf_, f.timestamp_ns, frame, f.image.width, f.image.height, "mono8", f.image.stride_bytes, f.image.data);
+    write(ch, f.timestamp_ns);
+  }
+  sim::SensorTruth t;
+  while (cam->truth_out().try_pop(t)) {
+    rec::encode_pose_stamped(buf_, t.timestamp_ns, "world", pose_of(t));
+    write(pose_ch, t.timestamp_ns);
+  }
+}
+
+void RecorderLoop::record_stereo() {
+  sim::SimStereoCamera* st = sensors_.stereo();
+  if (!st) return;
+  hal::StereoPool::Lease lease;
+  while (st->read(lease) == hal::Status::Ok) {
+    const hal::StereoFrame& f = lease.meta();
+    rec::encode_image(buf_, f.timestamp_ns, "stereo_left_optical", f.left.width, f.left.height, "mono8", f.left.stride_bytes, f.left.data);
+    write(left_, f.timestamp_ns);
+    rec::encode_image(buf_, f.timestamp_ns, "stereo_right_optical", f.right.width, f.right.height, "mono8", f.right.stride_bytes, f.right.data);
+    write(right_, f.timestamp_ns);
+  }
+  sim::SensorTruth t;
+  while (st->truth_out().try_pop(t)) {
+    rec::encode_pose_stamped(buf_, t.timestamp_ns, "world", pose_of(t));
+    write(stereo_pose_, t.timestamp_ns);
+  }
+}
+
+void RecorderLoop::record_tof() {
+  sim::SimTof* tof = sensors_.tof();
+  if (!tof) return;
+  hal::TofPool::Lease lease;
+  while (tof->read(lease) == hal::Status::Ok) {
+    const hal::TofFrame& f = lease.meta();
+    rec::encode_image(buf_, f.timestamp_ns, "tof_optical", f.depth_m.width, f.depth_m.height, "32FC1", f.depth_m.stride_bytes, f.depth_m.data);
+    write(tof_depth_, f.timestamp_ns);
+    rec::encode_image(buf_, f.timestamp_ns, "tof_optical", f.amplitude.width, f.amplitude.height, "16UC1", f.amplitude.stride_bytes, f.amplitude.data);
+    write(tof_amp_, f.timestamp_ns);
+  }
+  sim::SensorTruth t;
+  while (tof->truth_out().try_pop(t)) {
+    rec::encode_pose_stamped(buf_, t.timestamp_ns, "world", pose_of(t));
+    write(tof_pose_, t.timestamp_ns);
+  }
+}
+
+void RecorderLoop::step(hal::timestamp_ns now) noexcept {
+  try {
+    record_camera(sensors_.mono(), mono_, mono_pose_, "mono_camera_optical");
+    record_camera(sensors_.forward(), fwd_, fwd_pose_, "forward_camera_optical");
+    record_stereo();
+    record_tof();
+    if (sim::SimImu* imu = sensors_.imu()) {
+      hal::ImuSample s;
+      const double gv = std::pow(imu->spec().gyro_noise_density, 2) * imu->spec().rate_hz;
+      const double av = std::pow(imu->spec().accel_noise_density, 2) * imu->spec().rate_hz;
+      while (imu->read(s) == hal::Status::Ok) {
+        rec::encode_imu(buf_, s, "imu_link", gv, av);
+        write(imu_, s.timestamp_ns);
+      }
+    }
+    hal::WheelState ws;
+    while (wheels_.try_pop(ws)) {
+      rec::encode_joint_state(buf_, ws.timestamp_ns, wheel_names_, ws.position_rad, ws.velocity_radps, 2);
+      write(wheels_ch_, ws.timestamp_ns);
+    }
+    ControlSnapshot snap;
+    while (snapshots_.try_pop(snap)) {
+      const double lin[3] = {snap.odom_linear_mps, 0, 0}, ang[3] = {0, 0, snap.odom_angular_radps};
+      const double s2 = snap.odom_position_sigma_m * snap.odom_position_sigma_m;
+      const double cov[9] = {s2, 0, 0, 0, s2, 0, 0, 0, 1e-2};
+      rec::encode_odometry(buf_, snap.timestamp_ns, "odom", "base_link",
+                           rec::planar_pose(snap.odom_pose.x_m, snap.odom_pose.y_m, snap.odom_pose.yaw_rad), lin, ang, cov);
+      write(odom_, snap.timestamp_ns);
+    }
+    sim::GroundTruth gt;
+    if (truth_.read(gt)) {
+      const double lin[3] = {gt.linear_mps, 0, 0}, ang[3] = {0, 0, gt.angular_radps};
+      const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+      rec::encode_odometry(buf_, now, "world", "base_link", rec::planar_pose(gt.pose.x_m, gt.pose.y_m, gt.pose.yaw_rad), lin, ang, zero);
+      write(gt_odom_, now);
+    }
+    const double t = sensors_.context().scenario_time_s(now);
+    for (std::size_t i = 0; i < people_ch_.size(); ++i) {
+      const sim::PersonState p = sensors_.actors().person(i, t);
+      const double lin[3] = {p.vx_mps, p.vy_mps, 0}, ang[3] = {0, 0, 0};
+      const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+      rec::encode_odometry(buf_, now, "world", "person", rec::planar_pose(p.x_m, p.y_m, p.yaw_rad), lin, ang, zero);
+      write(people_ch_[i], now);
+    }
+    for (std::size_t i = 0; i < arm_ch_.size(); ++i) {
+      const sim::ArmState a = sensors_.actors().arm(i, t);
+      std::vector<std::string> names(arm_joint_names_.begin(), arm_joint_names_.begin() + a.joints);
+      rec::encode_joint_state(buf_, now, names, a.joint_rad.data(), nullptr, static_cast<std::size_t>(a.joints));
+      write(arm_ch_[i], now);
+    }
+  } catch (const std::exception&) {
+    ++write_errors_;  // out of memory while recording: count it, keep the robot running
+  }
+}
+
+std::string RecorderLoop::finish(hal::timestamp_ns now) {
+  step(now);
+  return writer_.close();
+}
+
+}  // namespace robot::app

@@ -1,0 +1,63 @@
+#pragma once
+// Records the run to MCAP: every camera frame, ToF frame, IMU sample and wheel reading, the
+// odometry estimate, and ground truth (robot, sensor poses, actors) on /ground_truth/*. Not
+// real-time: it runs at its own rate, drains what the devices and loops queued since the last
+// cycle, and does the file I/O (as the supervisor side of DESIGN.md section 3 does).
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "app/recording/mcap_writer.hpp"
+#include "app/recording/ros_messages.hpp"
+#include "app/robotd/loop_messages.hpp"
+#include "app/robotd/sim_sensor_suite.hpp"
+#include "app/runtime/loop_body.hpp"
+#include "drivers/hal/base_command.hpp"
+#include "drivers/hal/mailbox.hpp"
+#include "drivers/hal/spsc_queue.hpp"
+#include "drivers/hal/wheel_state.hpp"
+
+namespace robot::app {
+
+using WheelQueue = hal::SpscQueue<hal::WheelState, 512>;
+using SnapshotQueue = hal::SpscQueue<ControlSnapshot, 512>;
+
+class RecorderLoop final : public runtime::LoopBody {
+ public:
+  RecorderLoop(recording::McapWriter& writer, SimSensorSuite& sensors, WheelQueue& wheels, SnapshotQueue& snapshots,
+               hal::Mailbox<sim::GroundTruth>& truth);
+  void step(hal::timestamp_ns now) noexcept override;
+  // Drains what is left (after the loops stopped) and finishes the file; empty string or the error.
+  std::string finish(hal::timestamp_ns now);
+  std::uint64_t messages() const { return writer_.message_count(); }
+  std::uint64_t write_errors() const { return write_errors_; }
+
+ private:
+  std::uint16_t channel(recording::McapWriter& w, const recording::RosSchema& s, const std::string& topic);
+  void write(std::uint16_t ch, std::int64_t stamp_ns);
+  void record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame);
+  void record_stereo();
+  void record_tof();
+
+  recording::McapWriter& writer_;
+  SimSensorSuite& sensors_;
+  WheelQueue& wheels_;
+  SnapshotQueue& snapshots_;
+  hal::Mailbox<sim::GroundTruth>& truth_;
+  std::map<const recording::RosSchema*, std::uint16_t> schema_ids_;
+  std::vector<std::uint8_t> buf_;
+  std::vector<std::string> wheel_names_ = {"left_wheel_joint", "right_wheel_joint"};
+  std::vector<std::string> arm_joint_names_;
+  std::vector<std::uint32_t> seq_;
+  std::uint64_t write_errors_ = 0;
+  // Channel ids.
+  std::uint16_t mono_ = 0, mono_pose_ = 0, fwd_ = 0, fwd_pose_ = 0, left_ = 0, right_ = 0, stereo_pose_ = 0;
+  std::uint16_t tof_depth_ = 0, tof_amp_ = 0, tof_pose_ = 0, imu_ = 0, wheels_ch_ = 0, odom_ = 0, gt_odom_ = 0;
+  std::vector<std::uint16_t> people_ch_, arm_ch_;
+};
+
+// Opens the writer for a robotd recording (schemas, channels) and returns an empty string or the error.
+std::string open_recording(recording::McapWriter& writer, const std::string& path);
+
+}  // namespace robot::app
