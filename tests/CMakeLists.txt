@@ -19,3 +19,7 @@ add_dependencies(robotd_integration_test robotd robot)
 # The dependency rule of DESIGN.md section 1, checked on every include line.
 add_test(NAME architecture.dependency_rule COMMAND ${PROJECT_SOURCE_DIR}/tests/check_dependency_rule.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.dependency_rule PROPERTIES LABELS unit)
+
+# Our MCAP files read by the independent @mcap/core reader (installed by scripts/dev setup).
+add_test(NAME integration.mcap_read_by_mcap_core COMMAND ${PROJECT_SOURCE_DIR}/tests/mcap_js/run_check.sh $<TARGET_FILE:robot>)
+set_tests_properties(integration.mcap_read_by_mcap_core PROPERTIES LABELS integration TIMEOUT 300)

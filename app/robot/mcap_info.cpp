@@ -1,5 +1,6 @@
 #include "app/robot/mcap_info.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "app/recording/mcap_reader.hpp"
@@ -27,7 +28,8 @@ int mcap_info(const std::string& path, bool json) {
     for (const auto& [id, c] : s.channels) {
       const double span = static_cast<double>(c.last_ns - c.first_ns) * 1e-9;
       j.begin_object().value("topic", c.topic).value("schema", c.schema_name).value("encoding", c.message_encoding);
-      j.value("messages", c.messages).value("rate_hz", span > 0 ? (c.messages - 1) / span : 0.0).end_object();
+      const double rate = span > 0 ? static_cast<double>(c.messages - 1) / span : 0.0;
+      j.value("messages", c.messages).value("rate_hz", std::round(rate * 1000.0) / 1000.0).end_object();
     }
     j.end_array().end_object();
     std::string out = j.str();

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <csignal>
+
 #include "tests/support/mini_json.hpp"
 #include "tests/support/run_process.hpp"
 
@@ -51,4 +53,33 @@ TEST(RobotTool, SimWithAnUnknownScenarioExitsTwo) {
   const auto p = run_args({ROBOT_BIN, "sim", "atlantis", "--preview", "/tmp/x.png"});
   EXPECT_EQ(p.exit_code, 2);
   EXPECT_NE(p.err.find("unknown scenario 'atlantis'"), std::string::npos) << p.err;
+}
+
+TEST(RobotTool, RecordingCutOffBySigkillStaysReadable) {
+  const std::string out = robot::test::make_temp_dir("kill") + "/cut.mcap";
+  robot::test::RunSpec spec;
+  spec.argv = {ROBOT_BIN, "sim", "corridor", "--seconds", "300", "--out", out};
+  spec.signal_after_ms = 2500;
+  spec.signal = SIGKILL;
+  const auto killed = run_process(spec);
+  ASSERT_EQ(killed.term_signal, SIGKILL) << "the recording finished before it could be cut off";
+  const auto info = run_args({ROBOT_BIN, "info", out, "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto j = JsonParser::parse(last_line(info.out));
+  EXPECT_TRUE(j["valid"].b);
+  EXPECT_TRUE(j["truncated"].b);
+  EXPECT_GE(j["complete_chunks"].num, 1.0);
+  EXPECT_GT(j["messages"].num, 0.0);
+  EXPECT_LE(j["bytes_readable"].num, j["bytes"].num);
+  const auto text = run_args({ROBOT_BIN, "info", out});
+  EXPECT_NE(text.out.find("TRUNCATED"), std::string::npos) << text.out;
+}
+
+TEST(RobotTool, InfoOnGarbageOrMissingFilesExitsTwo) {
+  const std::string dir = robot::test::make_temp_dir("garbage");
+  robot::test::write_file(dir + "/x.mcap", "this is not an mcap file at all, just text");
+  const auto g = run_args({ROBOT_BIN, "info", dir + "/x.mcap"});
+  EXPECT_EQ(g.exit_code, 2);
+  EXPECT_NE(g.err.find("not an MCAP file"), std::string::npos) << g.err;
+  EXPECT_EQ(run_args({ROBOT_BIN, "info", dir + "/missing.mcap"}).exit_code, 2);
 }
