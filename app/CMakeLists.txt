@@ -19,8 +19,9 @@ endif()
 
 add_executable(robotd robotd/main.cpp $<TARGET_OBJECTS:robot_alloc_hooks>)
 robot_set_warnings(robotd)
-target_link_libraries(robotd PRIVATE robot::robotd_core)
+target_link_libraries(robotd PRIVATE robot::robotd_core robot::replay)
 
+add_subdirectory(replay)
 add_subdirectory(robot)
 
 install(TARGETS robotd robot RUNTIME DESTINATION bin)

@@ -183,6 +183,15 @@ bool decode_pose_stamped(const std::uint8_t* data, std::size_t n, std::int64_t& 
   return r.ok();
 }
 
+bool decode_odometry_pose(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& p) {
+  CdrReader r(data, n);
+  std::string frame, child;
+  if (!r.stamp(stamp_ns) || !r.str(frame) || !r.str(child)) return false;
+  for (double& v : p.position) r.get(v);
+  for (double& v : p.orientation_xyzw) r.get(v);
+  return r.ok();
+}
+
 bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width,
                          std::uint32_t& height, std::string& encoding) {
   CdrReader r(data, n);

@@ -44,6 +44,7 @@ void encode_base_command(std::vector<std::uint8_t>& out, const hal::BaseCommand&
 bool decode_joint_state(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::vector<double>& position,
                         std::vector<double>& velocity);
 bool decode_imu(const std::uint8_t* data, std::size_t n, hal::ImuSample& s);
+bool decode_odometry_pose(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& pose);
 bool decode_pose_stamped(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& pose);
 bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width,
                          std::uint32_t& height, std::string& encoding);

@@ -11,6 +11,7 @@
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
 #include "app/report/json_writer.hpp"
+#include "app/replay/replay_run.hpp"
 #include "app/robot/mcap_info.hpp"
 #include "app/robot/sim_preview.hpp"
 #include "app/robotd/robot_system.hpp"
@@ -26,6 +27,8 @@ const char* kUsage =
     "                      run a scenario in lockstep; record every sensor and ground truth to MCAP,\n"
     "                      and/or write a contact sheet of what the sensors see\n"
     "  info FILE.mcap      channels, message counts, rates, time range; says if the file was cut off\n"
+    "  replay FILE.mcap    run the recorded wheel readings through robotd's base I/O and control loops\n"
+    "                      (lockstep) and compare the odometry with the recorded ground truth\n"
     "With --json the last line of stdout is one JSON object.\n";
 
 int check_config(const std::string& file, bool json) {
@@ -162,6 +165,28 @@ int main(int argc, char** argv) {
   if (sub == "sim") {
     if (positional.empty()) { std::fprintf(stderr, "robot: sim needs a SCENARIO\n"); return 2; }
     return sim(positional, seconds, seed, preview, out_file);
+  }
+  if (sub == "replay") {
+    if (positional.empty()) { std::fprintf(stderr, "robot: replay needs a FILE.mcap\n"); return 2; }
+    robot::app::ReplayLog log;
+    const std::string err = robot::app::load_replay_log(positional, log);
+    if (!err.empty()) { std::fprintf(stderr, "robot replay: %s\n", err.c_str()); return 2; }
+    robot::app::RobotConfig cfg;
+    try {
+      cfg = robot::app::load_sim_config("");
+    } catch (const robot::app::ConfigError& e) {
+      std::fprintf(stderr, "robot: %s\n", e.what());
+      return 2;
+    }
+    const robot::app::ReplayResult r = robot::app::replay(cfg, log);
+    if (json) {
+      std::printf("%s\n", robot::app::replay_json(log, r).c_str());
+    } else {
+      std::printf("%s: %.1f s, %llu wheel readings replayed; odometry travelled %.2f m, final error %.3f m, ATE %.3f m%s\n",
+                  positional.c_str(), r.duration_s, static_cast<unsigned long long>(r.readings_used), r.odometry_distance_m,
+                  r.odometry_final_error_m, r.odometry_ate_m, r.truncated ? " (truncated recording)" : "");
+    }
+    return 0;
   }
   if (sub == "info") {
     if (positional.empty()) { std::fprintf(stderr, "robot: info needs a FILE.mcap\n"); return 2; }

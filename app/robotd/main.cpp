@@ -1,4 +1,6 @@
 // robotd: the robot controller. One process, fixed-rate loops; see DESIGN.md section 3.
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -7,6 +9,7 @@
 
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
+#include "app/replay/replay_run.hpp"
 #include "app/robotd/sim_config.hpp"
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/run_report.hpp"
@@ -20,10 +23,11 @@ constexpr int kExitRuntime = 1;
 constexpr int kExitConfig = 2;
 
 const char* kUsage =
-    "usage: robotd --sim [SCENARIO] | --config FILE\n"
+    "usage: robotd --sim [SCENARIO] | --config FILE | --replay FILE.mcap\n"
     "              [--duration S] [--seed N] [--report DIR] [--record FILE.mcap] [--realtime] [--quiet]\n"
     "  --sim [SCENARIO]  simulated robot (app/config/sim.yaml) on the lockstep clock\n"
     "  --config FILE     the robot described by FILE, on the wall clock with real-time threads\n"
+    "  --replay FILE     feed a recording's sensor messages through the loops on the lockstep clock\n"
     "  --duration S      stop after S seconds (sim: default = when the mission is done)\n"
     "  --seed N          simulator seed (same seed: same run, bit for bit)\n"
     "  --report DIR      write DIR/report.json and DIR/trajectory.png\n"
@@ -40,6 +44,7 @@ struct Args {
   unsigned long long seed = 0;
   std::string report_dir;
   std::string record_file;
+  std::string replay_file;
   bool realtime = false;
   bool quiet = false;
 };
@@ -82,6 +87,8 @@ Args parse_args(int argc, char** argv) {
       a.have_seed = true;
     } else if (arg == "--report") {
       a.report_dir = next("--report");
+    } else if (arg == "--replay") {
+      a.replay_file = next("--replay");
     } else if (arg == "--record") {
       a.record_file = next("--record");
     } else if (arg == "--realtime") {
@@ -92,8 +99,39 @@ Args parse_args(int argc, char** argv) {
       usage_error("unknown argument '" + arg + "'");
     }
   }
-  if (a.sim == !a.config_file.empty()) usage_error("give exactly one of --sim or --config FILE");
+  if (static_cast<int>(a.sim) + static_cast<int>(!a.config_file.empty()) + static_cast<int>(!a.replay_file.empty()) != 1)
+    usage_error("give exactly one of --sim, --config FILE or --replay FILE.mcap");
   return a;
+}
+
+int run_replay(const Args& args) {
+  robot::app::ReplayLog log;
+  const std::string err = robot::app::load_replay_log(args.replay_file, log);
+  if (!err.empty()) {
+    std::fprintf(stderr, "robotd: replay: %s\n", err.c_str());
+    return kExitConfig;
+  }
+  robot::app::RobotConfig cfg;
+  try {
+    cfg = robot::app::load_sim_config("");
+  } catch (const robot::app::ConfigError& e) {
+    std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
+    return kExitConfig;
+  }
+  const robot::app::ReplayResult r = robot::app::replay(cfg, log);
+  std::fprintf(stderr, "robotd: replayed %.1f s of %s: odometry final error %.3f m, ATE %.3f m\n", r.duration_s,
+               args.replay_file.c_str(), r.odometry_final_error_m, r.odometry_ate_m);
+  if (!args.report_dir.empty()) {
+    ::mkdir(args.report_dir.c_str(), 0755);
+    std::FILE* f = std::fopen((args.report_dir + "/report.json").c_str(), "w");
+    if (!f) {
+      std::fprintf(stderr, "robotd: cannot write %s/report.json\n", args.report_dir.c_str());
+      return kExitRuntime;
+    }
+    std::fprintf(f, "%s\n", robot::app::replay_json(log, r).c_str());
+    std::fclose(f);
+  }
+  return kExitOk;
 }
 
 }  // namespace
@@ -102,6 +140,7 @@ int main(int argc, char** argv) {
   // First, so that a stop request during start-up is honoured rather than killing the process.
   const std::atomic<bool>& stop = robot::app::install_stop_signals();
   const Args args = parse_args(argc, argv);
+  if (!args.replay_file.empty()) return run_replay(args);
   robot::app::RobotConfig cfg;
   try {
     if (args.sim) {

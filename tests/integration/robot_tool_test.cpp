@@ -83,3 +83,39 @@ TEST(RobotTool, InfoOnGarbageOrMissingFilesExitsTwo) {
   EXPECT_NE(g.err.find("not an MCAP file"), std::string::npos) << g.err;
   EXPECT_EQ(run_args({ROBOT_BIN, "info", dir + "/missing.mcap"}).exit_code, 2);
 }
+
+TEST(RobotTool, RecordThenReplayMeasuresOdometryDeterministically) {
+  const std::string dir = robot::test::make_temp_dir("replay");
+  const std::string mcap = dir + "/sq.mcap";
+  // robotd records its own run; robot replays it.
+  const auto rec = run_args({ROBOTD_BIN, "--sim", "--duration", "12", "--record", mcap, "--quiet"});
+  ASSERT_EQ(rec.exit_code, 0) << rec.err;
+  const auto info = JsonParser::parse(last_line(run_args({ROBOT_BIN, "info", mcap, "--json"}).out));
+  EXPECT_FALSE(info["truncated"].b);
+  bool saw_wheels = false, saw_truth = false;
+  for (const auto& c : info["channels"].arr) {
+    saw_wheels |= c["topic"].str == "/wheels/joint_states" && c["messages"].num > 1000;
+    saw_truth |= c["topic"].str == "/ground_truth/odom";
+  }
+  EXPECT_TRUE(saw_wheels);
+  EXPECT_TRUE(saw_truth);
+  const auto a = run_args({ROBOT_BIN, "replay", mcap, "--json"});
+  const auto b = run_args({ROBOT_BIN, "replay", mcap, "--json"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);  // deterministic
+  const auto j = JsonParser::parse(last_line(a.out));
+  EXPECT_EQ(j["wheel_readings_used"].num, j["wheel_samples"].num);
+  ASSERT_EQ(j["odometry_final_error_m"].type, robot::test::Json::Type::Number);
+  EXPECT_LT(j["odometry_final_error_m"].num, 0.2);  // wheel odometry over ~6 m with 2 % slip noise
+  EXPECT_GT(j["odometry_distance_m"].num, 3.0);
+  const auto d = run_args({ROBOTD_BIN, "--replay", mcap, "--report", dir + "/r"});
+  EXPECT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_NE(robot::test::read_file(dir + "/r/report.json").find("odometry_final_error_m"), std::string::npos);
+}
+
+TEST(RobotTool, ReplayOfAFileWithoutWheelsExitsTwo) {
+  const std::string dir = robot::test::make_temp_dir("nowheels");
+  robot::test::write_file(dir + "/x.mcap", "garbage");
+  EXPECT_EQ(run_args({ROBOT_BIN, "replay", dir + "/x.mcap"}).exit_code, 2);
+  EXPECT_EQ(run_args({ROBOTD_BIN, "--replay", dir + "/x.mcap"}).exit_code, 2);
+}

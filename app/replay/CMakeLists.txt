@@ -1,0 +1,3 @@
+robot_library(replay
+  SOURCES replay_log.cpp replay_run.cpp
+  DEPS robot::recording robot::robotd_core)

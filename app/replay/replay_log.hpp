@@ -1,0 +1,32 @@
+#pragma once
+// A recording loaded for replay: the recorded sensor samples decoded back into HAL types, in time
+// order, and the recorded ground truth. (Replay lives in app/, beside the MCAP reader it uses,
+// rather than in hal_sim/, which must not depend on app/.)
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "drivers/hal/imu_sample.hpp"
+#include "drivers/hal/wheel_state.hpp"
+
+namespace robot::app {
+
+struct TruthPose {
+  std::int64_t timestamp_ns = 0;
+  double x_m = 0, y_m = 0, yaw_rad = 0;
+};
+
+struct ReplayLog {
+  std::string path;
+  std::vector<hal::WheelState> wheels;
+  std::vector<hal::ImuSample> imu;
+  std::vector<TruthPose> truth;  // /ground_truth/odom, if recorded
+  std::uint64_t images = 0, other_messages = 0, malformed = 0;
+  bool truncated = false;
+  std::int64_t first_ns = 0, last_ns = 0;
+};
+
+// Loads FILE.mcap. Returns an empty string or what is wrong with the file (it names the file).
+std::string load_replay_log(const std::string& path, ReplayLog& log);
+
+}  // namespace robot::app
