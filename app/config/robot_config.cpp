@@ -136,15 +136,28 @@ RobotConfig load_robot_config(const std::string& file) {
   return cfg;
 }
 
-void apply_scenario(RobotConfig& cfg, const std::string& scenario_file) {
+namespace {
+void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int depth) {
   ConfigMap root(load_yaml_file(scenario_file), scenario_file, "");
+  // `extends: NAME` starts from the scenario NAME.yaml beside this one, then applies this file
+  // over it (a repeat run of a taught route, say, with another start pose and lighting).
+  const std::string base = root.string("extends", "");
+  if (!base.empty()) {
+    if (depth >= 4) root.fail("extends", "scenarios extend each other too deeply (a cycle?)");
+    const std::string dir = scenario_file.substr(0, scenario_file.find_last_of('/') + 1);
+    apply_scenario_file(cfg, dir + base + ".yaml", depth + 1);
+  }
   cfg.scenario = root.required_string("name");
   root.string("description", "");
-  read_mission(root.map("mission", true), cfg, /*required=*/true);
+  read_mission(root.map("mission", base.empty()), cfg, /*required=*/base.empty());
   read_sim(root.map("sim"), cfg);
   read_sensors(root.map("sensors"), cfg.sensors);
-  cfg.world = sim::WorldSpec{};
-  read_world(root.map("world"), cfg.world);
+  if (base.empty() || root.has("world")) {
+    cfg.world = sim::WorldSpec{};
+    read_world(root.map("world"), cfg.world);
+  } else {
+    root.map("world").finish();
+  }
   {
     // A scenario may set the robot's speed limit (e.g. the corridor run at 0.6 m/s).
     ConfigMap m = root.map("limits");
@@ -152,8 +165,12 @@ void apply_scenario(RobotConfig& cfg, const std::string& scenario_file) {
     cfg.safety.max_speed_mps = std::max(cfg.safety.max_speed_mps, cfg.limits.max_speed_mps * 1.1);
     m.finish();
   }
+  if (root.has("lighting")) read_lighting(root, cfg.world.lighting);  // replaces the base world's lighting
   root.finish();
   cfg.sim.base.seed = cfg.sim.seed;
 }
+}  // namespace
+
+void apply_scenario(RobotConfig& cfg, const std::string& scenario_file) { apply_scenario_file(cfg, scenario_file, 0); }
 
 }  // namespace robot::app

@@ -191,16 +191,21 @@ void read_world(ConfigMap m, sim::WorldSpec& w) {
     e.finish();
     w.movers.push_back(s);
   }
+  read_lighting(m, w.lighting);
+  m.finish();
+}
+
+void read_lighting(ConfigMap& m, std::vector<sim::LightKey>& keys) {
+  keys.clear();
   for (ConfigMap& e : m.maps("lighting", 1000)) {
     sim::LightKey k;
     k.at_s = e.required_number("at_s", 0, kBig);
     k.gain = e.number("gain", 1.0, 0, 10);
     k.offset = e.number("offset", 0.0, -255, 255);
     e.finish();
-    if (!w.lighting.empty() && k.at_s < w.lighting.back().at_s) e.fail("at_s", "lighting keys must be in time order");
-    w.lighting.push_back(k);
+    if (!keys.empty() && k.at_s < keys.back().at_s) e.fail("at_s", "lighting keys must be in time order");
+    keys.push_back(k);
   }
-  m.finish();
 }
 
 void read_sensors(ConfigMap m, sim::SensorSpecs& s) {

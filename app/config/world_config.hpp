@@ -7,6 +7,8 @@
 namespace robot::app {
 
 void read_world(ConfigMap m, sim::WorldSpec& world);
+// The `lighting:` list of `parent` (keys in time order), replacing `keys`.
+void read_lighting(ConfigMap& parent, std::vector<sim::LightKey>& keys);
 // Reads over `sensors` (values already there are the defaults), so a scenario can override the robot.
 void read_sensors(ConfigMap m, sim::SensorSpecs& sensors);
 

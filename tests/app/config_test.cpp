@@ -62,7 +62,7 @@ TEST(RobotConfig, ShippedSimConfigAndScenariosLoad) {
 }
 
 TEST(RobotConfig, EveryShippedScenarioLoadsAndBuildsItsWorld) {
-  for (const char* name : {"square", "estop", "corridor", "follow", "teach_repeat", "tof_square", "arm", "patrol"}) {
+  for (const char* name : {"square", "estop", "corridor", "follow", "teach_repeat", "teach_repeat_repeat", "tof_square", "arm", "patrol"}) {
     auto cfg = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
     robot::app::apply_scenario(cfg, std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/" + name + ".yaml");
     EXPECT_EQ(cfg.scenario, name);

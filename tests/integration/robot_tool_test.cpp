@@ -119,3 +119,16 @@ TEST(RobotTool, ReplayOfAFileWithoutWheelsExitsTwo) {
   EXPECT_EQ(run_args({ROBOT_BIN, "replay", dir + "/x.mcap"}).exit_code, 2);
   EXPECT_EQ(run_args({ROBOTD_BIN, "--replay", dir + "/x.mcap"}).exit_code, 2);
 }
+
+TEST(RobotTool, SameSeedSameRecordingOtherSeedOtherRecording) {
+  const std::string dir = robot::test::make_temp_dir("det");
+  for (const char* seed : {"3", "3", "4"}) {
+    const std::string out = dir + "/" + seed + (robot::test::read_file(dir + "/3.mcap").empty() ? "" : "b") + ".mcap";
+    ASSERT_EQ(run_args({ROBOT_BIN, "sim", "corridor", "--seconds", "2", "--seed", seed, "--out", out}).exit_code, 0);
+  }
+  const std::string a = robot::test::read_file(dir + "/3.mcap"), b = robot::test::read_file(dir + "/3b.mcap");
+  const std::string c = robot::test::read_file(dir + "/4b.mcap");
+  ASSERT_GT(a.size(), 100000u);
+  EXPECT_TRUE(a == b);
+  EXPECT_FALSE(a == c);
+}
