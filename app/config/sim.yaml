@@ -2,7 +2,7 @@
 # Every key carries its unit; unknown keys and out-of-range values are errors.
 robot:
   name: sim-diffbot
-  scenario: square          # default scenario (hal_sim/scenarios/<name>.yaml)
+  scenario: patrol          # default scenario (hal_sim/scenarios/<name>.yaml): every sensor on
 
 base:
   driver: sim

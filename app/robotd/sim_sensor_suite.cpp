@@ -13,11 +13,17 @@ SimSensorSuite::SimSensorSuite(const RobotConfig& cfg, sim::SimWorld& world)
   ctx_.seed = cfg.sim.seed;
   const sim::SensorSpecs& s = cfg.sensors;
   if (s.mono.enabled) {
-    mono_ = std::make_unique<sim::SimCamera>(s.mono, ctx_);
+    sim::CameraSpec spec = s.mono;
+    spec.name = "mono_camera";
+    spec.device_id = 10;
+    mono_ = std::make_unique<sim::SimCamera>(spec, ctx_);
     add_loop(*mono_, "mono_camera", s.mono.rate_hz, world);
   }
   if (s.forward.enabled) {
-    forward_ = std::make_unique<sim::SimCamera>(s.forward, ctx_);
+    sim::CameraSpec spec = s.forward;
+    spec.name = "forward_camera";
+    spec.device_id = 11;
+    forward_ = std::make_unique<sim::SimCamera>(spec, ctx_);
     add_loop(*forward_, "forward_camera", s.forward.rate_hz, world);
   }
   if (s.stereo.enabled) {
