@@ -60,6 +60,8 @@ void read_camera(ConfigMap m, sim::CameraSpec& c) {
   c.hfov_rad = m.number("hfov_deg", c.hfov_rad / kDeg, 5, 170) * kDeg;
   c.rate_hz = m.number("rate_hz", c.rate_hz, 0.1, 500);
   c.noise_std = m.number("noise_std", c.noise_std, 0, 50);
+  c.exposure_s = m.number("exposure_s", c.exposure_s, 1e-5, 1);
+  c.motion_blur_samples = static_cast<int>(m.integer("motion_blur_samples", c.motion_blur_samples, 1, 32));
   const auto d = m.numbers("distortion_k1_k2_p1_p2_k3", 5, {c.k1, c.k2, c.p1, c.p2, c.k3}, -5, 5);
   c.k1 = d[0]; c.k2 = d[1]; c.p1 = d[2]; c.p2 = d[3]; c.k3 = d[4];
   c.mount = read_mount_fields(m, c.mount);

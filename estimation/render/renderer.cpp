@@ -317,13 +317,18 @@ void Renderer::remap() {
 
 void Renderer::to_grey(std::uint8_t* out, int stride_bytes, float gain, float offset, float noise_std,
                        std::uint64_t noise_seed) const {
+  to_grey(out_albedo_.data(), out, stride_bytes, gain, offset, noise_std, noise_seed);
+}
+
+void Renderer::to_grey(const float* albedo, std::uint8_t* out, int stride_bytes, float gain, float offset,
+                       float noise_std, std::uint64_t noise_seed) const {
   // Each row reads a contiguous run of the noise table from its own seeded start, so the loop
   // vectorises and the pattern never repeats within a frame.
   const std::size_t span = noise_.size() - static_cast<std::size_t>(k_.width);
   const float scale = gain * 255.0F;
   for (int y = 0; y < k_.height; ++y) {
     std::uint8_t* row = out + static_cast<std::ptrdiff_t>(y) * stride_bytes;
-    const float* a = out_albedo_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(k_.width);
+    const float* a = albedo + static_cast<std::size_t>(y) * static_cast<std::size_t>(k_.width);
     const float* nz = noise_.data() + static_cast<std::size_t>(mix(noise_seed * 0x100000001B3ULL + static_cast<std::uint64_t>(y)) % span);
     const float sigma = noise_std;
     for (int x = 0; x < k_.width; ++x) {

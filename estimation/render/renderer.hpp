@@ -41,6 +41,10 @@ class Renderer {
   // noise_seed picks the noise pattern (same seed, same noise: deterministic simulation).
   void to_grey(std::uint8_t* out, int stride_bytes, float gain, float offset, float noise_std,
                std::uint64_t noise_seed) const;
+  // The same from a caller's albedo image (width*height), e.g. several renders averaged over the
+  // exposure for motion blur.
+  void to_grey(const float* albedo, std::uint8_t* out, int stride_bytes, float gain, float offset, float noise_std,
+               std::uint64_t noise_seed) const;
 
   const CameraModel& camera() const { return camera_; }
   int width() const { return k_.width; }

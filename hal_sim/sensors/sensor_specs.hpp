@@ -16,6 +16,8 @@ struct CameraSpec {
   double rate_hz = 15;
   double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
   double noise_std = 1.5;   // grey levels
+  double exposure_s = 0.008;
+  int motion_blur_samples = 1;  // > 1: average this many renders across the exposure
   Mount mount;
   std::uint16_t device_id = 10;
 

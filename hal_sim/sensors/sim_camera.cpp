@@ -1,5 +1,8 @@
 #include "hal_sim/sensors/sim_camera.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace robot::sim {
 
 SensorTruth make_sensor_truth(hal::timestamp_ns t, std::uint32_t seq, const Eigen::Isometry3d& T) {
@@ -23,6 +26,7 @@ hal::Status SimCamera::configure() noexcept {
     renderer_.configure(spec_.intrinsics(), ctx_.scene->rects.size() + ctx_.actors->max_rects());
     renderer_.set_outputs(/*depth=*/true, /*incidence=*/false, /*object_ids=*/false);
     dynamic_.reserve(ctx_.actors->max_rects());
+    if (spec_.motion_blur_samples > 1) blur_.assign(static_cast<std::size_t>(spec_.width) * static_cast<std::size_t>(spec_.height), 0.0F);
     if (pool_.configure(4, static_cast<std::size_t>(spec_.width) * static_cast<std::size_t>(spec_.height)) != hal::Status::Ok)
       return hal::Status::InvalidArgument;
   } catch (const std::bad_alloc&) {
@@ -53,10 +57,26 @@ hal::Status SimCamera::read(hal::ImagePool::Lease& out) noexcept {
 void SimCamera::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
   if (state_ != hal::DeviceState::Active) return;
   const double t = ctx_.scenario_time_s(now);
-  dynamic_.clear();
-  ctx_.actors->rects_at(t, dynamic_);
   const Eigen::Isometry3d T_world_cam = world_to_base(truth.pose) * spec_.mount.base_to_optical();
-  renderer_.render(*ctx_.scene, dynamic_, T_world_cam);
+  const int n = std::max(1, spec_.motion_blur_samples);
+  if (n > 1) std::fill(blur_.begin(), blur_.end(), 0.0F);
+  for (int k = 0; k < n; ++k) {
+    // Sub-exposures spread over the exposure that ends at the frame time; the robot's pose is
+    // carried back along its current velocity and the actors are posed at each instant.
+    const double back = n > 1 ? spec_.exposure_s * (n - 1 - k) / (n - 1) : 0.0;
+    BasePose p = truth.pose;
+    p.yaw_rad -= truth.angular_radps * back;
+    p.x_m -= truth.linear_mps * std::cos(p.yaw_rad) * back;
+    p.y_m -= truth.linear_mps * std::sin(p.yaw_rad) * back;
+    dynamic_.clear();
+    ctx_.actors->rects_at(t - back, dynamic_);
+    renderer_.render(*ctx_.scene, dynamic_, world_to_base(p) * spec_.mount.base_to_optical());
+    if (n > 1) {
+      const std::vector<float>& a = renderer_.albedo();
+      const float w = 1.0F / static_cast<float>(n);
+      for (std::size_t i = 0; i < blur_.size(); ++i) blur_[i] += w * a[i];
+    }
+  }
 
   hal::ImagePool::Lease lease = pool_.acquire_for_write();
   if (!lease.valid()) return;  // every slot is being read: the frame is lost (counted by the pool)
@@ -67,8 +87,9 @@ void SimCamera::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcep
   f.device_id = spec_.device_id;
   f.image = {lease.bytes(), spec_.width, spec_.height, spec_.width, hal::PixelFormat::Mono8};
   const Light light = light_at(ctx_.lighting, t);
-  renderer_.to_grey(lease.bytes(), spec_.width, static_cast<float>(light.gain), static_cast<float>(light.offset),
-                    static_cast<float>(spec_.noise_std), ctx_.seed * 0x9E3779B97F4A7C15ULL + spec_.device_id * 1000003ULL + seq_);
+  const std::uint64_t noise_seed = ctx_.seed * 0x9E3779B97F4A7C15ULL + spec_.device_id * 1000003ULL + seq_;
+  renderer_.to_grey(n > 1 ? blur_.data() : renderer_.albedo().data(), lease.bytes(), spec_.width,
+                    static_cast<float>(light.gain), static_cast<float>(light.offset), static_cast<float>(spec_.noise_std), noise_seed);
   lease.commit();
   counters_.increment(Counter::Frames);
   if (pool_.dropped() != dropped_seen_) {

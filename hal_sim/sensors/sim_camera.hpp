@@ -41,6 +41,7 @@ class SimCamera final : public hal::CameraDevice {
   render::Renderer renderer_;
   hal::ImagePool pool_;
   std::vector<render::TexturedRect> dynamic_;
+  std::vector<float> blur_;  // exposure-averaged albedo when motion blur is on
   hal::SpscQueue<SensorTruth, 64> truth_out_;
   std::uint32_t seq_ = 0;
   std::uint64_t dropped_seen_ = 0;

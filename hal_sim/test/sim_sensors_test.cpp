@@ -183,3 +183,42 @@ TEST(WorldBuilder, MissingTexturesAndImagesAreErrors) {
     EXPECT_NE(std::string(e.what()).find("no_such_photo.png"), std::string::npos);
   }
 }
+
+TEST(SimCamera, MotionBlurSmearsAlongTheMotion) {
+  // A textured wall 2 m ahead; the robot turns fast, so a long exposure smears columns together.
+  sim::WorldSpec spec;
+  sim::TextureSpec t;
+  t.name = "tex";
+  t.procedural.size_px = 128;
+  t.procedural.seed = 9;
+  spec.textures.push_back(t);
+  spec.walls.push_back({{2.0, 20.0}, {2.0, -20.0}, 20.0, "tex"});
+  render::Scene scene = sim::build_world(spec);
+  sim::Actors actors(spec);
+  sim::SimContext ctx;
+  ctx.scene = &scene;
+  ctx.actors = &actors;
+  auto sharpness = [&](int samples) {
+    sim::CameraSpec c;
+    c.width = 160;
+    c.height = 120;
+    c.noise_std = 0;
+    c.exposure_s = 0.05;
+    c.motion_blur_samples = samples;
+    c.mount.z_m = 1.0;
+    sim::SimCamera cam(c, ctx);
+    EXPECT_EQ(cam.configure(), hal::Status::Ok);
+    EXPECT_EQ(cam.activate(), hal::Status::Ok);
+    sim::GroundTruth g;
+    g.angular_radps = 2.0;  // 0.1 rad during the exposure: about 16 px at this focal length
+    cam.capture(0, g);
+    hal::ImagePool::Lease lease;
+    EXPECT_EQ(cam.read(lease), hal::Status::Ok);
+    const auto& v = lease.meta().image;
+    double grad = 0;  // mean horizontal gradient: falls as the image smears sideways
+    for (int y = 0; y < v.height; ++y)
+      for (int x = 1; x < v.width; ++x) grad += std::abs(v.data[y * v.width + x] - v.data[y * v.width + x - 1]);
+    return grad / (v.width * v.height);
+  };
+  EXPECT_LT(sharpness(8), 0.6 * sharpness(1));
+}
