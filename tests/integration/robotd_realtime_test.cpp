@@ -32,9 +32,10 @@ TEST(RobotdRealtime, SigtermStopsTheRobotAndExitsZero) {
 }
 
 TEST(RobotdRealtime, SigintInLockstepAlsoStopsCleanly) {
-  // A long lockstep run, interrupted: it must stop, report, and exit 0.
+  // A long lockstep run, interrupted: it must stop, report, and exit 0. (The signal comes late
+  // enough for the process to have reached main: before that no handler can exist.)
   const std::string dir = robot::test::make_temp_dir("int");
-  const auto p = run_process({{ROBOTD_BIN, "--sim", "--duration", "1000000", "--report", dir, "--quiet"}, {}, 300, SIGINT, 60});
+  const auto p = run_process({{ROBOTD_BIN, "--sim", "--duration", "1000000", "--report", dir, "--quiet"}, {}, 1500, SIGINT, 60});
   EXPECT_EQ(p.exit_code, 0) << p.err;
   const auto j = JsonParser::parse(robot::test::read_file(dir + "/report.json"));
   EXPECT_TRUE(j["stopped_by_signal"].b);
