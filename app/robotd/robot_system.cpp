@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,7 +17,9 @@ namespace robot::app {
 
 namespace {
 std::size_t trajectory_capacity(const RobotConfig& cfg, const RunOptions& opt) {
-  const double seconds = opt.duration_s > 0 ? opt.duration_s : (opt.mode == ExecutionMode::Lockstep ? opt.max_sim_time_s : 3600.0);
+  // At most an hour of samples: a longer run keeps its newest hour (a ring), so memory stays bounded.
+  const double wanted = opt.duration_s > 0 ? opt.duration_s : (opt.mode == ExecutionMode::Lockstep ? opt.max_sim_time_s : 3600.0);
+  const double seconds = std::min(wanted, 3600.0);
   return static_cast<std::size_t>(std::ceil(seconds * cfg.housekeeping_loop.rate_hz)) + 16;
 }
 
