@@ -9,26 +9,16 @@ SimBaseDevice::SimBaseDevice(const SimBaseParams& p) : params_(p), noise_(p.seed
 hal::Status SimBaseDevice::configure() noexcept {
   if (params_.model.wheel_radius_m <= 0 || params_.model.wheel_separation_m <= 0) return hal::Status::InvalidArgument;
   model_.configure(params_.model, params_.seed, params_.start);
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
+  return configured();
 }
 
-hal::Status SimBaseDevice::activate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Active;
-  return hal::Status::Ok;
-}
-
-hal::Status SimBaseDevice::deactivate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
+void SimBaseDevice::on_deactivate() noexcept {
   hal::BaseCommand stop{};
   commands_.publish(stop);
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
 }
 
 hal::Status SimBaseDevice::write(const hal::BaseCommand& cmd) noexcept {
-  if (state_ != hal::DeviceState::Active) {
+  if (!active()) {
     counters_.increment(Counter::NotActiveWrites);
     return hal::Status::NotConfigured;
   }
@@ -38,7 +28,7 @@ hal::Status SimBaseDevice::write(const hal::BaseCommand& cmd) noexcept {
 }
 
 hal::Status SimBaseDevice::read(hal::WheelState& out) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   if (!readings_.read(out) || out.sequence == last_read_seq_) return hal::Status::NoData;
   last_read_seq_ = out.sequence;
   counters_.increment(Counter::Readings);
@@ -55,7 +45,7 @@ void SimBaseDevice::physics_step(hal::timestamp_ns now, double dt_s) noexcept {
     timed_out_ = true;  // the drive's own watchdog: no command, no motion
     counters_.increment(Counter::DriveTimeouts);
   }
-  const bool drive = active_cmd_.enable && !timed_out_ && state_ == hal::DeviceState::Active;
+  const bool drive = active_cmd_.enable && !timed_out_ && active();
   model_.step(dt_s, drive ? active_cmd_.wheel_rate_radps[0] : 0.0, drive ? active_cmd_.wheel_rate_radps[1] : 0.0);
 
   const DiffDriveTruth& t = model_.truth();

@@ -9,6 +9,7 @@
 #include "drivers/hal/counters.hpp"
 #include "drivers/hal/device.hpp"
 #include "drivers/hal/mailbox.hpp"
+#include "hal_sim/sim_device.hpp"
 #include "hal_sim/diff_drive_model.hpp"
 
 namespace robot::sim {
@@ -22,7 +23,7 @@ struct SimBaseParams {
   std::uint16_t device_id = 1;
 };
 
-class SimBaseDevice final : public hal::BaseDevice {
+class SimBaseDevice final : public SimDevice<hal::BaseDevice> {
  public:
   enum class Counter : std::uint8_t { Commands, Readings, DriveTimeouts, NotActiveWrites, kCount };
 
@@ -30,9 +31,6 @@ class SimBaseDevice final : public hal::BaseDevice {
 
   const char* name() const noexcept override { return "sim_base"; }
   hal::Status configure() noexcept override;
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override;
-  hal::DeviceState state() const noexcept override { return state_; }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status write(const hal::BaseCommand& cmd) noexcept override;
   hal::Status read(hal::WheelState& out) noexcept override;
@@ -43,10 +41,10 @@ class SimBaseDevice final : public hal::BaseDevice {
   const DiffDriveModelParams& params_model() const { return params_.model; }
 
  private:
+  void on_deactivate() noexcept override;  // a stop command: the drives halt
   SimBaseParams params_;
   DiffDriveModel model_;
   SimRng noise_;
-  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
   hal::Mailbox<hal::BaseCommand> commands_;    // base I/O loop -> physics
   hal::Mailbox<hal::WheelState> readings_;     // physics -> base I/O loop
   hal::BaseCommand active_cmd_{};

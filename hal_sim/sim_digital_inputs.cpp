@@ -2,14 +2,8 @@
 
 namespace robot::sim {
 
-hal::Status SimDigitalInputs::activate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Active;
-  return hal::Status::Ok;
-}
-
 hal::Status SimDigitalInputs::read(hal::DigitalInputs& out) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   out.timestamp_ns = now_.load(std::memory_order_relaxed);
   out.sequence = ++seq_;
   out.estop_pressed = estop_.load(std::memory_order_relaxed);

@@ -5,16 +5,14 @@
 
 #include "drivers/hal/counters.hpp"
 #include "drivers/hal/device.hpp"
+#include "hal_sim/sim_device.hpp"
 
 namespace robot::sim {
 
-class SimDigitalInputs final : public hal::DigitalInputDevice {
+class SimDigitalInputs final : public SimDevice<hal::DigitalInputDevice> {
  public:
   const char* name() const noexcept override { return "sim_inputs"; }
-  hal::Status configure() noexcept override { state_ = hal::DeviceState::Configured; return hal::Status::Ok; }
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override { state_ = hal::DeviceState::Configured; return hal::Status::Ok; }
-  hal::DeviceState state() const noexcept override { return state_; }
+  hal::Status configure() noexcept override { return configured(); }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status read(hal::DigitalInputs& out) noexcept override;
 
@@ -22,7 +20,6 @@ class SimDigitalInputs final : public hal::DigitalInputDevice {
   void set_time(hal::timestamp_ns now) noexcept { now_.store(now, std::memory_order_relaxed); }
 
  private:
-  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
   std::atomic<bool> estop_{false};
   std::atomic<hal::timestamp_ns> now_{0};
   std::uint32_t seq_ = 0;

@@ -32,30 +32,17 @@ hal::Status SimCamera::configure() noexcept {
   } catch (const std::bad_alloc&) {
     return hal::Status::Fault;
   }
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
-}
-
-hal::Status SimCamera::activate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Active;
-  return hal::Status::Ok;
-}
-
-hal::Status SimCamera::deactivate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
+  return configured();
 }
 
 hal::Status SimCamera::read(hal::ImagePool::Lease& out) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   out = pool_.acquire_oldest();
   return out.valid() ? hal::Status::Ok : hal::Status::NoData;
 }
 
 void SimCamera::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
-  if (state_ != hal::DeviceState::Active) return;
+  if (!active()) return;
   const double t = ctx_.scenario_time_s(now);
   const Eigen::Isometry3d T_world_cam = world_to_base(truth.pose) * spec_.mount.base_to_optical();
   const int n = std::max(1, spec_.motion_blur_samples);

@@ -6,6 +6,7 @@
 
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/counters.hpp"
+#include "hal_sim/sim_device.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "estimation/render/renderer.hpp"
 #include "hal_sim/sensors/sensor_specs.hpp"
@@ -14,16 +15,13 @@
 
 namespace robot::sim {
 
-class SimCamera final : public hal::CameraDevice {
+class SimCamera final : public SimDevice<hal::CameraDevice> {
  public:
   enum class Counter : std::uint8_t { Frames, Dropped, kCount };
   SimCamera(const CameraSpec& spec, const SimContext& ctx);
 
   const char* name() const noexcept override { return spec_.name.c_str(); }
   hal::Status configure() noexcept override;
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override;
-  hal::DeviceState state() const noexcept override { return state_; }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status read(hal::ImagePool::Lease& out) noexcept override;
 
@@ -37,7 +35,6 @@ class SimCamera final : public hal::CameraDevice {
  private:
   CameraSpec spec_;
   SimContext ctx_;
-  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
   render::Renderer renderer_;
   hal::ImagePool pool_;
   std::vector<render::TexturedRect> dynamic_;

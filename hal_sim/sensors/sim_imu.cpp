@@ -15,29 +15,16 @@ hal::Status SimImu::configure() noexcept {
   if (spec_.rate_hz <= 0) return hal::Status::InvalidArgument;
   for (double& b : gyro_bias_) b = spec_.gyro_bias_initial * rng_.normal();
   for (double& b : accel_bias_) b = 0.02 * rng_.normal();
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
-}
-
-hal::Status SimImu::activate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Active;
-  return hal::Status::Ok;
-}
-
-hal::Status SimImu::deactivate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
+  return configured();
 }
 
 hal::Status SimImu::read(hal::ImuSample& out) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   return queue_.try_pop(out) ? hal::Status::Ok : hal::Status::NoData;
 }
 
 void SimImu::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
-  if (state_ != hal::DeviceState::Active) return;
+  if (!active()) return;
   const double dt = last_ns_ < 0 ? 1.0 / spec_.rate_hz : hal::to_seconds(now - last_ns_);
   // The rate the sensor reports is the mean over its sample interval: the yaw change divided by the
   // interval, so integrating the (noise-free) gyro reproduces the true heading exactly.

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "drivers/hal/counters.hpp"
+#include "hal_sim/sim_device.hpp"
 #include "drivers/hal/device.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "hal_sim/sensors/sensor_specs.hpp"
@@ -13,15 +14,12 @@
 
 namespace robot::sim {
 
-class SimImu final : public hal::ImuDevice {
+class SimImu final : public SimDevice<hal::ImuDevice> {
  public:
   enum class Counter : std::uint8_t { Samples, Overflows, Saturated, kCount };
   SimImu(const ImuSpec& spec, std::uint64_t seed);
   const char* name() const noexcept override { return spec_.name.c_str(); }
   hal::Status configure() noexcept override;
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override;
-  hal::DeviceState state() const noexcept override { return state_; }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status read(hal::ImuSample& out) noexcept override;
 
@@ -33,7 +31,6 @@ class SimImu final : public hal::ImuDevice {
  private:
   ImuSpec spec_;
   SimRng rng_;
-  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
   hal::SpscQueue<hal::ImuSample, 512> queue_;
   double gyro_bias_[3] = {0, 0, 0};
   double accel_bias_[3] = {0, 0, 0};

@@ -24,30 +24,17 @@ hal::Status SimStereoCamera::configure() noexcept {
   } catch (const std::bad_alloc&) {
     return hal::Status::Fault;
   }
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
-}
-
-hal::Status SimStereoCamera::activate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Active;
-  return hal::Status::Ok;
-}
-
-hal::Status SimStereoCamera::deactivate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
+  return configured();
 }
 
 hal::Status SimStereoCamera::read(hal::StereoPool::Lease& out) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   out = pool_.acquire_oldest();
   return out.valid() ? hal::Status::Ok : hal::Status::NoData;
 }
 
 void SimStereoCamera::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
-  if (state_ != hal::DeviceState::Active) return;
+  if (!active()) return;
   const double t = ctx_.scenario_time_s(now);
   dynamic_.clear();
   ctx_.actors->rects_at(t, dynamic_);

@@ -6,6 +6,7 @@
 
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/counters.hpp"
+#include "hal_sim/sim_device.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "estimation/render/renderer.hpp"
 #include "hal_sim/sensors/sensor_specs.hpp"
@@ -14,14 +15,11 @@
 
 namespace robot::sim {
 
-class SimStereoCamera final : public hal::StereoCameraDevice {
+class SimStereoCamera final : public SimDevice<hal::StereoCameraDevice> {
  public:
   SimStereoCamera(const StereoSpec& spec, const SimContext& ctx);
   const char* name() const noexcept override { return spec_.name.c_str(); }
   hal::Status configure() noexcept override;
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override;
-  hal::DeviceState state() const noexcept override { return state_; }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status read(hal::StereoPool::Lease& out) noexcept override;
 
@@ -33,7 +31,6 @@ class SimStereoCamera final : public hal::StereoCameraDevice {
  private:
   StereoSpec spec_;
   SimContext ctx_;
-  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
   render::Renderer left_, right_;
   hal::StereoPool pool_;
   std::vector<render::TexturedRect> dynamic_;

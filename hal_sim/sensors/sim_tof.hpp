@@ -9,6 +9,7 @@
 
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/counters.hpp"
+#include "hal_sim/sim_device.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "estimation/render/renderer.hpp"
 #include "hal_sim/sensors/sensor_specs.hpp"
@@ -20,15 +21,12 @@ namespace robot::sim {
 
 constexpr double kSpeedOfLight = 299'792'458.0;
 
-class SimTof final : public hal::TofDevice {
+class SimTof final : public SimDevice<hal::TofDevice> {
  public:
   enum class Counter : std::uint8_t { Frames, InvalidPixels, DistortedFrames, kCount };
   SimTof(const TofSpec& spec, const SimContext& ctx);
   const char* name() const noexcept override { return spec_.name.c_str(); }
   hal::Status configure() noexcept override;
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override;
-  hal::DeviceState state() const noexcept override { return state_; }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status read(hal::TofPool::Lease& out) noexcept override;
 
@@ -43,7 +41,6 @@ class SimTof final : public hal::TofDevice {
  private:
   TofSpec spec_;
   SimContext ctx_;
-  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
   render::Renderer renderer_;
   hal::TofPool pool_;
   std::vector<render::TexturedRect> dynamic_;
