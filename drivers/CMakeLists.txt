@@ -1,2 +1,3 @@
 # drivers/hal is the floor; device families get a folder each as they arrive.
 add_subdirectory(hal)
+add_subdirectory(xsens)

@@ -1,0 +1,94 @@
+#include "drivers/xsens/mtdata2.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "drivers/xsens/xbus.hpp"
+
+using namespace robot::drivers::xsens;
+
+namespace {
+// An MTData2 frame typed in from the protocol description: XDI (BE16), size, big-endian values.
+std::vector<std::uint8_t> handmade_frame() {
+  const std::vector<std::uint8_t> payload = {
+      0x10, 0x20, 0x02, 0x00, 0x2A,                                // PacketCounter = 42
+      0x10, 0x60, 0x04, 0x00, 0x01, 0x86, 0xA0,                    // SampleTimeFine = 100000 (10 s)
+      0x20, 0x10, 0x10, 0x3F, 0x80, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,              // Quaternion float32 ENU (1, 0, 0, 0)
+      0x80, 0x20, 0x0C, 0x3F, 0x00, 0x00, 0x00, 0xBF, 0x80, 0x00, 0x00,
+      0x3E, 0x80, 0x00, 0x00,                                      // RateOfTurn (0.5, -1.0, 0.25) rad/s
+      0x40, 0x20, 0x0C, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+      0x41, 0x1C, 0xF5, 0xC3,                                      // Acceleration (0, 0, 9.81) m/s^2
+      0x08, 0x10, 0x04, 0x41, 0xC8, 0x00, 0x00,                    // Temperature 25 C: not used, skipped
+  };
+  std::vector<std::uint8_t> frame = {0xFA, 0xFF, 0x36, static_cast<std::uint8_t>(payload.size())};
+  frame.insert(frame.end(), payload.begin(), payload.end());
+  std::uint8_t sum = 0;  // checksum by its definition: BID .. CHECKSUM sums to zero
+  for (std::size_t i = 1; i < frame.size(); ++i) sum = static_cast<std::uint8_t>(sum + frame[i]);
+  frame.push_back(static_cast<std::uint8_t>(0x100 - sum));
+  return frame;
+}
+}  // namespace
+
+TEST(MtData2, DecodesAHandTypedFrame) {
+  XbusParser p;
+  XbusMessage m;
+  bool got = false;
+  for (std::uint8_t b : handmade_frame()) got |= p.push(b, m);
+  ASSERT_TRUE(got);
+  ASSERT_EQ(m.mid, kMtData2);
+  MtData2 d;
+  ASSERT_TRUE(decode_mtdata2(m.data, m.length, d));
+  EXPECT_EQ(d.packet_counter, 42);
+  EXPECT_EQ(d.sample_time_fine, 100000u);
+  EXPECT_DOUBLE_EQ(d.quaternion_wxyz[0], 1.0);
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[0], 0.5);
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[1], -1.0);
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[2], 0.25);
+  EXPECT_NEAR(d.acceleration_mps2[2], 9.81, 1e-6);
+  EXPECT_EQ(d.unknown_items, 1u);
+  EXPECT_EQ(d.coordinates, CoordinateSystem::Enu);
+}
+
+TEST(MtData2, FixedPointAndDoubleFormats) {
+  const std::vector<std::uint8_t> payload = {
+      0x80, 0x22, 0x12, 0x80, 0x00, 0x00, 0x00, 0x00, 0x01,   // fp1632: 1.5
+      0x00, 0x00, 0x00, 0x00, 0xFF, 0xFF,                     // fp1632: -1.0
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00,                     // fp1632: 0
+      0x40, 0x21, 0x0C, 0xFF, 0xD8, 0x00, 0x00,               // fp1220: -2.5
+      0x00, 0x10, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,         // fp1220: 1.0, 0
+  };
+  MtData2 d;
+  ASSERT_TRUE(decode_mtdata2(payload.data(), payload.size(), d));
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[0], 1.5);
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[1], -1.0);
+  EXPECT_DOUBLE_EQ(d.acceleration_mps2[0], -2.5);
+  EXPECT_DOUBLE_EQ(d.acceleration_mps2[1], 1.0);
+  const std::vector<std::uint8_t> dbl = {0x80, 0x23, 0x18, 0x3F, 0xF0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                         0xC0, 0x00, 0, 0, 0, 0, 0, 0};
+  ASSERT_TRUE(decode_mtdata2(dbl.data(), dbl.size(), d));
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[0], 1.0);
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[2], -2.0);
+}
+
+TEST(MtData2, NedOutputIsConvertedToRep103) {
+  const std::vector<std::uint8_t> payload = {0x80, 0x24, 0x0C, 0, 0, 0, 0, 0, 0, 0, 0, 0x3F, 0x80, 0, 0,  // NED z = 1
+                                             0x40, 0x24, 0x0C, 0, 0, 0, 0, 0, 0, 0, 0, 0xC1, 0x1C, 0xF5, 0xC3};  // NED: -g down
+  MtData2 d;
+  ASSERT_TRUE(decode_mtdata2(payload.data(), payload.size(), d));
+  EXPECT_EQ(d.coordinates, CoordinateSystem::Ned);
+  to_rep103(d);
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[2], -1.0);  // turning right about "down" is turning clockwise about up
+  EXPECT_NEAR(d.acceleration_mps2[2], 9.81, 1e-6);
+}
+
+TEST(MtData2, MalformedPayloadsAreRejected) {
+  MtData2 d;
+  const std::vector<std::uint8_t> overrun = {0x10, 0x20, 0x05, 0x00};
+  EXPECT_FALSE(decode_mtdata2(overrun.data(), overrun.size(), d));
+  const std::vector<std::uint8_t> wrong_size = {0x80, 0x20, 0x08, 0, 0, 0, 0, 0, 0, 0, 0};
+  EXPECT_FALSE(decode_mtdata2(wrong_size.data(), wrong_size.size(), d));
+  const std::vector<std::uint8_t> stub = {0x10};
+  EXPECT_FALSE(decode_mtdata2(stub.data(), stub.size(), d));
+}
