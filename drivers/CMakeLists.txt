@@ -1,3 +1,4 @@
 # drivers/hal is the floor; device families get a folder each as they arrive.
 add_subdirectory(hal)
+add_subdirectory(serial)
 add_subdirectory(xsens)
