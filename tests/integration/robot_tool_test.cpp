@@ -59,8 +59,11 @@ TEST(RobotTool, RecordingCutOffBySigkillStaysReadable) {
   const std::string out = robot::test::make_temp_dir("kill") + "/cut.mcap";
   robot::test::RunSpec spec;
   spec.argv = {ROBOT_BIN, "sim", "corridor", "--seconds", "300", "--out", out};
-  spec.signal_after_ms = 2500;
+  spec.signal_when_file = out;  // killed once a few chunks are on disk, wherever the next one stands
+  spec.signal_when_file_bytes = 3 << 20;
+  spec.signal_after_ms = 1;
   spec.signal = SIGKILL;
+  spec.timeout_s = 600;
   const auto killed = run_process(spec);
   ASSERT_EQ(killed.term_signal, SIGKILL) << "the recording finished before it could be cut off";
   const auto info = run_args({ROBOT_BIN, "info", out, "--json"});
@@ -88,7 +91,7 @@ TEST(RobotTool, RecordThenReplayMeasuresOdometryDeterministically) {
   const std::string dir = robot::test::make_temp_dir("replay");
   const std::string mcap = dir + "/sq.mcap";
   // robotd records its own run; robot replays it.
-  const auto rec = run_args({ROBOTD_BIN, "--sim", "--duration", "12", "--record", mcap, "--quiet"});
+  const auto rec = run_args({ROBOTD_BIN, "--sim", "square", "--duration", "12", "--record", mcap, "--quiet"});
   ASSERT_EQ(rec.exit_code, 0) << rec.err;
   const auto info = JsonParser::parse(last_line(run_args({ROBOT_BIN, "info", mcap, "--json"}).out));
   EXPECT_FALSE(info["truncated"].b);

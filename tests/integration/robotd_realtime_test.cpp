@@ -11,7 +11,7 @@ using robot::test::run_process;
 
 TEST(RobotdRealtime, ReportsWallClockLatenessPercentiles) {
   const std::string dir = robot::test::make_temp_dir("rt");
-  const auto p = run_args({ROBOTD_BIN, "--sim", "--realtime", "--duration", "2", "--report", dir, "--quiet"});
+  const auto p = run_args({ROBOTD_BIN, "--sim", "square", "--realtime", "--duration", "2", "--report", dir, "--quiet"});
   ASSERT_EQ(p.exit_code, 0) << p.err;
   const auto j = JsonParser::parse(robot::test::read_file(dir + "/report.json"));
   EXPECT_EQ(j["mode"].str, "realtime");
@@ -25,17 +25,26 @@ TEST(RobotdRealtime, ReportsWallClockLatenessPercentiles) {
 }
 
 TEST(RobotdRealtime, SigtermStopsTheRobotAndExitsZero) {
-  const auto p = run_process({{ROBOTD_BIN, "--sim", "--realtime", "--quiet"}, {}, 1500, SIGTERM, 30});
+  robot::test::RunSpec spec;
+  spec.argv = {ROBOTD_BIN, "--sim", "square", "--realtime", "--quiet"};
+  spec.signal_when_stderr_has = "robotd: simulating";  // running, handlers long installed
+  spec.signal_after_ms = 500;
+  spec.signal = SIGTERM;
+  const auto p = run_process(spec);
   EXPECT_EQ(p.exit_code, 0) << p.err;
   EXPECT_NE(p.err.find("on signal"), std::string::npos) << p.err;
   EXPECT_NE(p.err.find("zero command sent to the base"), std::string::npos) << p.err;
 }
 
 TEST(RobotdRealtime, SigintInLockstepAlsoStopsCleanly) {
-  // A long lockstep run, interrupted: it must stop, report, and exit 0. (The signal comes late
-  // enough for the process to have reached main: before that no handler can exist.)
+  // A long lockstep run, interrupted: it must stop, report, and exit 0.
   const std::string dir = robot::test::make_temp_dir("int");
-  const auto p = run_process({{ROBOTD_BIN, "--sim", "--duration", "1000000", "--report", dir, "--quiet"}, {}, 1500, SIGINT, 60});
+  robot::test::RunSpec spec;
+  spec.argv = {ROBOTD_BIN, "--sim", "square", "--duration", "1000000", "--report", dir, "--quiet"};
+  spec.signal_when_stderr_has = "robotd: simulating";
+  spec.signal_after_ms = 200;
+  spec.signal = SIGINT;
+  const auto p = run_process(spec);
   EXPECT_EQ(p.exit_code, 0) << p.err;
   const auto j = JsonParser::parse(robot::test::read_file(dir + "/report.json"));
   EXPECT_TRUE(j["stopped_by_signal"].b);

@@ -32,8 +32,10 @@ SimRun run_sim(std::vector<std::string> extra) {
 }
 }  // namespace
 
+// The Foundation targets on the sensor-less square mission (fast in sanitizer builds too); the
+// default patrol scenario, with every sensor rendering, has its own test below.
 TEST(RobotdSim, SixtySecondMissionMeetsTheFoundationTargets) {
-  const SimRun r = run_sim({"--duration", "60"});
+  const SimRun r = run_sim({"square", "--duration", "60"});
   ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
   const Json& j = r.report;
   EXPECT_EQ(j["mode"].str, "lockstep");
@@ -74,17 +76,17 @@ static std::string without_rss(const std::string& report) { return report; }
 #endif
 
 TEST(RobotdSim, SameSeedGivesByteIdenticalReports) {
-  const SimRun a = run_sim({"--duration", "20", "--seed", "7"});
-  const SimRun b = run_sim({"--duration", "20", "--seed", "7"});
+  const SimRun a = run_sim({"square", "--duration", "20", "--seed", "7"});
+  const SimRun b = run_sim({"square", "--duration", "20", "--seed", "7"});
   ASSERT_EQ(a.proc.exit_code, 0) << a.proc.err;
   ASSERT_FALSE(a.report_text.empty());
   EXPECT_EQ(without_rss(a.report_text), without_rss(b.report_text));
-  const SimRun c = run_sim({"--duration", "20", "--seed", "8"});
+  const SimRun c = run_sim({"square", "--duration", "20", "--seed", "8"});
   EXPECT_NE(a.report["distance_travelled_m"].num, c.report["distance_travelled_m"].num);
 }
 
 TEST(RobotdSim, WithoutDurationStopsWhenTheMissionIsDone) {
-  const SimRun r = run_sim({});
+  const SimRun r = run_sim({"square"});
   ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
   EXPECT_TRUE(r.report.at("mission.complete").b);
   EXPECT_LT(r.report["sim_time_s"].num, r.report.at("mission.time_s").num + 2.5);
@@ -99,6 +101,15 @@ TEST(RobotdSim, EStopStopsTheRobotAndLatches) {
   EXPECT_FALSE(r.report.at("mission.complete").b);
   // Pressed at 5 s while driving at up to 0.6 m/s: it went no further than ~3 m, then stayed.
   EXPECT_LT(r.report["distance_travelled_m"].num, 3.3);
+}
+
+TEST(RobotdSim, DefaultPatrolRunsEverySensorWithoutAllocating) {
+  const SimRun r = run_sim({"--duration", "6"});
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  EXPECT_EQ(r.report["scenario"].str, "patrol");
+  for (const char* s : {"mono_camera", "forward_camera", "stereo", "tof", "imu"}) EXPECT_TRUE(r.report.at("sensors").has(s)) << s;
+  EXPECT_EQ(r.report.at("sensors.tof.frames").num, 151.0);  // 25 Hz over 6 s, both ends included
+  EXPECT_EQ(r.report.at("control_loop.allocations_after_warmup").num, 0.0);
 }
 
 TEST(RobotdSim, WritesAPlotNextToTheReport) {

@@ -1,6 +1,7 @@
 #include "tests/support/run_process.hpp"
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -52,13 +53,28 @@ ProcessResult run_process(const RunSpec& spec) {
   }
   ProcessResult r;
   const auto start = std::chrono::steady_clock::now();
+  auto armed_at = start;
+  bool armed = spec.signal_when_stderr_has.empty() && spec.signal_when_file.empty();
   bool signalled = false;
   int status = 0;
   while (true) {
     const pid_t w = waitpid(pid, &status, WNOHANG);
     if (w == pid) break;
-    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
-    if (spec.signal_after_ms > 0 && !signalled && ms >= spec.signal_after_ms) {
+    const auto now = std::chrono::steady_clock::now();
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now - start).count();
+    if (!armed) {
+      // Time-based signals race the program's start-up on a loaded machine: wait for a sign of life.
+      const bool err_ok = spec.signal_when_stderr_has.empty() || read_file(err_path).find(spec.signal_when_stderr_has) != std::string::npos;
+      struct stat st {};
+      const bool file_ok = spec.signal_when_file.empty() ||
+                           (::stat(spec.signal_when_file.c_str(), &st) == 0 && st.st_size > spec.signal_when_file_bytes);
+      if (err_ok && file_ok) {
+        armed = true;
+        armed_at = now;
+      }
+    }
+    const auto since_armed = std::chrono::duration_cast<std::chrono::milliseconds>(now - armed_at).count();
+    if (spec.signal_after_ms > 0 && armed && !signalled && since_armed >= spec.signal_after_ms) {
       kill(pid, spec.signal);
       signalled = true;
     }

@@ -15,9 +15,12 @@ struct ProcessResult {
 struct RunSpec {
   std::vector<std::string> argv;
   std::vector<std::string> env;  // extra NAME=VALUE entries
-  int signal_after_ms = 0;       // 0: none
+  int signal_after_ms = 0;       // 0: none (counted from when the conditions below are met)
   int signal = 15;
   int timeout_s = 120;
+  std::string signal_when_stderr_has;  // wait for this text on stderr before counting signal_after_ms
+  std::string signal_when_file;        // ... and/or for this file to grow past signal_when_file_bytes
+  long long signal_when_file_bytes = 0;
 };
 
 ProcessResult run_process(const RunSpec& spec);
