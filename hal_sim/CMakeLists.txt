@@ -4,6 +4,9 @@ robot_library(hal_sim
           sensors/sim_camera.cpp sensors/sim_stereo_camera.cpp sensors/sim_tof.cpp sensors/sim_imu.cpp
   DEPS robot::hal robot::estimation_render
   PRIVATE_DEPS OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+# Byte-level twins of real devices, for the drivers' seams (pty, socketpair).
+robot_library(hal_sim_twins SOURCES twins/mti_twin.cpp DEPS robot::hal_sim robot::driver_xsens)
+
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)
 endif()

@@ -1,0 +1,212 @@
+#include "drivers/xsens/xsens_mti.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace robot::drivers::xsens {
+
+XsensMti::XsensMti(const MtiParams& p, const hal::Clock& clock) : p_(p), clock_(clock) {}
+
+hal::Status XsensMti::configure() noexcept {
+  if (!serial::SerialPort::baud_supported(p_.baud) || p_.rate_hz <= 0 || p_.rate_hz > 2000) return hal::Status::InvalidArgument;
+  dev_state_ = hal::DeviceState::Configured;
+  return hal::Status::Ok;
+}
+
+hal::Status XsensMti::activate() noexcept {
+  if (dev_state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
+  dev_state_ = hal::DeviceState::Active;
+  next_open_ = clock_.now();
+  enter(State::Closed);
+  poll();
+  return hal::Status::Ok;
+}
+
+hal::Status XsensMti::deactivate() noexcept {
+  if (port_.is_open()) send(kGoToConfig);  // leave the device quiet
+  port_.close();
+  enter(State::Closed);
+  dev_state_ = hal::DeviceState::Configured;
+  return hal::Status::Ok;
+}
+
+void XsensMti::send(std::uint8_t mid, const std::uint8_t* data, std::uint16_t len) noexcept {
+  std::uint8_t frame[64];
+  const std::size_t n = xbus_encode(mid, data, len, frame, sizeof frame);
+  if (n && port_.write(frame, n) == hal::Status::Unavailable) counters_.increment(Counter::Disconnects);
+}
+
+void XsensMti::enter(State s) noexcept {
+  state_ = s;
+  state_since_ = clock_.now();
+  attempts_ = 0;
+  if (s != State::Closed && s != State::Measuring) request_for(s);
+  if (s == State::Measuring) {
+    last_data_ = clock_.now();
+    have_counter_ = false;
+  }
+}
+
+void XsensMti::request_for(State s) noexcept {
+  ++attempts_;
+  state_since_ = clock_.now();
+  switch (s) {
+    case State::GoToConfig: send(kGoToConfig); break;
+    case State::ReqDid: send(kReqDid); break;
+    case State::ReqProductCode: send(kReqProductCode); break;
+    case State::SetOutput: {
+      // (XDI, rate) pairs, big-endian; 0xFFFF = with every packet.
+      const auto r = static_cast<std::uint16_t>(p_.rate_hz);
+      const std::uint16_t cfg[10] = {kXdiPacketCounter, 0xFFFF, kXdiSampleTimeFine, 0xFFFF, kXdiQuaternion, r,
+                                     kXdiRateOfTurn,    r,      kXdiAcceleration,   r};
+      std::uint8_t data[20];
+      for (int i = 0; i < 10; ++i) {
+        data[2 * i] = static_cast<std::uint8_t>(cfg[i] >> 8);
+        data[2 * i + 1] = static_cast<std::uint8_t>(cfg[i] & 0xFF);
+      }
+      send(kSetOutputConfiguration, data, sizeof data);
+      break;
+    }
+    case State::GoToMeasurement: send(kGoToMeasurement); break;
+    default: break;
+  }
+}
+
+void XsensMti::restart() noexcept {
+  counters_.increment(Counter::Restarts);
+  port_.close();
+  time_.reset();
+  parser_.reset();
+  next_open_ = clock_.now() + hal::from_seconds(p_.reopen_interval_s);
+  enter(State::Closed);
+}
+
+void XsensMti::poll() noexcept {
+  if (dev_state_ != hal::DeviceState::Active) return;
+  const hal::timestamp_ns now = clock_.now();
+  if (state_ == State::Closed) {
+    if (now < next_open_) return;
+    if (port_.open(p_.port, p_.baud) != hal::Status::Ok) {
+      next_open_ = now + hal::from_seconds(p_.reopen_interval_s);
+      return;
+    }
+    enter(State::GoToConfig);
+  }
+  std::uint8_t buf[512];
+  for (int rounds = 0; rounds < 8; ++rounds) {  // bounded work per poll
+    std::size_t n = 0;
+    const hal::Status s = port_.read(buf, sizeof buf, n, 0);
+    if (s == hal::Status::Unavailable) {
+      counters_.increment(Counter::Disconnects);
+      restart();
+      return;
+    }
+    if (s != hal::Status::Ok) break;
+    XbusMessage m;
+    for (std::size_t i = 0; i < n; ++i)
+      if (parser_.push(buf[i], m)) handle(m);
+    if (n < sizeof buf) break;
+  }
+  if (parser_.counters().bad_checksums != checksum_seen_) {
+    counters_.increment(Counter::ChecksumErrors, parser_.counters().bad_checksums - checksum_seen_);
+    checksum_seen_ = parser_.counters().bad_checksums;
+  }
+  if (state_ == State::Measuring) {
+    if (now - last_data_ > hal::from_seconds(p_.data_timeout_s)) {
+      counters_.increment(Counter::Timeouts);
+      enter(State::GoToConfig);  // reconfigure: the device may have been power-cycled
+    }
+  } else if (state_ != State::Closed && now - state_since_ > hal::from_seconds(p_.reply_timeout_s)) {
+    counters_.increment(Counter::Timeouts);
+    if (attempts_ >= p_.retries) {
+      restart();
+    } else {
+      request_for(state_);
+    }
+  }
+}
+
+void XsensMti::handle(const XbusMessage& m) noexcept {
+  if (m.mid == kError) {
+    counters_.increment(Counter::DeviceErrors);
+    return;
+  }
+  if (m.mid == kMtData2) {
+    if (state_ == State::Measuring || state_ == State::GoToConfig) on_mtdata2(m);
+    return;
+  }
+  switch (state_) {
+    case State::GoToConfig:
+      if (m.mid == kGoToConfigAck) enter(State::ReqDid);
+      break;
+    case State::ReqDid:
+      if (m.mid == kDeviceId && m.length >= 4) {
+        device_serial_ = (static_cast<std::uint32_t>(m.data[0]) << 24) | (static_cast<std::uint32_t>(m.data[1]) << 16) |
+                         (static_cast<std::uint32_t>(m.data[2]) << 8) | m.data[3];
+        enter(State::ReqProductCode);
+      }
+      break;
+    case State::ReqProductCode:
+      if (m.mid == kProductCode) {
+        const std::size_t n = std::min<std::size_t>(m.length, sizeof product_ - 1);
+        std::memcpy(product_, m.data, n);
+        product_[n] = '\0';
+        enter(State::SetOutput);
+      }
+      break;
+    case State::SetOutput:
+      if (m.mid == kSetOutputConfigurationAck) enter(State::GoToMeasurement);
+      break;
+    case State::GoToMeasurement:
+      if (m.mid == kGoToMeasurementAck) enter(State::Measuring);
+      break;
+    default: break;
+  }
+}
+
+void XsensMti::on_mtdata2(const XbusMessage& m) noexcept {
+  MtData2 d;
+  if (!decode_mtdata2(m.data, m.length, d) || !d.has_rate_of_turn || !d.has_acceleration) {
+    counters_.increment(Counter::DecodeErrors);
+    return;
+  }
+  if (state_ != State::Measuring) return;  // left over from before GoToConfig took effect
+  to_rep103(d);
+  const hal::timestamp_ns now = clock_.now();
+  last_data_ = now;
+  if (d.has_packet_counter) {
+    if (have_counter_) {
+      const auto gap = static_cast<std::uint16_t>(d.packet_counter - last_counter_);
+      if (gap > 1) counters_.increment(Counter::DroppedPackets, gap - 1u);
+    }
+    last_counter_ = d.packet_counter;
+    have_counter_ = true;
+  }
+  hal::ImuSample s;
+  s.timestamp_ns = d.has_sample_time_fine ? time_.convert(d.sample_time_fine, now) : now;
+  s.sequence = ++seq_;
+  s.device_id = p_.device_id;
+  for (int i = 0; i < 3; ++i) {
+    s.rate_of_turn_radps[i] = d.rate_of_turn_radps[i];
+    s.acceleration_mps2[i] = d.acceleration_mps2[i];
+  }
+  if (d.has_quaternion) {
+    s.orientation_xyzw[0] = d.quaternion_wxyz[1];
+    s.orientation_xyzw[1] = d.quaternion_wxyz[2];
+    s.orientation_xyzw[2] = d.quaternion_wxyz[3];
+    s.orientation_xyzw[3] = d.quaternion_wxyz[0];
+    s.has_orientation = true;
+  }
+  if (queue_.try_push(s)) {
+    counters_.increment(Counter::Samples);
+  } else {
+    counters_.increment(Counter::QueueOverflows);
+  }
+}
+
+hal::Status XsensMti::read(hal::ImuSample& out) noexcept {
+  if (dev_state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  return queue_.try_pop(out) ? hal::Status::Ok : hal::Status::NoData;
+}
+
+}  // namespace robot::drivers::xsens

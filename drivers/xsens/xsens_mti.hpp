@@ -1,0 +1,88 @@
+#pragma once
+// The Xsens MTi driver: a non-blocking state machine over a serial port.
+//   open -> GoToConfig (acked, retried) -> ReqDID -> ReqProductCode -> SetOutputConfiguration
+//   (MTData2: packet counter, sample time fine, quaternion, rate of turn, acceleration at the
+//   configured rate) -> GoToMeasurement -> stream
+// Silence in measurement, a closed port or too many failures fall back to reopening and
+// reconfiguring, counted; robotd keeps running meanwhile (read() just reports NoData).
+// Samples are converted to REP-103 in imu_link and stamped on the robot's monotonic clock.
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "drivers/hal/clock.hpp"
+#include "drivers/hal/counters.hpp"
+#include "drivers/hal/device.hpp"
+#include "drivers/hal/spsc_queue.hpp"
+#include "drivers/serial/serial_port.hpp"
+#include "drivers/xsens/mtdata2.hpp"
+#include "drivers/xsens/sample_time.hpp"
+#include "drivers/xsens/xbus.hpp"
+
+namespace robot::drivers::xsens {
+
+struct MtiParams {
+  std::string port = "/dev/ttyUSB0";
+  int baud = 921600;
+  int rate_hz = 100;
+  double reply_timeout_s = 0.5;   // per configuration request
+  int retries = 3;                // per request, before the driver starts over
+  double data_timeout_s = 0.2;    // silence in measurement mode that counts as a lost device
+  double reopen_interval_s = 1.0;
+  std::uint16_t device_id = 40;
+};
+
+class XsensMti final : public hal::ImuDevice {
+ public:
+  enum class State : std::uint8_t { Closed, GoToConfig, ReqDid, ReqProductCode, SetOutput, GoToMeasurement, Measuring };
+  enum class Counter : std::uint8_t {
+    Samples, ChecksumErrors, DroppedPackets, Timeouts, Restarts, Disconnects, DecodeErrors, DeviceErrors,
+    QueueOverflows, kCount
+  };
+
+  XsensMti(const MtiParams& p, const hal::Clock& clock);
+  const char* name() const noexcept override { return "xsens_mti"; }
+  hal::Status configure() noexcept override;
+  hal::Status activate() noexcept override;
+  hal::Status deactivate() noexcept override;
+  hal::DeviceState state() const noexcept override { return dev_state_; }
+  std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
+  // Oldest queued sample; NoData when none. Call poll() regularly (the IMU loop does).
+  hal::Status read(hal::ImuSample& out) noexcept override;
+
+  // Runs the state machine: reads what the port has, answers, times out. Never blocks.
+  void poll() noexcept;
+  State machine_state() const { return state_; }
+  std::uint32_t device_serial() const { return device_serial_; }
+  const char* product_code() const { return product_; }
+
+ private:
+  void send(std::uint8_t mid, const std::uint8_t* data = nullptr, std::uint16_t len = 0) noexcept;
+  void enter(State s) noexcept;
+  void request_for(State s) noexcept;
+  void handle(const XbusMessage& m) noexcept;
+  void on_mtdata2(const XbusMessage& m) noexcept;
+  void restart() noexcept;
+
+  MtiParams p_;
+  const hal::Clock& clock_;
+  serial::SerialPort port_;
+  XbusParser parser_;
+  SampleTimeConverter time_;
+  hal::SpscQueue<hal::ImuSample, 256> queue_;
+  hal::DeviceState dev_state_ = hal::DeviceState::Unconfigured;
+  State state_ = State::Closed;
+  hal::timestamp_ns state_since_ = 0, last_data_ = 0, next_open_ = 0;
+  int attempts_ = 0;
+  bool have_counter_ = false;
+  std::uint16_t last_counter_ = 0;
+  std::uint32_t seq_ = 0;
+  std::uint32_t device_serial_ = 0;
+  char product_[24] = {};
+  std::uint64_t checksum_seen_ = 0;
+  hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
+      {"samples", "checksum_errors", "dropped_packets", "timeouts", "restarts", "disconnects", "decode_errors",
+       "device_errors", "queue_overflows"}};
+};
+
+}  // namespace robot::drivers::xsens
