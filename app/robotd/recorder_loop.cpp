@@ -64,6 +64,14 @@ void RecorderLoop::write(std::uint16_t ch, std::int64_t stamp_ns) {
   if (!writer_.write(ch, ++seq_[ch % seq_.size()], t, t, buf_.data(), buf_.size())) ++write_errors_;
 }
 
+void RecorderLoop::record_poses(hal::SpscQueue<sim::SensorTruth, 64>& poses, std::uint16_t ch) {
+  sim::SensorTruth t;
+  while (poses.try_pop(t)) {
+    rec::encode_pose_stamped(buf_, t.timestamp_ns, "world", pose_of(t));
+    write(ch, t.timestamp_ns);
+  }
+}
+
 void RecorderLoop::record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame) {
   if (!cam) return;
   hal::ImagePool::Lease lease;
@@ -72,11 +80,7 @@ void RecorderLoop::record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uin
     rec::encode_image(buf_, f.timestamp_ns, frame, f.image.width, f.image.height, "mono8", f.image.stride_bytes, f.image.data);
     write(ch, f.timestamp_ns);
   }
-  sim::SensorTruth t;
-  while (cam->truth_out().try_pop(t)) {
-    rec::encode_pose_stamped(buf_, t.timestamp_ns, "world", pose_of(t));
-    write(pose_ch, t.timestamp_ns);
-  }
+  record_poses(cam->truth_out(), pose_ch);
 }
 
 void RecorderLoop::record_stereo() {
@@ -90,11 +94,7 @@ void RecorderLoop::record_stereo() {
     rec::encode_image(buf_, f.timestamp_ns, "stereo_right_optical", f.right.width, f.right.height, "mono8", f.right.stride_bytes, f.right.data);
     write(right_, f.timestamp_ns);
   }
-  sim::SensorTruth t;
-  while (st->truth_out().try_pop(t)) {
-    rec::encode_pose_stamped(buf_, t.timestamp_ns, "world", pose_of(t));
-    write(stereo_pose_, t.timestamp_ns);
-  }
+  record_poses(st->truth_out(), stereo_pose_);
 }
 
 void RecorderLoop::record_tof() {
@@ -108,11 +108,7 @@ void RecorderLoop::record_tof() {
     rec::encode_image(buf_, f.timestamp_ns, "tof_optical", f.amplitude.width, f.amplitude.height, "16UC1", f.amplitude.stride_bytes, f.amplitude.data);
     write(tof_amp_, f.timestamp_ns);
   }
-  sim::SensorTruth t;
-  while (tof->truth_out().try_pop(t)) {
-    rec::encode_pose_stamped(buf_, t.timestamp_ns, "world", pose_of(t));
-    write(tof_pose_, t.timestamp_ns);
-  }
+  record_poses(tof->truth_out(), tof_pose_);
 }
 
 void RecorderLoop::step(hal::timestamp_ns now) noexcept {

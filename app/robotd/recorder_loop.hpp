@@ -36,6 +36,7 @@ class RecorderLoop final : public runtime::LoopBody {
  private:
   std::uint16_t channel(recording::McapWriter& w, const recording::RosSchema& s, const std::string& topic);
   void write(std::uint16_t ch, std::int64_t stamp_ns);
+  void record_poses(hal::SpscQueue<sim::SensorTruth, 64>& poses, std::uint16_t ch);
   void record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame);
   void record_stereo();
   void record_tof();
