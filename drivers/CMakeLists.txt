@@ -1,4 +1,5 @@
 # drivers/hal is the floor; device families get a folder each as they arrive.
 add_subdirectory(hal)
 add_subdirectory(serial)
+add_subdirectory(socketcan)
 add_subdirectory(xsens)
