@@ -1,5 +1,7 @@
 #include "drivers/xsens/xsens_mti.hpp"
 
+#include "drivers/xsens/mtdata_legacy.hpp"
+
 #include <algorithm>
 #include <cstring>
 
@@ -67,6 +69,24 @@ void XsensMti::request_for(State s) noexcept {
       send(kSetOutputConfiguration, data, sizeof data);
       break;
     }
+    case State::SetPeriod: {
+      const std::uint16_t period = legacy_period_for_rate(p_.rate_hz);
+      const std::uint8_t d[2] = {static_cast<std::uint8_t>(period >> 8), static_cast<std::uint8_t>(period & 0xFF)};
+      send(kSetPeriod, d, 2);
+      break;
+    }
+    case State::SetOutputMode: {
+      const std::uint8_t d[2] = {static_cast<std::uint8_t>(kLegacyOutputMode >> 8), static_cast<std::uint8_t>(kLegacyOutputMode & 0xFF)};
+      send(kSetOutputMode, d, 2);
+      break;
+    }
+    case State::SetOutputSettings: {
+      const std::uint32_t v = kLegacyOutputSettings;
+      const std::uint8_t d[4] = {static_cast<std::uint8_t>(v >> 24), static_cast<std::uint8_t>(v >> 16),
+                                 static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)};
+      send(kSetOutputSettings, d, 4);
+      break;
+    }
     case State::GoToMeasurement: send(kGoToMeasurement); break;
     default: break;
   }
@@ -131,8 +151,8 @@ void XsensMti::handle(const XbusMessage& m) noexcept {
     counters_.increment(Counter::DeviceErrors);
     return;
   }
-  if (m.mid == kMtData2) {
-    if (state_ == State::Measuring || state_ == State::GoToConfig) on_mtdata2(m);
+  if (m.mid == kMtData2 || m.mid == kMtData) {
+    if (state_ == State::Measuring || state_ == State::GoToConfig) on_data(m);
     return;
   }
   switch (state_) {
@@ -151,11 +171,20 @@ void XsensMti::handle(const XbusMessage& m) noexcept {
         const std::size_t n = std::min<std::size_t>(m.length, sizeof product_ - 1);
         std::memcpy(product_, m.data, n);
         product_[n] = '\0';
-        enter(State::SetOutput);
+        enter(p_.protocol == MtiParams::Protocol::MtData2 ? State::SetOutput : State::SetPeriod);
       }
       break;
     case State::SetOutput:
       if (m.mid == kSetOutputConfigurationAck) enter(State::GoToMeasurement);
+      break;
+    case State::SetPeriod:
+      if (m.mid == kSetPeriodAck) enter(State::SetOutputMode);
+      break;
+    case State::SetOutputMode:
+      if (m.mid == kSetOutputModeAck) enter(State::SetOutputSettings);
+      break;
+    case State::SetOutputSettings:
+      if (m.mid == kSetOutputSettingsAck) enter(State::GoToMeasurement);
       break;
     case State::GoToMeasurement:
       if (m.mid == kGoToMeasurementAck) enter(State::Measuring);
@@ -164,9 +193,10 @@ void XsensMti::handle(const XbusMessage& m) noexcept {
   }
 }
 
-void XsensMti::on_mtdata2(const XbusMessage& m) noexcept {
+void XsensMti::on_data(const XbusMessage& m) noexcept {
   MtData2 d;
-  if (!decode_mtdata2(m.data, m.length, d) || !d.has_rate_of_turn || !d.has_acceleration) {
+  const bool ok = m.mid == kMtData2 ? decode_mtdata2(m.data, m.length, d) : decode_mtdata_legacy(m.data, m.length, d);
+  if (!ok || !d.has_rate_of_turn || !d.has_acceleration) {
     counters_.increment(Counter::DecodeErrors);
     return;
   }

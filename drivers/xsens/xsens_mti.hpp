@@ -5,7 +5,9 @@
 //   configured rate) -> GoToMeasurement -> stream
 // Silence in measurement, a closed port or too many failures fall back to reopening and
 // reconfiguring, counted; robotd keeps running meanwhile (read() just reports NoData).
-// Samples are converted to REP-103 in imu_link and stamped on the robot's monotonic clock.
+// Samples are converted to REP-103 in imu_link and stamped on the robot's monotonic clock. The
+// legacy protocol (MTData, 2008 generation) is configured with SetPeriod / SetOutputMode /
+// SetOutputSettings instead and has no SampleTimeFine: its samples are stamped on arrival.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -22,6 +24,8 @@
 namespace robot::drivers::xsens {
 
 struct MtiParams {
+  enum class Protocol : std::uint8_t { MtData2, LegacyMtData };
+  Protocol protocol = Protocol::MtData2;  // LegacyMtData: MTi of the 2008 generation
   std::string port = "/dev/ttyUSB0";
   int baud = 921600;
   int rate_hz = 100;
@@ -34,7 +38,9 @@ struct MtiParams {
 
 class XsensMti final : public hal::ImuDevice {
  public:
-  enum class State : std::uint8_t { Closed, GoToConfig, ReqDid, ReqProductCode, SetOutput, GoToMeasurement, Measuring };
+  enum class State : std::uint8_t {
+    Closed, GoToConfig, ReqDid, ReqProductCode, SetOutput, SetPeriod, SetOutputMode, SetOutputSettings, GoToMeasurement, Measuring
+  };
   enum class Counter : std::uint8_t {
     Samples, ChecksumErrors, DroppedPackets, Timeouts, Restarts, Disconnects, DecodeErrors, DeviceErrors,
     QueueOverflows, kCount
@@ -61,7 +67,7 @@ class XsensMti final : public hal::ImuDevice {
   void enter(State s) noexcept;
   void request_for(State s) noexcept;
   void handle(const XbusMessage& m) noexcept;
-  void on_mtdata2(const XbusMessage& m) noexcept;
+  void on_data(const XbusMessage& m) noexcept;
   void restart() noexcept;
 
   MtiParams p_;

@@ -99,6 +99,7 @@ void MtiTwin::handle(std::uint8_t mid, const std::uint8_t* data, std::size_t len
       break;
     }
     case xs::kSetOutputConfiguration:
+      legacy_ = false;
       // Take the rate of the first item with an explicit rate (0xFFFF means "with every packet").
       for (std::size_t i = 0; i + 3 < len; i += 4) {
         const auto rate = static_cast<std::uint16_t>((data[i + 2] << 8) | data[i + 3]);
@@ -108,6 +109,21 @@ void MtiTwin::handle(std::uint8_t mid, const std::uint8_t* data, std::size_t len
         }
       }
       send(xs::kSetOutputConfigurationAck, std::vector<std::uint8_t>(data, data + len));
+      break;
+    case xs::kSetPeriod:
+      if (len == 2) {
+        const int period = (data[0] << 8) | data[1];
+        if (period > 0) rate_hz_ = 115200 / period;
+      }
+      send(xs::kSetPeriodAck, {});
+      break;
+    case xs::kSetOutputMode:
+      legacy_ = true;
+      send(xs::kSetOutputModeAck, {});
+      break;
+    case xs::kSetOutputSettings:
+      legacy_ = true;
+      send(xs::kSetOutputSettingsAck, {});
       break;
     case xs::kGoToMeasurement:
       measuring_ = true;
@@ -151,6 +167,16 @@ void MtiTwin::step(hal::timestamp_ns now, const hal::ImuSample& s) {
   if (!measuring_ || now < paused_until_ || now < next_sample_) return;
   next_sample_ = (next_sample_ == 0 ? now : next_sample_) + hal::period_from_rate_hz(rate_hz_);
   std::vector<std::uint8_t> d;
+  if (legacy_) {  // acc, gyr, mag, quaternion (w first), sample counter
+    for (double v : s.acceleration_mps2) put_f32(d, v);
+    for (double v : s.rate_of_turn_radps) put_f32(d, v);
+    for (int i = 0; i < 3; ++i) put_f32(d, 0.0);
+    put_f32(d, s.orientation_xyzw[3]);
+    for (int i = 0; i < 3; ++i) put_f32(d, s.orientation_xyzw[i]);
+    put_be16(d, counter_++);
+    send(xs::kMtData, d);
+    return;
+  }
   put_be16(d, xs::kXdiPacketCounter);
   d.push_back(2);
   put_be16(d, counter_++);

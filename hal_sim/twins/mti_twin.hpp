@@ -35,6 +35,7 @@ class MtiTwin {
   void replug();   // a new pty behind the same path, back in config mode (as after power-up)
 
   bool measuring() const { return measuring_; }
+  bool legacy() const { return legacy_; }
   std::uint64_t frames_sent() const { return frames_sent_; }
   int configured_rate_hz() const { return rate_hz_; }
 
@@ -53,6 +54,7 @@ class MtiTwin {
   std::uint16_t counter_ = 0;
   std::uint64_t frames_sent_ = 0;
   bool corrupt_next_ = false;
+  bool legacy_ = false;  // configured with SetOutputMode/Settings: streams legacy MTData
 };
 
 }  // namespace robot::sim

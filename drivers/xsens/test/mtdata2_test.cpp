@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "drivers/xsens/mtdata_legacy.hpp"
 #include "drivers/xsens/xbus.hpp"
 
 using namespace robot::drivers::xsens;
@@ -91,4 +92,24 @@ TEST(MtData2, MalformedPayloadsAreRejected) {
   EXPECT_FALSE(decode_mtdata2(wrong_size.data(), wrong_size.size(), d));
   const std::vector<std::uint8_t> stub = {0x10};
   EXPECT_FALSE(decode_mtdata2(stub.data(), stub.size(), d));
+}
+
+TEST(MtDataLegacy, DecodesTheCalibratedPlusQuaternionLayout) {
+  std::vector<std::uint8_t> p = {
+      0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x41, 0x1C, 0xF5, 0xC3,  // acc (0, 0, 9.81)
+      0x3F, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xBE, 0x80, 0x00, 0x00,  // gyr (0.5, 0, -0.25)
+      0x3E, 0x80, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x3F, 0x00, 0x00, 0x00,  // mag (unused)
+      0x3F, 0x80, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,  // q = 1
+      0x12, 0x34,                                                              // sample counter
+  };
+  MtData2 d;
+  ASSERT_TRUE(decode_mtdata_legacy(p.data(), p.size(), d));
+  EXPECT_NEAR(d.acceleration_mps2[2], 9.81, 1e-6);
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[0], 0.5);
+  EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[2], -0.25);
+  EXPECT_DOUBLE_EQ(d.quaternion_wxyz[0], 1.0);
+  EXPECT_EQ(d.packet_counter, 0x1234);
+  p.pop_back();
+  EXPECT_FALSE(decode_mtdata_legacy(p.data(), p.size(), d));  // wrong length: refused
+  EXPECT_EQ(legacy_period_for_rate(100), 1152);
 }

@@ -21,12 +21,13 @@ struct Rig {
   hal::ImuSample truth;
   std::uint64_t samples = 0;
 
-  Rig() : mti(params(), clock) {
+  explicit Rig(bool legacy = false) : mti(params(legacy), clock) {
     truth.rate_of_turn_radps[2] = 0.3;
     truth.acceleration_mps2[2] = 9.81;
   }
-  drivers::xsens::MtiParams params() const {
+  drivers::xsens::MtiParams params(bool legacy) const {
     drivers::xsens::MtiParams p;
+    if (legacy) p.protocol = drivers::xsens::MtiParams::Protocol::LegacyMtData;
     p.port = link;
     p.rate_hz = 100;
     p.reopen_interval_s = 0.2;
@@ -103,4 +104,17 @@ TEST(XsensMti, RecoversFromAnUnplugWithoutARestartOfRobotd) {
   r.run(1.5);
   EXPECT_EQ(r.mti.machine_state(), S::Measuring);
   EXPECT_GT(r.samples - before, 50u);
+}
+
+TEST(XsensMti, LegacyMtDataConfigurationAndStreaming) {
+  Rig r(/*legacy=*/true);
+  ASSERT_EQ(r.mti.configure(), hal::Status::Ok);
+  ASSERT_EQ(r.mti.activate(), hal::Status::Ok);
+  r.run(1.0);
+  EXPECT_EQ(r.mti.machine_state(), S::Measuring);
+  EXPECT_TRUE(r.twin.legacy());
+  EXPECT_EQ(r.twin.configured_rate_hz(), 100);  // SetPeriod 1152 x 1/115200 s
+  EXPECT_GT(r.samples, 80u);
+  EXPECT_NEAR(r.last.rate_of_turn_radps[2], 0.3, 1e-6);
+  EXPECT_EQ(r.counter(C::DecodeErrors), 0u);
 }
