@@ -1,0 +1,103 @@
+// The wheel-drive master against two CiA 402 drive twins on a socketpair bus.
+#include "drivers/canopen/wheel_drives.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+
+#include <cmath>
+#include <memory>
+
+#include "hal_sim/twins/cia402_drive_twin.hpp"
+
+using namespace robot;
+using namespace robot::drivers;
+using C = canopen::WheelDrives::Counter;
+
+namespace {
+struct Rig {
+  hal::SimClock clock{1'000'000'000};
+  socketcan::CanSocket bus{clock};
+  std::unique_ptr<sim::Cia402DriveTwin> twin;
+  std::unique_ptr<canopen::WheelDrives> drives;
+  hal::WheelState ws;
+  int readings = 0;
+  Rig() {
+    int fds[2];
+    EXPECT_EQ(socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds), 0);
+    bus.adopt(fds[0]);
+    twin = std::make_unique<sim::Cia402DriveTwin>(fds[1], std::vector<std::uint8_t>{1, 2});
+    drives = std::make_unique<canopen::WheelDrives>(canopen::WheelDriveParams{}, bus, clock);
+  }
+  void cycles(int n, double left_radps, double right_radps, bool enable = true) {
+    for (int i = 0; i < n; ++i) {
+      clock.advance_to(clock.now() + 10 * hal::kNsPerMs);
+      hal::BaseCommand c;
+      c.enable = enable;
+      c.wheel_rate_radps[0] = left_radps;
+      c.wheel_rate_radps[1] = right_radps;
+      drives->write(c);
+      twin->step(clock.now());
+      if (drives->read(ws) == hal::Status::Ok) ++readings;
+    }
+  }
+  std::uint64_t count(C c) const { return drives->counters()[static_cast<int>(c)].get(); }
+};
+}  // namespace
+
+TEST(WheelDrives, StartsUpEnablesAndDrivesBothWheels) {
+  Rig r;
+  ASSERT_EQ(r.drives->configure(), hal::Status::Ok);
+  ASSERT_EQ(r.drives->activate(), hal::Status::Ok);
+  r.cycles(20, 0, 0);
+  ASSERT_TRUE(r.drives->enabled());
+  EXPECT_FALSE(r.drives->fault_latched());
+  EXPECT_EQ(r.twin->nmt_state(1), 0x05);
+  // 1 rad/s on both wheels: 4096 x 20 / (2 pi) counts/s, opposite signs on the mirrored motors.
+  r.cycles(1, 1.0, 1.0);
+  const double expect = 4096.0 * 20.0 / (2 * M_PI);
+  EXPECT_NEAR(r.twin->target_velocity(1), expect, 1.0);
+  EXPECT_NEAR(r.twin->target_velocity(2), -expect, 1.0);
+  const double p0 = r.ws.position_rad[0];
+  r.cycles(100, 1.0, 1.0);  // one second
+  EXPECT_NEAR(r.ws.position_rad[0] - p0, 1.0, 0.03);
+  EXPECT_NEAR(r.ws.position_rad[1] - p0, 1.0, 0.03);  // the sign flip puts both wheels forward
+  EXPECT_GT(r.count(C::SyncSent), 100u);
+  EXPECT_EQ(r.count(C::TpdoMissed), 0u);
+}
+
+TEST(WheelDrives, EmcyStopsWithinTwoCyclesAndLatchesUntilRecovery) {
+  Rig r;
+  ASSERT_EQ(r.drives->configure(), hal::Status::Ok);
+  ASSERT_EQ(r.drives->activate(), hal::Status::Ok);
+  r.cycles(20, 1.0, 1.0);
+  ASSERT_TRUE(r.drives->enabled());
+  r.twin->inject_fault(2, 0x2310);
+  r.cycles(2, 1.0, 1.0);
+  EXPECT_TRUE(r.drives->fault_latched());
+  EXPECT_TRUE(r.ws.fault);
+  EXPECT_EQ(r.drives->last_emcy_code(), 0x2310);
+  EXPECT_EQ(r.twin->target_velocity(1), 0);  // quick stop on the healthy drive too
+  r.cycles(20, 1.0, 1.0);
+  EXPECT_TRUE(r.drives->fault_latched());  // latched: no silent re-enable
+  ASSERT_TRUE(r.drives->request_recovery());
+  r.cycles(30, 0.0, 0.0);
+  EXPECT_TRUE(r.drives->enabled());
+  EXPECT_FALSE(r.ws.fault);
+  EXPECT_EQ(r.count(C::Recoveries), 1u);
+}
+
+TEST(WheelDrives, MissingHeartbeatMeansQuickStop) {
+  Rig r;
+  ASSERT_EQ(r.drives->configure(), hal::Status::Ok);
+  ASSERT_EQ(r.drives->activate(), hal::Status::Ok);
+  r.cycles(20, 1.0, 1.0);
+  ASSERT_FALSE(r.drives->fault_latched());
+  r.twin->silence_heartbeat(1, true);
+  r.cycles(40, 1.0, 1.0);  // 0.4 s > the 0.3 s timeout
+  EXPECT_TRUE(r.drives->fault_latched());
+  EXPECT_GE(r.count(C::HeartbeatTimeouts), 1u);
+  EXPECT_FALSE(r.drives->request_recovery());  // the node is still silent
+  r.twin->silence_heartbeat(1, false);
+  r.cycles(20, 0, 0);
+  EXPECT_TRUE(r.drives->request_recovery());
+}
