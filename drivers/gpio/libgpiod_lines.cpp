@@ -14,36 +14,32 @@ gpiod_line* LibgpiodLines::line(int handle) const {
   return handle >= 0 && static_cast<std::size_t>(handle) < lines_.size() ? lines_[static_cast<std::size_t>(handle)] : nullptr;
 }
 
-hal::Status LibgpiodLines::request_input(const char* name, int& handle) noexcept {
-  gpiod_line* l = gpiod_line_find(name);
-  if (!l) return hal::Status::Unavailable;
-  if (gpiod_line_request_both_edges_events(l, kConsumer) != 0) {
+hal::Status LibgpiodLines::keep(gpiod_line* l, int requested, int& handle) noexcept {
+  if (requested != 0) {
     gpiod_line_close_chip(l);
-    return hal::Status::Fault;  // busy or not permitted
+    return hal::Status::Fault;  // busy (another consumer holds it) or not permitted
   }
   try {
     lines_.push_back(l);
   } catch (...) {
+    gpiod_line_release(l);
+    gpiod_line_close_chip(l);
     return hal::Status::Fault;
   }
   handle = static_cast<int>(lines_.size() - 1);
   return hal::Status::Ok;
 }
 
+hal::Status LibgpiodLines::request_input(const char* name, int& handle) noexcept {
+  gpiod_line* l = gpiod_line_find(name);
+  if (!l) return hal::Status::Unavailable;
+  return keep(l, gpiod_line_request_both_edges_events(l, kConsumer), handle);
+}
+
 hal::Status LibgpiodLines::request_output(const char* name, bool initial, int& handle) noexcept {
   gpiod_line* l = gpiod_line_find(name);
   if (!l) return hal::Status::Unavailable;
-  if (gpiod_line_request_output(l, kConsumer, initial ? 1 : 0) != 0) {
-    gpiod_line_close_chip(l);
-    return hal::Status::Fault;
-  }
-  try {
-    lines_.push_back(l);
-  } catch (...) {
-    return hal::Status::Fault;
-  }
-  handle = static_cast<int>(lines_.size() - 1);
-  return hal::Status::Ok;
+  return keep(l, gpiod_line_request_output(l, kConsumer, initial ? 1 : 0), handle);
 }
 
 hal::Status LibgpiodLines::get(int handle, bool& level) noexcept {

@@ -20,6 +20,8 @@ class LibgpiodLines final : public GpioLines {
 
  private:
   gpiod_line* line(int handle) const;
+  // Keeps a line whose request returned `requested` (0 = granted), or closes it.
+  hal::Status keep(gpiod_line* l, int requested, int& handle) noexcept;
   std::vector<gpiod_line*> lines_;  // reserved at first use; requests happen at start-up
 };
 
