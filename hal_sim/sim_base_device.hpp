@@ -9,7 +9,7 @@
 #include "drivers/hal/counters.hpp"
 #include "drivers/hal/device.hpp"
 #include "drivers/hal/mailbox.hpp"
-#include "hal_sim/sim_device.hpp"
+#include "drivers/hal/device_base.hpp"
 #include "hal_sim/diff_drive_model.hpp"
 
 namespace robot::sim {
@@ -23,7 +23,7 @@ struct SimBaseParams {
   std::uint16_t device_id = 1;
 };
 
-class SimBaseDevice final : public SimDevice<hal::BaseDevice> {
+class SimBaseDevice final : public hal::DeviceBase<hal::BaseDevice> {
  public:
   enum class Counter : std::uint8_t { Commands, Readings, DriveTimeouts, NotActiveWrites, kCount };
 

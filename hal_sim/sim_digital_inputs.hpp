@@ -5,11 +5,11 @@
 
 #include "drivers/hal/counters.hpp"
 #include "drivers/hal/device.hpp"
-#include "hal_sim/sim_device.hpp"
+#include "drivers/hal/device_base.hpp"
 
 namespace robot::sim {
 
-class SimDigitalInputs final : public SimDevice<hal::DigitalInputDevice> {
+class SimDigitalInputs final : public hal::DeviceBase<hal::DigitalInputDevice> {
  public:
   const char* name() const noexcept override { return "sim_inputs"; }
   hal::Status configure() noexcept override { return configured(); }

@@ -13,7 +13,8 @@
 namespace robot::recording {
 
 namespace {
-// Opcode + u64 length placeholder; returns where the length goes.
+// Writes the opcode and a zero u64 length, which end_record() overwrites once the body is known;
+// returns where that length sits.
 std::size_t begin_record(ByteWriter& w, Op op) {
   w.put<std::uint8_t>(static_cast<std::uint8_t>(op));
   const std::size_t at = w.size();

@@ -38,12 +38,10 @@ hal::Status WheelDrives::configure() noexcept {
                                0x580u + p_.left_node, 0x580u + p_.right_node};
   bus_.set_filters(ids);
   bus_.enable_error_frames();
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
+  return configured();
 }
 
-hal::Status WheelDrives::activate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
+void WheelDrives::on_activate() noexcept {
   const hal::timestamp_ns now = clock_.now();
   for (Drive& d : drives_) {
     d.last_heartbeat = now;
@@ -52,26 +50,21 @@ hal::Status WheelDrives::activate() noexcept {
   phase_ = Phase::Configuring;
   config_step_ = 0;
   fault_ = false;
-  state_ = hal::DeviceState::Active;
   socketcan::CanFrame nmt;  // pre-operational for SDO set-up
   nmt.id = 0x000;
   nmt.dlc = 2;
   nmt.data[0] = 0x80;
   bus_.write(nmt);
   configure_step(now);
-  return hal::Status::Ok;
 }
 
-hal::Status WheelDrives::deactivate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
+void WheelDrives::on_deactivate() noexcept {
   for (const Drive& d : drives_) send_rpdo(d, controlword::kQuickStop, 0);
   socketcan::CanFrame nmt;
   nmt.id = 0x000;
   nmt.dlc = 2;
   nmt.data[0] = 0x02;  // stop
   bus_.write(nmt);
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
 }
 
 void WheelDrives::configure_step(hal::timestamp_ns now) noexcept {
@@ -125,7 +118,7 @@ bool WheelDrives::enabled() const {
 }
 
 hal::Status WheelDrives::write(const hal::BaseCommand& cmd) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   const hal::timestamp_ns now = clock_.now();
   if (phase_ == Phase::Configuring) {
     configure_step(now);
@@ -158,7 +151,7 @@ hal::Status WheelDrives::write(const hal::BaseCommand& cmd) noexcept {
 }
 
 hal::Status WheelDrives::read(hal::WheelState& out) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   const hal::timestamp_ns now = clock_.now();
   socketcan::CanFrame f;
   bool fresh = false;

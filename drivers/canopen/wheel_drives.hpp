@@ -12,7 +12,7 @@
 #include "drivers/canopen/sdo_client.hpp"
 #include "drivers/hal/clock.hpp"
 #include "drivers/hal/counters.hpp"
-#include "drivers/hal/device.hpp"
+#include "drivers/hal/device_base.hpp"
 #include "drivers/socketcan/can_socket.hpp"
 
 namespace robot::drivers::canopen {
@@ -27,16 +27,13 @@ struct WheelDriveParams {
   std::uint16_t device_id = 1;
 };
 
-class WheelDrives final : public hal::BaseDevice {
+class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
  public:
   enum class Counter : std::uint8_t { SyncSent, TpdoMissed, Faults, Emcy, HeartbeatTimeouts, BusOff, SdoErrors, Recoveries, kCount };
 
   WheelDrives(const WheelDriveParams& p, socketcan::CanSocket& bus, const hal::Clock& clock);
   const char* name() const noexcept override { return "cia402_wheels"; }
   hal::Status configure() noexcept override;
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override;
-  hal::DeviceState state() const noexcept override { return state_; }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status write(const hal::BaseCommand& cmd) noexcept override;
   hal::Status read(hal::WheelState& out) noexcept override;
@@ -48,6 +45,8 @@ class WheelDrives final : public hal::BaseDevice {
   std::uint16_t last_emcy_code() const { return emcy_code_; }
 
  private:
+  void on_activate() noexcept override;
+  void on_deactivate() noexcept override;
   struct Drive {
     std::uint8_t node = 0;
     int sign = 1;
@@ -72,7 +71,6 @@ class WheelDrives final : public hal::BaseDevice {
   const hal::Clock& clock_;
   Drive drives_[2];
   SdoClient sdo_left_, sdo_right_;
-  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
   Phase phase_ = Phase::Configuring;
   int config_step_ = 0;
   bool fault_ = false;

@@ -16,25 +16,15 @@ hal::Status SafetyIo::configure() noexcept {
   if (lines_.get(estop_, level) != hal::Status::Ok) counters_.increment(2);
   raw_pressed_ = pressed_ = (level == p_.estop_pressed_level);
   released_since_ = clock_.now();
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
+  return configured();
 }
 
-hal::Status SafetyIo::activate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  state_ = hal::DeviceState::Active;
-  return hal::Status::Ok;
-}
-
-hal::Status SafetyIo::deactivate() noexcept {
-  if (state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
+void SafetyIo::on_deactivate() noexcept {
   if (motor_ >= 0) lines_.set(motor_, false);
-  state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
 }
 
 hal::Status SafetyIo::read(hal::DigitalInputs& out) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   const hal::timestamp_ns now = clock_.now();
   LineEvent ev;
   hal::Status s;
@@ -65,7 +55,7 @@ hal::Status SafetyIo::read(hal::DigitalInputs& out) noexcept {
 }
 
 hal::Status SafetyIo::set_motor_enable(bool on) noexcept {
-  if (state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   return lines_.set(motor_, on && !pressed_);  // never enable the motors while the e-stop is pressed
 }
 

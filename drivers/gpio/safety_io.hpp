@@ -11,7 +11,7 @@
 #include "drivers/gpio/gpio_lines.hpp"
 #include "drivers/hal/clock.hpp"
 #include "drivers/hal/counters.hpp"
-#include "drivers/hal/device.hpp"
+#include "drivers/hal/device_base.hpp"
 
 namespace robot::drivers::gpio {
 
@@ -25,14 +25,11 @@ struct SafetyIoParams {
   std::uint16_t device_id = 50;
 };
 
-class SafetyIo final : public hal::DigitalInputDevice {
+class SafetyIo final : public hal::DeviceBase<hal::DigitalInputDevice> {
  public:
   SafetyIo(const SafetyIoParams& p, GpioLines& lines, const hal::Clock& clock) : p_(p), lines_(lines), clock_(clock) {}
   const char* name() const noexcept override { return "safety_io"; }
   hal::Status configure() noexcept override;
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override;
-  hal::DeviceState state() const noexcept override { return state_; }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status read(hal::DigitalInputs& out) noexcept override;
 
@@ -40,10 +37,10 @@ class SafetyIo final : public hal::DigitalInputDevice {
   hal::Status set_led(bool on) noexcept;
 
  private:
+  void on_deactivate() noexcept override;
   SafetyIoParams p_;
   GpioLines& lines_;
   const hal::Clock& clock_;
-  hal::DeviceState state_ = hal::DeviceState::Unconfigured;
   int estop_ = -1, enable_ = -1, motor_ = -1, led_ = -1;
   bool raw_pressed_ = true, pressed_ = true;  // until the line has been read: pressed
   hal::timestamp_ns released_since_ = 0;

@@ -11,25 +11,19 @@ XsensMti::XsensMti(const MtiParams& p, const hal::Clock& clock) : p_(p), clock_(
 
 hal::Status XsensMti::configure() noexcept {
   if (!serial::SerialPort::baud_supported(p_.baud) || p_.rate_hz <= 0 || p_.rate_hz > 2000) return hal::Status::InvalidArgument;
-  dev_state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
+  return configured();
 }
 
-hal::Status XsensMti::activate() noexcept {
-  if (dev_state_ == hal::DeviceState::Unconfigured) return hal::Status::NotConfigured;
-  dev_state_ = hal::DeviceState::Active;
+void XsensMti::on_activate() noexcept {
   next_open_ = clock_.now();
   enter(State::Closed);
   poll();
-  return hal::Status::Ok;
 }
 
-hal::Status XsensMti::deactivate() noexcept {
+void XsensMti::on_deactivate() noexcept {
   if (port_.is_open()) send(kGoToConfig);  // leave the device quiet
   port_.close();
   enter(State::Closed);
-  dev_state_ = hal::DeviceState::Configured;
-  return hal::Status::Ok;
 }
 
 void XsensMti::send(std::uint8_t mid, const std::uint8_t* data, std::uint16_t len) noexcept {
@@ -102,7 +96,7 @@ void XsensMti::restart() noexcept {
 }
 
 void XsensMti::poll() noexcept {
-  if (dev_state_ != hal::DeviceState::Active) return;
+  if (!active()) return;
   const hal::timestamp_ns now = clock_.now();
   if (state_ == State::Closed) {
     if (now < next_open_) return;
@@ -235,7 +229,7 @@ void XsensMti::on_data(const XbusMessage& m) noexcept {
 }
 
 hal::Status XsensMti::read(hal::ImuSample& out) noexcept {
-  if (dev_state_ != hal::DeviceState::Active) return hal::Status::NotConfigured;
+  if (!active()) return hal::Status::NotConfigured;
   return queue_.try_pop(out) ? hal::Status::Ok : hal::Status::NoData;
 }
 

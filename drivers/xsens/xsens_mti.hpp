@@ -14,7 +14,7 @@
 
 #include "drivers/hal/clock.hpp"
 #include "drivers/hal/counters.hpp"
-#include "drivers/hal/device.hpp"
+#include "drivers/hal/device_base.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "drivers/serial/serial_port.hpp"
 #include "drivers/xsens/mtdata2.hpp"
@@ -36,7 +36,7 @@ struct MtiParams {
   std::uint16_t device_id = 40;
 };
 
-class XsensMti final : public hal::ImuDevice {
+class XsensMti final : public hal::DeviceBase<hal::ImuDevice> {
  public:
   enum class State : std::uint8_t {
     Closed, GoToConfig, ReqDid, ReqProductCode, SetOutput, SetPeriod, SetOutputMode, SetOutputSettings, GoToMeasurement, Measuring
@@ -49,9 +49,6 @@ class XsensMti final : public hal::ImuDevice {
   XsensMti(const MtiParams& p, const hal::Clock& clock);
   const char* name() const noexcept override { return "xsens_mti"; }
   hal::Status configure() noexcept override;
-  hal::Status activate() noexcept override;
-  hal::Status deactivate() noexcept override;
-  hal::DeviceState state() const noexcept override { return dev_state_; }
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   // Oldest queued sample; NoData when none. Call poll() regularly (the IMU loop does).
   hal::Status read(hal::ImuSample& out) noexcept override;
@@ -63,6 +60,8 @@ class XsensMti final : public hal::ImuDevice {
   const char* product_code() const { return product_; }
 
  private:
+  void on_activate() noexcept override;
+  void on_deactivate() noexcept override;
   void send(std::uint8_t mid, const std::uint8_t* data = nullptr, std::uint16_t len = 0) noexcept;
   void enter(State s) noexcept;
   void request_for(State s) noexcept;
@@ -76,7 +75,6 @@ class XsensMti final : public hal::ImuDevice {
   XbusParser parser_;
   SampleTimeConverter time_;
   hal::SpscQueue<hal::ImuSample, 256> queue_;
-  hal::DeviceState dev_state_ = hal::DeviceState::Unconfigured;
   State state_ = State::Closed;
   hal::timestamp_ns state_since_ = 0, last_data_ = 0, next_open_ = 0;
   int attempts_ = 0;

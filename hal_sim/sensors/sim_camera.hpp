@@ -6,7 +6,7 @@
 
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/counters.hpp"
-#include "hal_sim/sim_device.hpp"
+#include "drivers/hal/device_base.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "estimation/render/renderer.hpp"
 #include "hal_sim/sensors/sensor_specs.hpp"
@@ -15,7 +15,7 @@
 
 namespace robot::sim {
 
-class SimCamera final : public SimDevice<hal::CameraDevice> {
+class SimCamera final : public hal::DeviceBase<hal::CameraDevice> {
  public:
   enum class Counter : std::uint8_t { Frames, Dropped, kCount };
   SimCamera(const CameraSpec& spec, const SimContext& ctx);

@@ -5,7 +5,7 @@
 #include <span>
 
 #include "drivers/hal/counters.hpp"
-#include "hal_sim/sim_device.hpp"
+#include "drivers/hal/device_base.hpp"
 #include "drivers/hal/device.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "hal_sim/sensors/sensor_specs.hpp"
@@ -14,7 +14,7 @@
 
 namespace robot::sim {
 
-class SimImu final : public SimDevice<hal::ImuDevice> {
+class SimImu final : public hal::DeviceBase<hal::ImuDevice> {
  public:
   enum class Counter : std::uint8_t { Samples, Overflows, Saturated, kCount };
   SimImu(const ImuSpec& spec, std::uint64_t seed);

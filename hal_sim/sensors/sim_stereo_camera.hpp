@@ -6,7 +6,7 @@
 
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/counters.hpp"
-#include "hal_sim/sim_device.hpp"
+#include "drivers/hal/device_base.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "estimation/render/renderer.hpp"
 #include "hal_sim/sensors/sensor_specs.hpp"
@@ -15,7 +15,7 @@
 
 namespace robot::sim {
 
-class SimStereoCamera final : public SimDevice<hal::StereoCameraDevice> {
+class SimStereoCamera final : public hal::DeviceBase<hal::StereoCameraDevice> {
  public:
   SimStereoCamera(const StereoSpec& spec, const SimContext& ctx);
   const char* name() const noexcept override { return spec_.name.c_str(); }

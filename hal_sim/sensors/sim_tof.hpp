@@ -9,7 +9,7 @@
 
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/counters.hpp"
-#include "hal_sim/sim_device.hpp"
+#include "drivers/hal/device_base.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "estimation/render/renderer.hpp"
 #include "hal_sim/sensors/sensor_specs.hpp"
@@ -21,7 +21,7 @@ namespace robot::sim {
 
 constexpr double kSpeedOfLight = 299'792'458.0;
 
-class SimTof final : public SimDevice<hal::TofDevice> {
+class SimTof final : public hal::DeviceBase<hal::TofDevice> {
  public:
   enum class Counter : std::uint8_t { Frames, InvalidPixels, DistortedFrames, kCount };
   SimTof(const TofSpec& spec, const SimContext& ctx);

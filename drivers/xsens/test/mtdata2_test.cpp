@@ -90,8 +90,8 @@ TEST(MtData2, MalformedPayloadsAreRejected) {
   EXPECT_FALSE(decode_mtdata2(overrun.data(), overrun.size(), d));
   const std::vector<std::uint8_t> wrong_size = {0x80, 0x20, 0x08, 0, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_FALSE(decode_mtdata2(wrong_size.data(), wrong_size.size(), d));
-  const std::vector<std::uint8_t> stub = {0x10};
-  EXPECT_FALSE(decode_mtdata2(stub.data(), stub.size(), d));
+  const std::vector<std::uint8_t> half_identifier = {0x10};  // shorter than an item header
+  EXPECT_FALSE(decode_mtdata2(half_identifier.data(), half_identifier.size(), d));
 }
 
 TEST(MtDataLegacy, DecodesTheCalibratedPlusQuaternionLayout) {
