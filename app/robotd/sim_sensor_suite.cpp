@@ -13,38 +13,32 @@ SimSensorSuite::SimSensorSuite(const RobotConfig& cfg, sim::SimWorld& world)
   ctx_.seed = cfg.sim.seed;
   const sim::SensorSpecs& s = cfg.sensors;
   if (s.mono.enabled) {
-    sim::CameraSpec spec = s.mono;
-    spec.name = "mono_camera";
-    spec.device_id = 10;
-    mono_ = std::make_unique<sim::SimCamera>(spec, ctx_);
-    add_loop(*mono_, "mono_camera", s.mono.rate_hz, world);
+    mono_ = std::make_unique<sim::SimCamera>(s.mono, ctx_);
+    add_loop(*mono_, s.mono.rate_hz, world);
   }
   if (s.forward.enabled) {
-    sim::CameraSpec spec = s.forward;
-    spec.name = "forward_camera";
-    spec.device_id = 11;
-    forward_ = std::make_unique<sim::SimCamera>(spec, ctx_);
-    add_loop(*forward_, "forward_camera", s.forward.rate_hz, world);
+    forward_ = std::make_unique<sim::SimCamera>(s.forward, ctx_);
+    add_loop(*forward_, s.forward.rate_hz, world);
   }
   if (s.stereo.enabled) {
     stereo_ = std::make_unique<sim::SimStereoCamera>(s.stereo, ctx_);
-    add_loop(*stereo_, "stereo", s.stereo.rate_hz, world);
+    add_loop(*stereo_, s.stereo.rate_hz, world);
   }
   if (s.tof.enabled) {
     tof_ = std::make_unique<sim::SimTof>(s.tof, ctx_);
-    add_loop(*tof_, "tof", s.tof.rate_hz, world);
+    add_loop(*tof_, s.tof.rate_hz, world);
   }
   if (s.imu.enabled) {
     imu_ = std::make_unique<sim::SimImu>(s.imu, cfg.sim.seed);
-    add_loop(*imu_, "imu", s.imu.rate_hz, world);
+    add_loop(*imu_, s.imu.rate_hz, world);
   }
 }
 
 template <typename Sensor>
-void SimSensorSuite::add_loop(Sensor& s, const char* name, double rate_hz, sim::SimWorld& world) {
+void SimSensorSuite::add_loop(Sensor& s, double rate_hz, sim::SimWorld& world) {
   bodies_.push_back(std::make_unique<SimSensorLoop<Sensor>>(s, world.add_truth_subscriber()));
   runtime::LoopConfig c;
-  c.name = name;
+  c.name = s.name();  // the device owns the string
   c.rate_hz = rate_hz;
   c.warmup_cycles = static_cast<std::uint64_t>(std::ceil(rate_hz));
   c.realtime_critical = false;

@@ -43,7 +43,7 @@ class SimSensorSuite {
 
  private:
   template <typename Sensor>
-  void add_loop(Sensor& s, const char* name, double rate_hz, sim::SimWorld& world);
+  void add_loop(Sensor& s, double rate_hz, sim::SimWorld& world);
 
   render::Scene scene_;
   std::unique_ptr<sim::Actors> actors_;

@@ -77,6 +77,12 @@ struct ImuSpec {
 };
 
 struct SensorSpecs {
+  SensorSpecs() {
+    mono.name = "mono_camera";
+    mono.device_id = 10;
+    forward.name = "forward_camera";
+    forward.device_id = 11;
+  }
   CameraSpec mono;      // the tilted obstacle-detection camera
   CameraSpec forward;   // the path-following camera
   StereoSpec stereo;
