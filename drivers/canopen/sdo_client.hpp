@@ -25,6 +25,7 @@ class SdoClient {
   void poll(hal::timestamp_ns now) noexcept;
 
   State state() const { return state_; }
+  void reset() noexcept { state_ = State::Idle; }
   bool busy() const { return state_ == State::Waiting; }
   std::uint32_t value() const { return value_; }      // after a read
   std::uint32_t abort_code() const { return abort_; }  // after an abort, e.g. 0x06020000: object does not exist

@@ -7,16 +7,43 @@ namespace robot::drivers::canopen {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-// Start-up writes per drive: (index, sub, value, size).
+// Start-up writes per drive: (index, sub, value, size); `plus_node` adds the node ID (COB-IDs).
+// PDO mapping follows CiA 301: invalidate the PDO (COB-ID bit 31), clear the mapping count, write
+// the entries, set the count, validate the PDO again.
 struct SdoWrite {
   std::uint16_t index;
   std::uint8_t sub;
   std::uint32_t value;
   std::uint8_t size;
+  bool plus_node = false;
 };
+constexpr std::uint32_t kPdoInvalid = 0x80000000u;
 constexpr SdoWrite kStartup[] = {
     {0x6060, 0, 3, 1},    // modes of operation: profile velocity
     {0x1017, 0, 100, 2},  // heartbeat producer time: 100 ms
+    // RPDO1: controlword (0x6040, 16 bit) + target velocity (0x60FF, 32 bit), acted on at once.
+    {0x1400, 1, kPdoInvalid | 0x200, 4, true},
+    {0x1600, 0, 0, 1},
+    {0x1600, 1, 0x60400010, 4},
+    {0x1600, 2, 0x60FF0020, 4},
+    {0x1600, 0, 2, 1},
+    {0x1400, 2, 0xFF, 1},
+    {0x1400, 1, 0x200, 4, true},
+    // TPDO1: statusword + position actual (0x6064), sent on every SYNC.
+    {0x1800, 1, kPdoInvalid | 0x180, 4, true},
+    {0x1A00, 0, 0, 1},
+    {0x1A00, 1, 0x60410010, 4},
+    {0x1A00, 2, 0x60640020, 4},
+    {0x1A00, 0, 2, 1},
+    {0x1800, 2, 1, 1},
+    {0x1800, 1, 0x180, 4, true},
+    // TPDO2: velocity actual (0x606C), sent on every SYNC.
+    {0x1801, 1, kPdoInvalid | 0x280, 4, true},
+    {0x1A01, 0, 0, 1},
+    {0x1A01, 1, 0x606C0020, 4},
+    {0x1A01, 0, 1, 1},
+    {0x1801, 2, 1, 1},
+    {0x1801, 1, 0x280, 4, true},
 };
 constexpr int kStartupSteps = sizeof kStartup / sizeof kStartup[0];
 }  // namespace
@@ -49,6 +76,9 @@ void WheelDrives::on_activate() noexcept {
   }
   phase_ = Phase::Configuring;
   config_step_ = 0;
+  retry_at_ = 0;
+  sdo_left_.reset();
+  sdo_right_.reset();
   fault_ = false;
   socketcan::CanFrame nmt;  // pre-operational for SDO set-up
   nmt.id = 0x000;
@@ -69,11 +99,17 @@ void WheelDrives::on_deactivate() noexcept {
 
 void WheelDrives::configure_step(hal::timestamp_ns now) noexcept {
   // One SDO write per drive at a time; both drives in step.
+  if (now < retry_at_) return;
   for (SdoClient* c : {&sdo_left_, &sdo_right_}) {
     c->poll(now);
     if (c->state() == SdoClient::State::Aborted || c->state() == SdoClient::State::TimedOut || c->state() == SdoClient::State::Failed) {
+      // A refused or unanswered set-up write: count it, keep the abort code, start over in a second.
       counters_.increment(Counter::SdoErrors);
+      if (c->state() == SdoClient::State::Aborted) sdo_abort_ = c->abort_code();
       latch(Counter::SdoErrors);
+      c->reset();
+      config_step_ = 0;
+      retry_at_ = now + hal::kNsPerS;
       return;
     }
   }
@@ -88,8 +124,8 @@ void WheelDrives::configure_step(hal::timestamp_ns now) noexcept {
     return;
   }
   const SdoWrite& w = kStartup[config_step_++];
-  sdo_left_.write(w.index, w.sub, w.value, w.size, now);
-  sdo_right_.write(w.index, w.sub, w.value, w.size, now);
+  sdo_left_.write(w.index, w.sub, w.value + (w.plus_node ? p_.left_node : 0u), w.size, now);
+  sdo_right_.write(w.index, w.sub, w.value + (w.plus_node ? p_.right_node : 0u), w.size, now);
 }
 
 std::int32_t WheelDrives::to_counts_per_s(double wheel_radps, int sign) const noexcept {
@@ -107,9 +143,11 @@ void WheelDrives::send_rpdo(const Drive& d, std::uint16_t cw, std::int32_t veloc
 }
 
 void WheelDrives::latch(Counter why) noexcept {
-  if (!fault_) counters_.increment(Counter::Faults);
-  if (why != Counter::Faults && why != Counter::SdoErrors) counters_.increment(why);
+  // Counted once per latch, by the cause that tripped it; later causes add nothing while latched.
+  if (fault_) return;
   fault_ = true;
+  counters_.increment(Counter::Faults);
+  if (why != Counter::Faults && why != Counter::SdoErrors && why != Counter::Emcy) counters_.increment(why);
 }
 
 bool WheelDrives::enabled() const {
@@ -177,7 +215,10 @@ hal::Status WheelDrives::read(hal::WheelState& out) noexcept {
         d.last_heartbeat = now;
       } else if (f.id == 0x080u + d.node && f.dlc >= 2) {
         emcy_code_ = static_cast<std::uint16_t>(f.data[0] | (f.data[1] << 8));
-        if (emcy_code_ != 0) latch(Counter::Emcy);  // 0x0000 is "error reset / no error"
+        if (emcy_code_ != 0) {  // 0x0000 is "error reset / no error"
+          counters_.increment(Counter::Emcy);
+          latch(Counter::Emcy);
+        }
       }
     }
   }

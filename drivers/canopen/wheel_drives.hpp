@@ -43,6 +43,8 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
   bool fault_latched() const { return fault_; }
   bool enabled() const;
   std::uint16_t last_emcy_code() const { return emcy_code_; }
+  std::uint32_t last_sdo_abort() const { return sdo_abort_; }  // CiA 301 abort code of a refused set-up write
+  bool running() const { return phase_ == Phase::Running; }
 
  private:
   void on_activate() noexcept override;
@@ -76,6 +78,8 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
   bool fault_ = false;
   bool want_enable_ = false;
   std::uint16_t emcy_code_ = 0;
+  std::uint32_t sdo_abort_ = 0;
+  hal::timestamp_ns retry_at_ = 0;
   std::uint32_t seq_ = 0;
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
       {"sync_sent", "tpdo_missed", "faults", "emcy", "heartbeat_timeouts", "bus_off", "sdo_errors", "recoveries"}};

@@ -1,9 +1,11 @@
 #include "hal_sim/twins/cia402_drive_twin.hpp"
 
 #include <linux/can.h>
+#include <linux/can/error.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace robot::sim {
@@ -12,6 +14,20 @@ Cia402DriveTwin::Cia402DriveTwin(int bus_fd, std::vector<std::uint8_t> nodes) : 
   for (std::uint8_t id : nodes) {
     Node n;
     n.id = id;
+    // CiA 402 default mapping, which the master may rewrite.
+    n.rpdo.cob_id = 0x200u + id;
+    n.rpdo.count = 2;
+    n.rpdo.map[0] = 0x60400010;
+    n.rpdo.map[1] = 0x60FF0020;
+    n.tpdo[0].cob_id = 0x180u + id;
+    n.tpdo[0].transmission = 1;
+    n.tpdo[0].count = 2;
+    n.tpdo[0].map[0] = 0x60410010;
+    n.tpdo[0].map[1] = 0x60640020;
+    n.tpdo[1].cob_id = 0x280u + id;
+    n.tpdo[1].transmission = 1;
+    n.tpdo[1].count = 1;
+    n.tpdo[1].map[0] = 0x606C0020;
     nodes_.push_back(n);
   }
   for (const Node& n : nodes_) {
@@ -36,6 +52,7 @@ const Cia402DriveTwin::Node* Cia402DriveTwin::node(std::uint8_t id) const {
 }
 
 void Cia402DriveTwin::send(std::uint32_t id, const std::uint8_t* data, std::uint8_t dlc) {
+  if (bus_off_) return;
   can_frame f{};
   f.can_id = id;
   f.can_dlc = dlc;
@@ -82,53 +99,159 @@ void Cia402DriveTwin::on_controlword(Node& n, std::uint16_t cw) {
   }
 }
 
+namespace {
+constexpr std::uint32_t kAbortUnsupported = 0x06010000, kAbortReadOnly = 0x06010002, kAbortNoObject = 0x06020000,
+                        kAbortNotMappable = 0x06040041, kAbortPdoTooLong = 0x06040042, kAbortSubIndex = 0x06090011,
+                        kAbortDeviceState = 0x08000022, kAbortCommand = 0x05040001;
+// Objects a PDO may carry, with their size in bits.
+int mappable_bits(std::uint16_t index) {
+  switch (index) {
+    case 0x6040: case 0x6041: return 16;
+    case 0x60FF: case 0x6064: case 0x606C: return 32;
+    default: return 0;
+  }
+}
+}  // namespace
+
+std::uint32_t Cia402DriveTwin::read_object(const Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t& v,
+                                           std::uint8_t& size) const {
+  size = 4;
+  const bool tx = index == 0x1800 || index == 0x1801 || index == 0x1A00 || index == 0x1A01;
+  if (index == 0x1400 || index == 0x1600 || tx) {
+    const Pdo& pdo = index == 0x1400 || index == 0x1600 ? n.rpdo : n.tpdo[index & 1];
+    if ((index & 0x0200) != 0) {  // mapping 0x16xx / 0x1Axx
+      if (sub == 0) { v = pdo.count; size = 1; return 0; }
+      if (sub > 8) return kAbortSubIndex;
+      v = pdo.map[sub - 1];
+      return 0;
+    }
+    if (sub == 0) { v = 2; size = 1; return 0; }
+    if (sub == 1) { v = pdo.cob_id; return 0; }
+    if (sub == 2) { v = pdo.transmission; size = 1; return 0; }
+    return kAbortSubIndex;
+  }
+  switch (index) {
+    case 0x1000: v = 0x00020192; return 0;
+    case 0x1017: v = n.heartbeat_ms; size = 2; return 0;
+    case 0x6040: v = n.controlword; size = 2; return 0;
+    case 0x6041: v = statusword_of(n); size = 2; return 0;
+    case 0x6060: case 0x6061: v = static_cast<std::uint8_t>(n.mode); size = 1; return 0;
+    case 0x6064: v = static_cast<std::uint32_t>(static_cast<std::int32_t>(n.position)); return 0;
+    case 0x606C: v = static_cast<std::uint32_t>(n.velocity); return 0;
+    case 0x60FF: v = static_cast<std::uint32_t>(n.target_velocity); return 0;
+    default: return kAbortNoObject;
+  }
+}
+
+std::uint32_t Cia402DriveTwin::write_pdo_parameter(Pdo& pdo, bool mapping, bool receive, std::uint8_t sub, std::uint32_t v) {
+  const bool valid = (pdo.cob_id & 0x80000000u) == 0;
+  if (!mapping) {
+    if (sub == 1) {
+      // Only the valid bit and the 11-bit identifier; a valid PDO's identifier cannot change.
+      if (valid && (v & 0x80000000u) == 0 && (v & 0x7FFu) != (pdo.cob_id & 0x7FFu)) return kAbortDeviceState;
+      pdo.cob_id = v & 0x800007FFu;
+      return 0;
+    }
+    if (sub == 2) {
+      if (!receive && v != 0xFF && (v == 0 || v > 240)) return kAbortUnsupported;  // the twin sends on SYNC
+      pdo.transmission = static_cast<std::uint8_t>(v);
+      return 0;
+    }
+    return sub == 0 ? kAbortReadOnly : kAbortSubIndex;
+  }
+  if (valid) return kAbortDeviceState;  // CiA 301: invalidate the PDO before touching its mapping
+  if (sub == 0) {
+    if (v > 8) return kAbortPdoTooLong;
+    int bits = 0;
+    for (std::uint32_t i = 0; i < v; ++i) bits += static_cast<int>(pdo.map[i] & 0xFF);
+    if (bits > 64) return kAbortPdoTooLong;
+    pdo.count = static_cast<std::uint8_t>(v);
+    return 0;
+  }
+  if (sub > 8) return kAbortSubIndex;
+  if (pdo.count != 0) return kAbortDeviceState;  // the count must be 0 while entries change
+  const auto index = static_cast<std::uint16_t>(v >> 16);
+  const int bits = mappable_bits(index);
+  const bool direction_ok = receive ? (index == 0x6040 || index == 0x60FF) : (index != 0x6040 && index != 0x60FF);
+  if (bits == 0 || !direction_ok || ((v >> 8) & 0xFF) != 0 || static_cast<int>(v & 0xFF) != bits) return kAbortNotMappable;
+  pdo.map[sub - 1] = v;
+  return 0;
+}
+
+std::uint32_t Cia402DriveTwin::write_object(Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t v) {
+  if (n.refused != 0 && index == n.refused) return 0x06090030;  // value range of parameter exceeded
+  switch (index) {
+    case 0x1400: return write_pdo_parameter(n.rpdo, false, true, sub, v);
+    case 0x1600: return write_pdo_parameter(n.rpdo, true, true, sub, v);
+    case 0x1800: case 0x1801: return write_pdo_parameter(n.tpdo[index & 1], false, false, sub, v);
+    case 0x1A00: case 0x1A01: return write_pdo_parameter(n.tpdo[index & 1], true, false, sub, v);
+    case 0x1017: n.heartbeat_ms = static_cast<std::uint16_t>(v); return 0;
+    case 0x6040: on_controlword(n, static_cast<std::uint16_t>(v)); return 0;
+    case 0x6060: n.mode = static_cast<std::int8_t>(v); return 0;
+    case 0x60FF: n.target_velocity = static_cast<std::int32_t>(v); return 0;
+    case 0x1000: case 0x6041: case 0x6061: case 0x6064: case 0x606C: return kAbortReadOnly;
+    default: return kAbortNoObject;
+  }
+}
+
 void Cia402DriveTwin::on_sdo(Node& n, const std::uint8_t* d) {
   const std::uint16_t index = static_cast<std::uint16_t>(d[1] | (d[2] << 8));
   const std::uint8_t sub = d[3];
   std::uint8_t r[8] = {0, d[1], d[2], d[3], 0, 0, 0, 0};
-  auto abort = [&](std::uint32_t code) {
-    r[0] = 0x80;
-    std::memcpy(r + 4, &code, 4);
+  auto reply = [&](std::uint32_t abort_code) {
+    if (abort_code != 0) {
+      r[0] = 0x80;
+      std::memcpy(r + 4, &abort_code, 4);
+    }
     send(0x580u + n.id, r, 8);
   };
   std::uint32_t value = 0;
   std::memcpy(&value, d + 4, 4);
   const std::uint8_t cmd = d[0];
   if ((cmd & 0xE0) == 0x20) {  // download (write)
-    if (!(cmd & 0x02)) return abort(0x05040001);  // only expedited
-    switch (index) {
-      case 0x1017: n.heartbeat_ms = static_cast<std::uint16_t>(value); break;
-      case 0x6040: on_controlword(n, static_cast<std::uint16_t>(value)); break;
-      case 0x6060: n.mode = static_cast<std::int8_t>(value); break;
-      case 0x60FF: n.target_velocity = static_cast<std::int32_t>(value); break;
-      case 0x1400: case 0x1401: case 0x1600: case 0x1601: case 0x1800: case 0x1801: case 0x1A00: case 0x1A01:
-        break;  // PDO communication/mapping parameters: accepted (the twin's mapping is fixed)
-      case 0x1000: case 0x6041: case 0x6064: case 0x606C: return abort(0x06010002);  // read-only
-      default: return abort(0x06020000);
-    }
+    if (!(cmd & 0x02)) return reply(kAbortCommand);  // only expedited
+    if (cmd & 0x01) value &= 0xFFFFFFFFu >> (8 * ((cmd >> 2) & 0x03));  // size indicated: unused bytes ignored
     r[0] = 0x60;
-    send(0x580u + n.id, r, 8);
-    return;
+    return reply(write_object(n, index, sub, value));
   }
   if ((cmd & 0xE0) == 0x40) {  // upload (read)
     std::uint32_t v = 0;
     std::uint8_t size = 4;
-    switch (index) {
-      case 0x1000: v = 0x00020192; break;
-      case 0x1017: v = n.heartbeat_ms; size = 2; break;
-      case 0x6041: v = statusword_of(n); size = 2; break;
-      case 0x6061: v = static_cast<std::uint8_t>(n.mode); size = 1; break;
-      case 0x6064: v = static_cast<std::uint32_t>(static_cast<std::int32_t>(n.position)); break;
-      case 0x606C: v = static_cast<std::uint32_t>(n.velocity); break;
-      default: return abort(0x06020000);
-    }
-    (void)sub;
+    const std::uint32_t err = read_object(n, index, sub, v, size);
+    if (err != 0) return reply(err);
     r[0] = static_cast<std::uint8_t>(0x43 | ((4 - size) << 2));
     std::memcpy(r + 4, &v, 4);
-    send(0x580u + n.id, r, 8);
-    return;
+    return reply(0);
   }
-  abort(0x05040001);
+  reply(kAbortCommand);
+}
+
+void Cia402DriveTwin::send_tpdo(const Node& n, const Pdo& pdo) {
+  if (pdo.cob_id & 0x80000000u) return;
+  std::uint8_t data[8] = {};
+  std::uint8_t at = 0;
+  for (std::uint8_t i = 0; i < pdo.count; ++i) {
+    std::uint32_t v = 0;
+    std::uint8_t size = 0;
+    read_object(n, static_cast<std::uint16_t>(pdo.map[i] >> 16), 0, v, size);
+    const std::uint8_t bytes = static_cast<std::uint8_t>((pdo.map[i] & 0xFF) / 8);
+    std::memcpy(data + at, &v, bytes);  // little endian, as CANopen sends
+    at = static_cast<std::uint8_t>(at + bytes);
+  }
+  send(pdo.cob_id & 0x7FFu, data, at);
+}
+
+void Cia402DriveTwin::on_rpdo(Node& n, const std::uint8_t* d, std::uint8_t dlc) {
+  std::uint8_t at = 0;
+  for (std::uint8_t i = 0; i < n.rpdo.count; ++i) {
+    const std::uint8_t bytes = static_cast<std::uint8_t>((n.rpdo.map[i] & 0xFF) / 8);
+    if (at + bytes > dlc) return;  // shorter than the mapping: CiA 301 says ignore it
+    std::uint32_t v = 0;
+    std::memcpy(&v, d + at, bytes);
+    if (bytes == 2) v = static_cast<std::uint32_t>(static_cast<std::int32_t>(static_cast<std::int16_t>(v)));
+    write_object(n, static_cast<std::uint16_t>(n.rpdo.map[i] >> 16), 0, v);
+    at = static_cast<std::uint8_t>(at + bytes);
+  }
 }
 
 void Cia402DriveTwin::on_frame(std::uint32_t id, const std::uint8_t* d, std::uint8_t dlc, hal::timestamp_ns) {
@@ -151,18 +274,19 @@ void Cia402DriveTwin::on_frame(std::uint32_t id, const std::uint8_t* d, std::uin
     }
     return;
   }
-  if (id == 0x080) {  // SYNC: every operational node answers with its TPDOs
+  if (id == 0x080) {  // SYNC: every operational node answers with its synchronous TPDOs
     for (Node& n : nodes_) {
       if (n.nmt != 0x05) continue;
-      std::uint8_t t1[6];
-      const std::uint16_t sw = statusword_of(n);
-      const auto pos = static_cast<std::int32_t>(n.position);
-      std::memcpy(t1, &sw, 2);
-      std::memcpy(t1 + 2, &pos, 4);
-      send(0x180u + n.id, t1, 6);
-      send(0x280u + n.id, reinterpret_cast<const std::uint8_t*>(&n.velocity), 4);
+      for (const Pdo& t : n.tpdo)
+        if (t.transmission >= 1 && t.transmission <= 240) send_tpdo(n, t);
     }
     return;
+  }
+  for (Node& n : nodes_) {
+    if (n.nmt == 0x05 && (n.rpdo.cob_id & 0x80000000u) == 0 && id == (n.rpdo.cob_id & 0x7FFu)) {
+      on_rpdo(n, d, dlc);
+      return;
+    }
   }
   const std::uint8_t node_id = static_cast<std::uint8_t>(id & 0x7F);
   Node* n = node(node_id);
@@ -170,13 +294,6 @@ void Cia402DriveTwin::on_frame(std::uint32_t id, const std::uint8_t* d, std::uin
   const std::uint32_t fn = id & 0x780;
   if (fn == 0x600 && dlc == 8) {
     on_sdo(*n, d);
-  } else if (fn == 0x200 && dlc >= 6 && n->nmt == 0x05) {  // RPDO1
-    std::uint16_t cw;
-    std::int32_t tv;
-    std::memcpy(&cw, d, 2);
-    std::memcpy(&tv, d + 2, 4);
-    on_controlword(*n, cw);
-    n->target_velocity = tv;
   }
 }
 
@@ -185,6 +302,7 @@ void Cia402DriveTwin::step(hal::timestamp_ns now) {
   for (;;) {
     const ssize_t r = ::recv(fd_, &f, sizeof f, MSG_DONTWAIT);
     if (r != static_cast<ssize_t>(sizeof f)) break;
+    if (bus_off_) continue;  // a bus-off controller neither sends nor receives
     on_frame(f.can_id & CAN_SFF_MASK, f.data, f.can_dlc, now);
   }
   const double dt = last_ < 0 ? 0.0 : hal::to_seconds(now - last_);
@@ -192,8 +310,10 @@ void Cia402DriveTwin::step(hal::timestamp_ns now) {
   for (Node& n : nodes_) {
     // The motor follows the target at once when enabled and stops otherwise (the base physics
     // lives in the simulator; this twin speaks the protocol).
-    n.velocity = n.power == Power::OperationEnabled ? n.target_velocity : 0;
-    n.position += n.velocity * dt;
+    if (!n.external) {
+      n.velocity = n.power == Power::OperationEnabled ? n.target_velocity : 0;
+      n.position += n.velocity * dt;
+    }
     if (!n.silent && n.heartbeat_ms > 0 && now >= n.next_heartbeat) {
       send(0x700u + n.id, &n.nmt, 1);
       n.next_heartbeat = now + static_cast<hal::timestamp_ns>(n.heartbeat_ms) * hal::kNsPerMs;
@@ -212,6 +332,58 @@ void Cia402DriveTwin::inject_fault(std::uint8_t id, std::uint16_t code) {
 void Cia402DriveTwin::silence_heartbeat(std::uint8_t id, bool silent) {
   if (Node* n = node(id)) n->silent = silent;
 }
+
+void Cia402DriveTwin::inject_bus_off() {
+  can_frame f{};
+  f.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
+  f.can_dlc = CAN_ERR_DLC;
+  ::send(fd_, &f, sizeof f, MSG_DONTWAIT | MSG_NOSIGNAL);
+  bus_off_ = true;
+}
+
+void Cia402DriveTwin::bus_restart() {
+  bus_off_ = false;
+  can_frame f{};
+  f.can_id = CAN_ERR_FLAG | CAN_ERR_RESTARTED;
+  f.can_dlc = CAN_ERR_DLC;
+  ::send(fd_, &f, sizeof f, MSG_DONTWAIT | MSG_NOSIGNAL);
+}
+
+void Cia402DriveTwin::set_actual(std::uint8_t id, double position_counts, std::int32_t velocity_counts_per_s) {
+  if (Node* n = node(id)) {
+    n->external = true;
+    n->position = position_counts;
+    n->velocity = velocity_counts_per_s;
+  }
+}
+
+void Cia402DriveTwin::set_tpdo_mapping(std::uint8_t id, int which, const std::vector<std::uint32_t>& entries) {
+  Node* n = node(id);
+  if (!n) return;
+  Pdo& t = n->tpdo[which & 1];
+  if (entries.empty()) t.cob_id |= 0x80000000u;
+  t.count = static_cast<std::uint8_t>(std::min<std::size_t>(entries.size(), 8));
+  for (std::size_t i = 0; i < t.count; ++i) t.map[i] = entries[i];
+}
+
+void Cia402DriveTwin::refuse_object(std::uint8_t id, std::uint16_t index) {
+  if (Node* n = node(id)) n->refused = index;
+}
+
+std::vector<std::uint32_t> Cia402DriveTwin::tpdo_mapping(std::uint8_t id, int which) const {
+  const Node* n = node(id);
+  if (!n) return {};
+  const Pdo& t = n->tpdo[which & 1];
+  return {t.map, t.map + t.count};
+}
+
+std::vector<std::uint32_t> Cia402DriveTwin::rpdo_mapping(std::uint8_t id) const {
+  const Node* n = node(id);
+  if (!n) return {};
+  return {n->rpdo.map, n->rpdo.map + n->rpdo.count};
+}
+
+bool Cia402DriveTwin::enabled(std::uint8_t id) const { return node(id) && node(id)->power == Power::OperationEnabled; }
 
 std::uint16_t Cia402DriveTwin::statusword(std::uint8_t id) const { return node(id) ? statusword_of(*node(id)) : 0; }
 std::int32_t Cia402DriveTwin::target_velocity(std::uint8_t id) const { return node(id) ? node(id)->target_velocity : 0; }

@@ -1,9 +1,12 @@
 #pragma once
 // Byte-level twins of CiA 402 wheel drives on a CAN bus (one end of a socketpair carrying
 // struct can_frame, or a vcan socket): per node an NMT slave, heartbeat producer, expedited SDO
-// server over a small object dictionary, RPDO1 (controlword + target velocity) and, on SYNC,
-// TPDO1 (statusword + position actual) and TPDO2 (velocity actual); the 402 power state machine;
-// EMCY on faults. Faults and a silent heartbeat can be injected. Stepped by the simulator.
+// server over a small object dictionary, one RPDO and two TPDOs whose COB-IDs and mappings the
+// master sets over SDO (CiA 301 procedure; the defaults are RPDO1 = controlword + target velocity,
+// TPDO1 = statusword + position actual, TPDO2 = velocity actual, TPDOs sent on SYNC); the 402 power
+// state machine; EMCY on faults. Faults, a silent heartbeat and bus-off can be injected. The motor
+// either follows its target itself or takes its position and velocity from the simulated base
+// (set_actual). Stepped by the simulator.
 #include <cstdint>
 #include <vector>
 
@@ -24,6 +27,21 @@ class Cia402DriveTwin {
 
   void inject_fault(std::uint8_t node, std::uint16_t emcy_code);
   void silence_heartbeat(std::uint8_t node, bool silent);
+  // The controller's view of a bus-off: an error frame (CAN_ERR_BUSOFF), frames dropped both ways
+  // until bus_restart(), which sends CAN_ERR_RESTARTED.
+  void inject_bus_off();
+  void bus_restart();
+
+  // Hands motion to the simulator: from now on the node reports this position and velocity
+  // (counts, counts/s) instead of integrating its target.
+  void set_actual(std::uint8_t node, double position_counts, std::int32_t velocity_counts_per_s);
+  bool enabled(std::uint8_t node) const;  // operation enabled: the motor follows its target
+
+  // Test hooks: another configuration's mapping, an object whose writes are refused (0: none).
+  void set_tpdo_mapping(std::uint8_t node, int which, const std::vector<std::uint32_t>& entries);
+  void refuse_object(std::uint8_t node, std::uint16_t index);
+  std::vector<std::uint32_t> tpdo_mapping(std::uint8_t node, int which) const;
+  std::vector<std::uint32_t> rpdo_mapping(std::uint8_t node) const;
 
   std::uint16_t statusword(std::uint8_t node) const;
   std::int32_t target_velocity(std::uint8_t node) const;  // counts/s, as commanded
@@ -32,6 +50,12 @@ class Cia402DriveTwin {
 
  private:
   enum class Power : std::uint8_t { SwitchOnDisabled, ReadyToSwitchOn, SwitchedOn, OperationEnabled, QuickStop, Fault };
+  struct Pdo {
+    std::uint32_t cob_id = 0;  // bit 31 set: invalid
+    std::uint8_t transmission = 0xFF;
+    std::uint8_t count = 0;
+    std::uint32_t map[8] = {};  // index << 16 | sub << 8 | bits
+  };
   struct Node {
     std::uint8_t id = 0;
     std::uint8_t nmt = 0x7F;
@@ -43,6 +67,10 @@ class Cia402DriveTwin {
     hal::timestamp_ns next_heartbeat = 0;
     bool silent = false;
     std::int8_t mode = 3;  // profile velocity
+    bool external = false;
+    std::uint16_t refused = 0;
+    Pdo rpdo;
+    Pdo tpdo[2];
   };
   Node* node(std::uint8_t id);
   const Node* node(std::uint8_t id) const;
@@ -50,9 +78,16 @@ class Cia402DriveTwin {
   void on_frame(std::uint32_t id, const std::uint8_t* data, std::uint8_t dlc, hal::timestamp_ns now);
   void on_controlword(Node& n, std::uint16_t cw);
   void on_sdo(Node& n, const std::uint8_t* d);
+  // Object dictionary access shared by SDO and PDOs; return 0 or a CiA 301 abort code.
+  std::uint32_t read_object(const Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t& value, std::uint8_t& size) const;
+  std::uint32_t write_object(Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t value);
+  std::uint32_t write_pdo_parameter(Pdo& pdo, bool mapping, bool receive, std::uint8_t sub, std::uint32_t value);
+  void send_tpdo(const Node& n, const Pdo& pdo);
+  void on_rpdo(Node& n, const std::uint8_t* d, std::uint8_t dlc);
   std::uint16_t statusword_of(const Node& n) const;
 
   int fd_;
+  bool bus_off_ = false;
   std::vector<Node> nodes_;
   hal::timestamp_ns last_ = -1;
 };

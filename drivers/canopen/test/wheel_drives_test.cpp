@@ -41,15 +41,25 @@ struct Rig {
     }
   }
   std::uint64_t count(C c) const { return drives->counters()[static_cast<int>(c)].get(); }
+  // configure + activate, then cycles until both drives are enabled (start-up is ~22 SDO writes each).
+  int start(double left_radps = 0, double right_radps = 0) {
+    EXPECT_EQ(drives->configure(), hal::Status::Ok);
+    EXPECT_EQ(drives->activate(), hal::Status::Ok);
+    int n = 0;
+    while (!drives->enabled() && n < 200) {
+      cycles(1, left_radps, right_radps);
+      ++n;
+    }
+    return n;
+  }
 };
 }  // namespace
 
 TEST(WheelDrives, StartsUpEnablesAndDrivesBothWheels) {
   Rig r;
-  ASSERT_EQ(r.drives->configure(), hal::Status::Ok);
-  ASSERT_EQ(r.drives->activate(), hal::Status::Ok);
-  r.cycles(20, 0, 0);
+  const int startup_cycles = r.start();
   ASSERT_TRUE(r.drives->enabled());
+  EXPECT_LT(startup_cycles, 40);  // one SDO round trip per cycle, both drives in step
   EXPECT_FALSE(r.drives->fault_latched());
   EXPECT_EQ(r.twin->nmt_state(1), 0x05);
   // 1 rad/s on both wheels: 4096 x 20 / (2 pi) counts/s, opposite signs on the mirrored motors.
@@ -67,9 +77,7 @@ TEST(WheelDrives, StartsUpEnablesAndDrivesBothWheels) {
 
 TEST(WheelDrives, EmcyStopsWithinTwoCyclesAndLatchesUntilRecovery) {
   Rig r;
-  ASSERT_EQ(r.drives->configure(), hal::Status::Ok);
-  ASSERT_EQ(r.drives->activate(), hal::Status::Ok);
-  r.cycles(20, 1.0, 1.0);
+  r.start(1.0, 1.0);
   ASSERT_TRUE(r.drives->enabled());
   r.twin->inject_fault(2, 0x2310);
   r.cycles(2, 1.0, 1.0);
@@ -88,9 +96,7 @@ TEST(WheelDrives, EmcyStopsWithinTwoCyclesAndLatchesUntilRecovery) {
 
 TEST(WheelDrives, MissingHeartbeatMeansQuickStop) {
   Rig r;
-  ASSERT_EQ(r.drives->configure(), hal::Status::Ok);
-  ASSERT_EQ(r.drives->activate(), hal::Status::Ok);
-  r.cycles(20, 1.0, 1.0);
+  r.start(1.0, 1.0);
   ASSERT_FALSE(r.drives->fault_latched());
   r.twin->silence_heartbeat(1, true);
   r.cycles(40, 1.0, 1.0);  // 0.4 s > the 0.3 s timeout
@@ -100,4 +106,63 @@ TEST(WheelDrives, MissingHeartbeatMeansQuickStop) {
   r.twin->silence_heartbeat(1, false);
   r.cycles(20, 0, 0);
   EXPECT_TRUE(r.drives->request_recovery());
+}
+
+TEST(WheelDrives, MapsItsPdosOverSdoAtStartUp) {
+  Rig r;
+  // Scramble the twin's mapping first, as a drive with someone else's configuration would have it:
+  // TPDO1 carries velocity only, TPDO2 is invalid. The master must put its own mapping in place.
+  r.twin->set_tpdo_mapping(1, 0, {0x606C0020});
+  r.twin->set_tpdo_mapping(1, 1, {});
+  r.start();
+  ASSERT_TRUE(r.drives->enabled());
+  for (std::uint8_t node : {1, 2}) {
+    EXPECT_EQ(r.twin->tpdo_mapping(node, 0), (std::vector<std::uint32_t>{0x60410010, 0x60640020}));
+    EXPECT_EQ(r.twin->tpdo_mapping(node, 1), (std::vector<std::uint32_t>{0x606C0020}));
+    EXPECT_EQ(r.twin->rpdo_mapping(node), (std::vector<std::uint32_t>{0x60400010, 0x60FF0020}));
+  }
+  r.cycles(50, 2.0, 2.0);
+  EXPECT_NEAR(r.ws.velocity_radps[0], 2.0, 0.01);  // TPDO2 decoded through the new mapping
+  EXPECT_EQ(r.count(C::SdoErrors), 0u);
+}
+
+TEST(WheelDrives, BusOffStopsAndRecoversAfterTheRestart) {
+  Rig r;
+  r.start(1.0, 1.0);
+  r.cycles(10, 1.0, 1.0);
+  ASSERT_FALSE(r.drives->fault_latched());
+  r.twin->inject_bus_off();
+  r.cycles(1, 1.0, 1.0);
+  EXPECT_TRUE(r.drives->fault_latched());
+  EXPECT_EQ(r.bus.bus_state(), socketcan::BusState::BusOff);
+  EXPECT_GE(r.count(C::BusOff), 1u);
+  EXPECT_FALSE(r.drives->request_recovery());  // still bus-off
+  // While off the bus the drives hear nothing: their own RPDO/heartbeat watchdogs stop the
+  // motors (here: the twin's power stays, but no command reaches it).
+  r.cycles(5, 1.0, 1.0);
+  r.twin->bus_restart();
+  r.cycles(2, 0.0, 0.0);
+  EXPECT_NE(r.bus.bus_state(), socketcan::BusState::BusOff);
+  ASSERT_TRUE(r.drives->request_recovery());
+  r.cycles(30, 1.0, 1.0);
+  EXPECT_TRUE(r.drives->enabled());
+  EXPECT_FALSE(r.ws.fault);
+  EXPECT_GT(r.twin->target_velocity(1), 0);
+}
+
+TEST(WheelDrives, ARefusedSetUpWriteIsCountedAndRetried) {
+  Rig r;
+  r.twin->refuse_object(2, 0x6060);  // this drive has no profile velocity mode
+  EXPECT_EQ(r.drives->configure(), hal::Status::Ok);
+  EXPECT_EQ(r.drives->activate(), hal::Status::Ok);
+  r.cycles(150, 0, 0);  // 1.5 s: the first attempt and one retry a second later
+  EXPECT_FALSE(r.drives->enabled());
+  EXPECT_TRUE(r.drives->fault_latched());
+  EXPECT_EQ(r.drives->last_sdo_abort(), 0x06090030u);  // value range of parameter exceeded
+  EXPECT_EQ(r.count(C::SdoErrors), 2u);
+  r.twin->refuse_object(2, 0);
+  r.cycles(120, 0, 0);
+  ASSERT_TRUE(r.drives->request_recovery());
+  r.cycles(10, 0, 0);
+  EXPECT_TRUE(r.drives->enabled());
 }
