@@ -5,7 +5,8 @@ robot_library(hal_sim
   DEPS robot::hal robot::estimation_render
   PRIVATE_DEPS OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
 # Byte-level twins of real devices, for the drivers' seams (pty, socketpair).
-robot_library(hal_sim_twins SOURCES twins/mti_twin.cpp twins/cia402_drive_twin.cpp DEPS robot::hal_sim robot::driver_xsens)
+robot_library(hal_sim_twins SOURCES twins/mti_twin.cpp twins/cia402_drive_twin.cpp twins/hil_twins.cpp
+  DEPS robot::hal_sim robot::driver_xsens robot::driver_gpio)
 
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)

@@ -18,6 +18,8 @@ class SimDigitalInputs final : public hal::DeviceBase<hal::DigitalInputDevice> {
 
   void set_estop(bool pressed) noexcept { estop_.store(pressed, std::memory_order_relaxed); }
   void set_time(hal::timestamp_ns now) noexcept { now_.store(now, std::memory_order_relaxed); }
+  // The scenario's e-stop as it is now (what a twin wires onto its emulated line).
+  bool estop_pressed() const noexcept { return estop_.load(std::memory_order_relaxed); }
 
  private:
   std::atomic<bool> estop_{false};

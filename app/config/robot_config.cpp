@@ -72,9 +72,7 @@ RobotConfig load_robot_config(const std::string& file) {
   }
   {
     ConfigMap m = root.map("base", true);
-    cfg.base.driver = m.required_string("driver");
-    if (cfg.base.driver != "sim")
-      m.fail("driver", "'" + cfg.base.driver + "' is not built into this robotd (available: sim)");
+    cfg.base.driver = m.required_string("driver", {"sim", "cia402"});
     cfg.base.wheel_radius_m = m.required_number("wheel_radius_m", 0.01, 2);
     cfg.base.wheel_separation_m = m.required_number("wheel_separation_m", 0.05, 5);
     cfg.base.max_wheel_rate_radps = m.number("max_wheel_rate_radps", cfg.base.max_wheel_rate_radps, 0.1, 1000);
@@ -123,6 +121,7 @@ RobotConfig load_robot_config(const std::string& file) {
   }
   read_sim(root.map("sim"), cfg);
   read_sensors(root.map("sensors"), cfg.sensors);
+  read_driver_sections(root, cfg.base.driver, cfg.drivers);
   root.finish();
 
   auto& mp = cfg.sim.base.model;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/config/driver_config.hpp"
 #include "control/safety_supervisor.hpp"
 #include "control/unicycle_controller.hpp"
 #include "control/waypoint_mission.hpp"
@@ -51,6 +52,7 @@ struct RobotConfig {
   LoopSettings housekeeping_loop{10, 0, -1};
   double watchdog_check_s = 0.5;
   SimSettings sim;
+  DriverSettings drivers;    // real drivers (base.driver cia402, imu, safety_io) and HIL
   sim::SensorSpecs sensors;  // simulated sensors (robot file, overridden by the scenario)
   sim::WorldSpec world;      // from the scenario
 };

@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
     if (args.sim) {
       cfg = robot::app::load_sim_config(args.scenario);
     } else {
-      cfg = robot::app::load_robot_config(args.config_file);
+      cfg = robot::app::load_robot_file(args.config_file);
     }
     if (args.have_seed) {
       cfg.sim.seed = args.seed;

@@ -45,9 +45,13 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   world_->set_estop_events(cfg_.sim.estop_events);
   sensors_ = std::make_unique<SimSensorSuite>(cfg_, *world_);
 
+  // Drivers read time through a Clock: the simulated one in lockstep, the monotonic one otherwise.
+  const hal::Clock& driver_clock = opt_.mode == ExecutionMode::Lockstep ? static_cast<const hal::Clock&>(sim_clock_) : mono_clock_;
+  devices_ = std::make_unique<RobotDevices>(cfg_, *world_, driver_clock);
+
   physics_ = std::make_unique<SimPhysicsLoop>(*world_);
-  base_io_ = std::make_unique<BaseIoLoop>(world_->base(), wheels_, commands_, cfg_.safety.command_timeout_s);
-  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, &world_->inputs());
+  base_io_ = std::make_unique<BaseIoLoop>(devices_->base(), wheels_, commands_, cfg_.safety.command_timeout_s);
+  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, &devices_->inputs());
   HousekeepingOptions hk;
   hk.print_status = opt_.print_status;
   hk.status_is_tty = isatty(STDOUT_FILENO) != 0;
@@ -62,17 +66,23 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
       std::make_unique<runtime::LoopRunner>(*housekeeping_, loop_config("housekeeping", cfg_.housekeeping_loop, false));
   housekeeping_->watch(*base_io_runner_);
   housekeeping_->watch(*control_runner_);
+  if (devices_->imu()) {
+    imu_loop_ = std::make_unique<ImuLoop>(*devices_->imu(), imu_samples_);
+    LoopSettings imu{2.0 * cfg_.drivers.mti.rate_hz, std::max(1, cfg_.base_io_loop.priority - 4), cfg_.base_io_loop.cpu};
+    imu_runner_ = std::make_unique<runtime::LoopRunner>(*imu_loop_, loop_config("imu", imu, true));
+    housekeeping_->watch(*imu_runner_);
+  }
+  if (devices_->hil()) {
+    hil_loop_ = std::make_unique<HilTwinLoop>(*devices_->hil());
+    hil_runner_ = std::make_unique<runtime::LoopRunner>(*hil_loop_, loop_config("hil_twins", physics_settings, false));
+  }
 }
 
 RobotSystem::~RobotSystem() = default;
 
 std::string RobotSystem::start_devices() {
-  hal::Device* devices[] = {&world_->base(), &world_->inputs()};
-  for (hal::Device* d : devices) {
-    hal::Status s = d->configure();
-    if (s == hal::Status::Ok) s = d->activate();
-    if (s != hal::Status::Ok) return std::string(d->name()) + ": " + hal::to_string(s);
-  }
+  const std::string dev_err = devices_->start();
+  if (!dev_err.empty()) return dev_err;
   const std::string sensors = sensors_->start();
   if (!sensors.empty() || opt_.record_path.empty()) return sensors;
   writer_ = std::make_unique<recording::McapWriter>();
@@ -94,7 +104,9 @@ std::string RobotSystem::start_devices() {
 std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
   // Order = order at equal timestamps in lockstep: the world moves, sensors see it, the robot reacts.
   std::vector<runtime::LoopRunner*> r = {physics_runner_.get()};
+  if (hil_runner_) r.push_back(hil_runner_.get());
   for (runtime::LoopRunner* s : sensors_->runners()) r.push_back(s);
+  if (imu_runner_) r.push_back(imu_runner_.get());
   r.push_back(base_io_runner_.get());
   r.push_back(control_runner_.get());
   if (recorder_runner_) r.push_back(recorder_runner_.get());
@@ -189,11 +201,7 @@ void RobotSystem::finish_outputs(RunOutcome& out) {
 
 void RobotSystem::stop_base(RunOutcome& out) {
   // The loops are stopped: this thread is now the only writer to the base.
-  hal::BaseCommand zero{};
-  zero.sequence = 0xFFFFFFFFu;
-  out.zero_command_sent = world_->base().write(zero) == hal::Status::Ok;
-  world_->base().deactivate();
-  world_->inputs().deactivate();
+  out.zero_command_sent = devices_->stop();
   sensors_->stop();
 }
 

@@ -8,8 +8,11 @@
 #include "app/config/robot_config.hpp"
 #include "app/robotd/base_io_loop.hpp"
 #include "app/robotd/control_loop.hpp"
+#include "app/robotd/hil_twin_loop.hpp"
 #include "app/robotd/housekeeping_loop.hpp"
+#include "app/robotd/imu_loop.hpp"
 #include "app/robotd/recorder_loop.hpp"
+#include "app/robotd/robot_devices.hpp"
 #include "app/robotd/sd_notify.hpp"
 #include "app/robotd/sim_physics_loop.hpp"
 #include "app/robotd/sim_sensor_suite.hpp"
@@ -70,6 +73,10 @@ class RobotSystem {
   const runtime::LoopRunner& housekeeping_runner() const { return *housekeeping_runner_; }
   const HousekeepingLoop& housekeeping() const { return *housekeeping_; }
   const BaseIoLoop& base_io() const { return *base_io_; }
+  const RobotDevices& devices() const { return *devices_; }
+  RobotDevices& devices() { return *devices_; }
+  const runtime::LoopRunner* imu_runner() const { return imu_runner_.get(); }
+  const runtime::LoopRunner* hil_runner() const { return hil_runner_.get(); }
   const TrajectoryLog& trajectory() const { return trajectory_; }
   sim::SimWorld& world() { return *world_; }
   SimSensorSuite& sensors() { return *sensors_; }
@@ -86,18 +93,25 @@ class RobotSystem {
   RobotConfig cfg_;
   RunOptions opt_;
   hal::SimClock sim_clock_;
+  hal::MonotonicClock mono_clock_;
   std::unique_ptr<sim::SimWorld> world_;
+  std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<SimSensorSuite> sensors_;
   std::unique_ptr<runtime::LockstepExecutor> lockstep_;
   hal::Mailbox<hal::WheelState> wheels_;
   hal::Mailbox<hal::BaseCommand> commands_;
   hal::Mailbox<ControlSnapshot> snapshots_;
+  hal::Mailbox<hal::ImuSample> imu_samples_;
   TrajectoryLog trajectory_;
   SdNotifier notifier_;
   std::unique_ptr<SimPhysicsLoop> physics_;
   std::unique_ptr<BaseIoLoop> base_io_;
   std::unique_ptr<ControlLoop> control_;
   std::unique_ptr<HousekeepingLoop> housekeeping_;
+  std::unique_ptr<ImuLoop> imu_loop_;
+  std::unique_ptr<HilTwinLoop> hil_loop_;
+  std::unique_ptr<runtime::LoopRunner> imu_runner_;
+  std::unique_ptr<runtime::LoopRunner> hil_runner_;
   std::unique_ptr<runtime::LoopRunner> physics_runner_;
   std::unique_ptr<runtime::LoopRunner> base_io_runner_;
   std::unique_ptr<runtime::LoopRunner> control_runner_;

@@ -43,6 +43,18 @@ void loop_section(JsonWriter& j, const char* key, const runtime::LoopRunner& r, 
 }
 
 
+// A device's own counters under `key`, with the driver's name: the per-driver figures (for the
+// CiA 402 drives sync_sent, tpdo_missed, faults, ...; for the MTi samples, checksum_errors, ...).
+void device_section(JsonWriter& j, const char* key, const hal::Device* d) {
+  if (!d) {
+    j.null(key);
+    return;
+  }
+  j.begin_object(key);
+  j.value("driver", d->name());
+  for (const hal::NamedCounter& c : d->counters()) j.value(c.name, c.get());
+  j.end_object();
+}
 }  // namespace
 
 std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
@@ -89,6 +101,12 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   loop_section(j, "base_io_loop", sys.base_io_runner(), sys.options().mode);
   loop_section(j, "sim_physics_loop", sys.physics_runner(), sys.options().mode);
   loop_section(j, "housekeeping_loop", sys.housekeeping_runner(), sys.options().mode);
+  if (sys.imu_runner()) loop_section(j, "imu_loop", *sys.imu_runner(), sys.options().mode); else j.null("imu_loop");
+  if (sys.hil_runner()) loop_section(j, "hil_twin_loop", *sys.hil_runner(), sys.options().mode); else j.null("hil_twin_loop");
+  j.value("hil", cfg.drivers.hil);
+  device_section(j, "base", &sys.devices().base_device());
+  device_section(j, "imu", sys.devices().imu_device());
+  device_section(j, "safety_io", &sys.devices().input_device());
 
   j.begin_object("allocation_counting");
   j.value("active", runtime::allocation_counting_active());

@@ -8,80 +8,91 @@ EmulatedLines::Line* EmulatedLines::find(const std::string& name) {
   return nullptr;
 }
 
+const EmulatedLines::Line* EmulatedLines::find(const std::string& name) const {
+  for (const Line& l : lines_)
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+EmulatedLines::Line* EmulatedLines::at(int handle) {
+  if (handle < 0 || static_cast<std::size_t>(handle) >= lines_.size()) return nullptr;
+  return &lines_[static_cast<std::size_t>(handle)];
+}
+
+int EmulatedLines::index_of(const Line& l) const {
+  for (std::size_t i = 0; i < lines_.size(); ++i)
+    if (&lines_[i] == &l) return static_cast<int>(i);
+  return -1;
+}
+
 void EmulatedLines::add_line(const std::string& name, bool level) {
-  Line l;
+  Line& l = lines_.emplace_back();
   l.name = name;
-  l.level = level;
-  l.edges.reserve(1024);
-  lines_.push_back(std::move(l));
+  l.level.store(level);
 }
 
 void EmulatedLines::set_input(const std::string& name, bool level) {
   Line* l = find(name);
-  if (!l || l->output || l->level == level) return;
-  l->level = level;
-  if (l->requested && l->edges.size() < l->edges.capacity()) l->edges.push_back(level);
+  if (!l || l->output.load(std::memory_order_acquire)) return;
+  if (l->level.exchange(level, std::memory_order_acq_rel) == level) return;
+  if (l->requested.load(std::memory_order_acquire)) l->edges.try_push(level);  // a full queue drops, as the kernel's does
 }
 
 bool EmulatedLines::output_level(const std::string& name) const {
-  for (const Line& l : lines_)
-    if (l.name == name) return l.level;
-  return false;
+  const Line* l = find(name);
+  return l && l->level.load(std::memory_order_acquire);
 }
 
 hal::Status EmulatedLines::request_input(const char* name, int& handle) noexcept {
   Line* l = find(name);
   if (!l) return hal::Status::Unavailable;
-  if (l->requested) return hal::Status::Fault;  // busy, as the kernel says EBUSY
-  l->requested = true;
-  l->output = false;
-  handle = static_cast<int>(l - lines_.data());
+  if (l->requested.load()) return hal::Status::Fault;  // busy, as the kernel says EBUSY
+  l->output.store(false);
+  l->requested.store(true, std::memory_order_release);
+  handle = index_of(*l);
   return hal::Status::Ok;
 }
 
 hal::Status EmulatedLines::request_output(const char* name, bool initial, int& handle) noexcept {
   Line* l = find(name);
   if (!l) return hal::Status::Unavailable;
-  if (l->requested) return hal::Status::Fault;
-  l->requested = true;
-  l->output = true;
-  l->level = initial;
-  handle = static_cast<int>(l - lines_.data());
+  if (l->requested.load()) return hal::Status::Fault;
+  l->output.store(true);
+  l->level.store(initial);
+  l->requested.store(true, std::memory_order_release);
+  handle = index_of(*l);
   return hal::Status::Ok;
 }
 
 hal::Status EmulatedLines::get(int handle, bool& level) noexcept {
-  if (handle < 0 || static_cast<std::size_t>(handle) >= lines_.size() || !lines_[static_cast<std::size_t>(handle)].requested)
-    return hal::Status::InvalidArgument;
-  level = lines_[static_cast<std::size_t>(handle)].level;
+  Line* l = at(handle);
+  if (!l || !l->requested.load(std::memory_order_acquire)) return hal::Status::InvalidArgument;
+  level = l->level.load(std::memory_order_acquire);
   return hal::Status::Ok;
 }
 
 hal::Status EmulatedLines::set(int handle, bool level) noexcept {
-  if (handle < 0 || static_cast<std::size_t>(handle) >= lines_.size()) return hal::Status::InvalidArgument;
-  Line& l = lines_[static_cast<std::size_t>(handle)];
-  if (!l.requested || !l.output) return hal::Status::InvalidArgument;
-  l.level = level;
+  Line* l = at(handle);
+  if (!l || !l->requested.load() || !l->output.load()) return hal::Status::InvalidArgument;
+  l->level.store(level, std::memory_order_release);
   return hal::Status::Ok;
 }
 
 hal::Status EmulatedLines::next_event(int handle, LineEvent& ev) noexcept {
-  if (handle < 0 || static_cast<std::size_t>(handle) >= lines_.size()) return hal::Status::InvalidArgument;
-  Line& l = lines_[static_cast<std::size_t>(handle)];
-  if (l.next_edge >= l.edges.size()) {
-    l.edges.clear();  // capacity kept: no allocation
-    l.next_edge = 0;
-    return hal::Status::NoData;
-  }
-  ev.rising = l.edges[l.next_edge++];
+  Line* l = at(handle);
+  if (!l) return hal::Status::InvalidArgument;
+  bool rising = false;
+  if (!l->edges.try_pop(rising)) return hal::Status::NoData;
+  ev.rising = rising;
   return hal::Status::Ok;
 }
 
 void EmulatedLines::release_all() noexcept {
   for (Line& l : lines_) {
-    l.requested = false;
-    l.edges.clear();
-    l.next_edge = 0;
+    l.requested.store(false);
+    bool b;
+    while (l.edges.try_pop(b)) {
+    }
   }
 }
 

@@ -1,11 +1,16 @@
 #pragma once
 // GPIO lines in memory, with the same semantics as the kernel's: named lines, a request makes a
 // line busy, inputs queue their edges, outputs hold their level. Tests and the simulator drive
-// the inputs (set_input) and look at the outputs (output_level).
+// the inputs (set_input) and look at the outputs (output_level). Lines are declared at start-up;
+// afterwards one thread may drive the inputs while another (the robot's control loop) reads
+// them: levels are atomics and edges go through a lock-free single-producer queue, as edges
+// cross from an interrupt to a reader in the kernel.
+#include <atomic>
+#include <deque>
 #include <string>
-#include <vector>
 
 #include "drivers/gpio/gpio_lines.hpp"
+#include "drivers/hal/spsc_queue.hpp"
 
 namespace robot::drivers::gpio {
 
@@ -27,13 +32,15 @@ class EmulatedLines final : public GpioLines {
  private:
   struct Line {
     std::string name;
-    bool level = false;
-    bool requested = false, output = false;
-    std::vector<bool> edges;  // rising?
-    std::size_t next_edge = 0;
+    std::atomic<bool> level{false};
+    std::atomic<bool> requested{false}, output{false};
+    hal::SpscQueue<bool, 1024> edges;  // rising?
   };
   Line* find(const std::string& name);
-  std::vector<Line> lines_;
+  const Line* find(const std::string& name) const;
+  Line* at(int handle);
+  int index_of(const Line& l) const;
+  std::deque<Line> lines_;  // deque: lines never move once declared
 };
 
 }  // namespace robot::drivers::gpio

@@ -132,7 +132,7 @@ TEST(RobotConfig, UnavailableDriverIsAConfigError) {
   text.replace(text.find("driver: sim"), 11, "driver: canopen");
   const std::string msg = config_error(text);
   EXPECT_NE(msg.find("base.driver"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("not built into this robotd"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'canopen' is not one of: sim, cia402"), std::string::npos) << msg;
 }
 
 TEST(RobotConfig, MissingFileIsAConfigError) {

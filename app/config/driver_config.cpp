@@ -1,0 +1,63 @@
+#include "app/config/driver_config.hpp"
+
+#include "app/config/config_map.hpp"
+
+namespace robot::app {
+
+namespace {
+void read_canopen(ConfigMap m, DriverSettings& d) {
+  auto& w = d.wheels;
+  d.can_interface = m.string("interface", d.can_interface);
+  w.left_node = static_cast<std::uint8_t>(m.integer("left_node", w.left_node, 1, 127));
+  w.right_node = static_cast<std::uint8_t>(m.integer("right_node", w.right_node, 1, 127));
+  if (w.left_node == w.right_node) m.fail("right_node", "must differ from left_node");
+  w.counts_per_motor_rev = m.number("counts_per_motor_rev", w.counts_per_motor_rev, 1, 1e9);
+  w.gear_ratio = m.number("gear_ratio", w.gear_ratio, 0.01, 1e4);
+  w.left_sign = m.integer("left_sign", w.left_sign, -1, 1) < 0 ? -1 : 1;
+  w.right_sign = m.integer("right_sign", w.right_sign, -1, 1) < 0 ? -1 : 1;
+  w.heartbeat_timeout_s = m.number("heartbeat_timeout_s", w.heartbeat_timeout_s, 0.05, 10);
+  w.tpdo_missed_limit = static_cast<int>(m.integer("tpdo_missed_limit", w.tpdo_missed_limit, 1, 1000));
+  m.finish();
+}
+
+void read_imu(ConfigMap m, DriverSettings& d) {
+  d.imu_driver = m.string("driver", d.imu_driver, {"none", "xsens"});
+  auto& x = d.mti;
+  x.port = m.string("port", x.port);
+  x.baud = static_cast<int>(m.integer("baud", x.baud, 9600, 921600));
+  static const int kBauds[] = {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600};
+  bool standard = false;
+  for (int b : kBauds) standard = standard || b == x.baud;
+  if (!standard) m.fail("baud", "must be one of 9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600");
+  x.rate_hz = static_cast<int>(m.integer("rate_hz", x.rate_hz, 1, 400));
+  const std::string proto = m.string("protocol", "mtdata2", {"mtdata2", "legacy_mtdata"});
+  x.protocol = proto == "mtdata2" ? drivers::xsens::MtiParams::Protocol::MtData2 : drivers::xsens::MtiParams::Protocol::LegacyMtData;
+  x.data_timeout_s = m.number("data_timeout_s", x.data_timeout_s, 0.01, 10);
+  x.reply_timeout_s = m.number("reply_timeout_s", x.reply_timeout_s, 0.01, 10);
+  m.finish();
+}
+
+void read_safety_io(ConfigMap m, DriverSettings& d) {
+  d.safety_driver = m.string("driver", d.safety_driver, {"sim", "gpio"});
+  auto& s = d.safety_io;
+  d.gpio_chip = m.string("chip", d.gpio_chip);
+  s.estop_line = m.string("estop_line", s.estop_line);
+  s.estop_pressed_level = m.string("estop_pressed_level", s.estop_pressed_level ? "high" : "low", {"low", "high"}) == "high";
+  s.motor_enable_line = m.string("motor_enable_line", s.motor_enable_line);
+  s.enable_line = m.string("enable_line", s.enable_line);
+  s.led_line = m.string("led_line", s.led_line);
+  s.debounce_ms = m.number("debounce_ms", s.debounce_ms, 0, 1000);
+  m.finish();
+}
+}  // namespace
+
+void read_driver_sections(ConfigMap& root, const std::string& base_driver, DriverSettings& out) {
+  if (base_driver == "cia402" || root.has("canopen")) read_canopen(root.map("canopen"), out);
+  read_imu(root.map("imu"), out);
+  read_safety_io(root.map("safety_io"), out);
+  ConfigMap hil = root.map("hil");
+  out.hil = hil.boolean("enabled", out.hil);
+  hil.finish();
+}
+
+}  // namespace robot::app

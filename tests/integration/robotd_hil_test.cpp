@@ -1,0 +1,36 @@
+// robotd with its real drivers against hal_sim's twins (app/config/hil.yaml): the CiA 402 master
+// on a CAN socketpair, the Xsens driver on a pty, the safety lines on emulated GPIO. Wall clock,
+// real threads: the mission of `--sim square`, and the drivers' counters in the report.
+#include <gtest/gtest.h>
+
+#include "tests/support/mini_json.hpp"
+#include "tests/support/run_process.hpp"
+
+using robot::test::Json;
+using robot::test::JsonParser;
+
+TEST(RobotdHil, RealDriversAgainstTwinsCompleteTheMission) {
+  const std::string dir = robot::test::make_temp_dir("hil");
+  const auto proc = robot::test::run_args(
+      {ROBOTD_BIN, "--config", ROBOT_SOURCE_DIR "/app/config/hil.yaml", "--duration", "30", "--report", dir, "--quiet"});
+  ASSERT_EQ(proc.exit_code, 0) << proc.err;
+  const std::string text = robot::test::read_file(dir + "/report.json");
+  ASSERT_FALSE(text.empty());
+  const Json j = JsonParser::parse(text);
+  EXPECT_EQ(j["mode"].str, "realtime");
+  EXPECT_TRUE(j["hil"].b);
+  EXPECT_TRUE(j.at("mission.complete").b) << text;
+  EXPECT_LT(j["final_goal_error_m"].num, 0.15) << text;
+  EXPECT_EQ(j.at("base.driver").str, "cia402_wheels");
+  EXPECT_GT(j.at("base.sync_sent").num, 2500.0);  // 100 Hz for 30 s, less start-up
+  EXPECT_EQ(j.at("base.tpdo_missed").num, 0.0);
+  EXPECT_EQ(j.at("base.faults").num, 0.0);
+  EXPECT_EQ(j.at("imu.driver").str, "xsens_mti");
+  EXPECT_GT(j.at("imu.samples").num, 2500.0);  // 100 Hz
+  EXPECT_EQ(j.at("imu.checksum_errors").num, 0.0);
+  EXPECT_EQ(j.at("safety_io.driver").str, "safety_io");
+  EXPECT_EQ(j.at("control_loop.allocations_after_warmup").num, 0.0);
+  EXPECT_EQ(j.at("base_io_loop.allocations_after_warmup").num, 0.0);
+  EXPECT_EQ(j.at("imu_loop.allocations_after_warmup").num, 0.0);
+  EXPECT_TRUE(j["zero_command_sent_at_stop"].b);
+}
