@@ -1,2 +1,3 @@
 # One folder per estimation method, plus vision/, filters/ and render/, as the issues add them.
 add_subdirectory(render)
+add_subdirectory(vision)

@@ -1,0 +1,46 @@
+#include "estimation/vision/amplitude_image.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace robot::vision {
+
+void AmplitudeNormaliser::configure(int width, int height, double percentile) {
+  width_ = width;
+  height_ = height;
+  percentile_ = percentile;
+  hist_.assign(4096, 0);
+}
+
+bool AmplitudeNormaliser::apply(const hal::ImageView& a, ImageF32& out) noexcept {
+  if (a.format != hal::PixelFormat::Mono16 || a.width != width_ || a.height != height_ || !a.valid() ||
+      out.width != width_ || out.height != height_)
+    return false;
+  std::fill(hist_.begin(), hist_.end(), 0u);
+  std::uint32_t nonzero = 0;
+  for (int y = 0; y < height_; ++y) {
+    const std::uint16_t* r = a.row<const std::uint16_t>(y);
+    for (int x = 0; x < width_; ++x) {
+      if (r[x] == 0) continue;
+      ++hist_[r[x] >> 4];
+      ++nonzero;
+    }
+  }
+  const auto target = static_cast<std::uint32_t>(percentile_ * nonzero);
+  std::uint32_t acc = 0;
+  std::size_t bin = 0;
+  for (; bin < hist_.size(); ++bin) {
+    acc += hist_[bin];
+    if (acc >= target) break;
+  }
+  scale_ = static_cast<double>((bin + 1) * 16);
+  const float inv = nonzero > 0 ? static_cast<float>(1.0 / std::sqrt(scale_)) : 0.0F;
+  for (int y = 0; y < height_; ++y) {
+    const std::uint16_t* r = a.row<const std::uint16_t>(y);
+    float* d = out.row(y);
+    for (int x = 0; x < width_; ++x) d[x] = std::min(1.0F, std::sqrt(static_cast<float>(r[x])) * inv);
+  }
+  return true;
+}
+
+}  // namespace robot::vision
