@@ -1,3 +1,5 @@
 # One folder per estimation method, plus vision/, filters/ and render/, as the issues add them.
 add_subdirectory(render)
 add_subdirectory(vision)
+add_subdirectory(filters)
+add_subdirectory(tof_odometry)

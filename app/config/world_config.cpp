@@ -248,7 +248,7 @@ void read_sensors(ConfigMap m, sim::SensorSpecs& s) {
       sim::TofEpisode ep;
       ep.at_s = e.required_number("at_s", 0, kBig);
       ep.duration_s = e.required_number("duration_s", 0, kBig);
-      ep.kind = e.string("kind", ep.kind, {"multipath", "flying_pixels"});
+      ep.kind = e.string("kind", ep.kind, {"multipath", "flying_pixels", "blackout"});
       ep.strength = e.number("strength", ep.strength, 0, 10);
       e.finish();
       t.episodes.push_back(ep);

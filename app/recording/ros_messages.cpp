@@ -49,6 +49,12 @@ const RosSchema kBaseCommandSchema{"robotd_msgs/msg/BaseCommand",
                                    "# Wheel angular rate targets for a differential-drive base (left, right).\n"
                                    "std_msgs/Header header\nfloat64[2] wheel_rate_radps\nbool enable\n" ROBOT_HEADER_DEPS};
 
+const RosSchema kCameraInfoSchema{
+    "sensor_msgs/msg/CameraInfo",
+    "std_msgs/Header header\nuint32 height\nuint32 width\nstring distortion_model\nfloat64[] d\nfloat64[9] k\nfloat64[9] r\n"
+    "float64[12] p\nuint32 binning_x\nuint32 binning_y\nsensor_msgs/RegionOfInterest roi\n" ROBOT_HEADER_DEPS ROBOT_SEP
+    "MSG: sensor_msgs/RegionOfInterest\nuint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\nbool do_rectify\n"};
+
 namespace {
 void header(CdrWriter& w, std::int64_t stamp_ns, const char* frame) {
   w.stamp(stamp_ns);
@@ -190,6 +196,58 @@ bool decode_odometry_pose(const std::uint8_t* data, std::size_t n, std::int64_t&
   for (double& v : p.position) r.get(v);
   for (double& v : p.orientation_xyzw) r.get(v);
   return r.ok();
+}
+
+void encode_camera_info(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const CameraInfo& c) {
+  CdrWriter w(out);
+  header(w, stamp_ns, frame_id);
+  w.put<std::uint32_t>(c.height);
+  w.put<std::uint32_t>(c.width);
+  w.str("plumb_bob");
+  w.sequence(c.d, 5);
+  const double k[9] = {c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1};
+  const double r[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const double p[12] = {c.fx, 0, c.cx, 0, 0, c.fy, c.cy, 0, 0, 0, 1, 0};
+  for (double v : k) w.put<double>(v);
+  for (double v : r) w.put<double>(v);
+  for (double v : p) w.put<double>(v);
+  w.put<std::uint32_t>(0);
+  w.put<std::uint32_t>(0);
+  for (int i = 0; i < 4; ++i) w.put<std::uint32_t>(0);
+  w.put<std::uint8_t>(0);
+}
+
+bool decode_camera_info(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, CameraInfo& c) {
+  CdrReader r(data, n);
+  std::string frame, model;
+  std::uint32_t nd = 0;
+  if (!r.stamp(stamp_ns) || !r.str(frame) || !r.get(c.height) || !r.get(c.width) || !r.str(model) || !r.get(nd)) return false;
+  if (nd > 16) return false;
+  for (std::uint32_t i = 0; i < nd; ++i) {
+    double v = 0;
+    if (!r.get(v)) return false;
+    if (i < 5) c.d[i] = v;
+  }
+  double k[9];
+  for (double& v : k)
+    if (!r.get(v)) return false;
+  c.fx = k[0];
+  c.cx = k[2];
+  c.fy = k[4];
+  c.cy = k[5];
+  return c.width > 0 && c.height > 0 && c.fx > 0 && c.fy > 0 && std::isfinite(c.cx) && std::isfinite(c.cy);
+}
+
+bool decode_image(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width, std::uint32_t& height,
+                  std::string& encoding, std::uint32_t& step, const std::uint8_t*& pixels) {
+  CdrReader r(data, n);
+  std::string frame;
+  std::uint8_t be = 0;
+  std::uint32_t len = 0;
+  if (!r.stamp(stamp_ns) || !r.str(frame) || !r.get(height) || !r.get(width) || !r.str(encoding) || !r.get(be) || !r.get(step))
+    return false;
+  pixels = r.bytes(len);
+  return pixels != nullptr && len == step * height && be == 0;
 }
 
 bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width,

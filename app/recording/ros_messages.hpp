@@ -22,6 +22,7 @@ extern const RosSchema kOdometrySchema;     // nav_msgs/msg/Odometry
 extern const RosSchema kPoseStampedSchema;  // geometry_msgs/msg/PoseStamped
 extern const RosSchema kJointStateSchema;   // sensor_msgs/msg/JointState
 extern const RosSchema kBaseCommandSchema;  // robotd_msgs/msg/BaseCommand
+extern const RosSchema kCameraInfoSchema;   // sensor_msgs/msg/CameraInfo
 
 struct Pose3 {
   double position[3] = {0, 0, 0};
@@ -40,6 +41,15 @@ void encode_joint_state(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, c
                         const double* position, const double* velocity, std::size_t n);
 void encode_base_command(std::vector<std::uint8_t>& out, const hal::BaseCommand& c);
 
+// Pinhole intrinsics with plumb_bob distortion (k1, k2, p1, p2, k3), no rectification.
+struct CameraInfo {
+  std::uint32_t width = 0, height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  double d[5] = {0, 0, 0, 0, 0};
+};
+void encode_camera_info(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const CameraInfo& c);
+bool decode_camera_info(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, CameraInfo& c);
+
 // Decoding of what replay needs (returns false on a malformed message).
 bool decode_joint_state(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::vector<double>& position,
                         std::vector<double>& velocity);
@@ -48,6 +58,10 @@ bool decode_odometry_pose(const std::uint8_t* data, std::size_t n, std::int64_t&
 bool decode_pose_stamped(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& pose);
 bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width,
                          std::uint32_t& height, std::string& encoding);
+
+// The whole image: header fields and a pointer to its rows (into `data`).
+bool decode_image(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width, std::uint32_t& height,
+                  std::string& encoding, std::uint32_t& step, const std::uint8_t*& pixels);
 
 Pose3 planar_pose(double x, double y, double yaw);
 

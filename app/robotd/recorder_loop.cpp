@@ -46,8 +46,13 @@ RecorderLoop::RecorderLoop(rec::McapWriter& writer, SimSensorSuite& sensors, Whe
     tof_depth_ = channel(writer, rec::kImageSchema, "/tof/depth");
     tof_amp_ = channel(writer, rec::kImageSchema, "/tof/amplitude");
     tof_pose_ = channel(writer, rec::kPoseStampedSchema, "/ground_truth/tof/pose");
+    tof_info_ = channel(writer, rec::kCameraInfoSchema, "/tof/camera_info");
+    tof_mount_ = channel(writer, rec::kPoseStampedSchema, "/calibration/tof_optical");
   }
-  if (sensors.imu()) imu_ = channel(writer, rec::kImuSchema, "/imu");
+  if (sensors.imu()) {
+    imu_ = channel(writer, rec::kImuSchema, "/imu");
+    imu_mount_ = channel(writer, rec::kPoseStampedSchema, "/calibration/imu_link");
+  }
   wheels_ch_ = channel(writer, rec::kJointStateSchema, "/wheels/joint_states");
   odom_ = channel(writer, rec::kOdometrySchema, "/odom");
   gt_odom_ = channel(writer, rec::kOdometrySchema, "/ground_truth/odom");
@@ -97,6 +102,42 @@ void RecorderLoop::record_stereo() {
   record_poses(st->truth_out(), stereo_pose_);
 }
 
+namespace {
+rec::Pose3 pose_of(const Eigen::Isometry3d& T) {
+  rec::Pose3 p;
+  const Eigen::Quaterniond q(T.linear());
+  for (int i = 0; i < 3; ++i) p.position[i] = T.translation()(i);
+  p.orientation_xyzw[0] = q.x();
+  p.orientation_xyzw[1] = q.y();
+  p.orientation_xyzw[2] = q.z();
+  p.orientation_xyzw[3] = q.w();
+  return p;
+}
+}  // namespace
+
+void RecorderLoop::record_calibration(hal::timestamp_ns now) {
+  // Once, at the start: what the robot knows of its sensors (intrinsics, where they sit in base_link).
+  calibration_written_ = true;
+  if (sim::SimTof* tof = sensors_.tof()) {
+    const render::CameraIntrinsics k = tof->intrinsics();
+    rec::CameraInfo ci;
+    ci.width = static_cast<std::uint32_t>(k.width);
+    ci.height = static_cast<std::uint32_t>(k.height);
+    ci.fx = k.fx;
+    ci.fy = k.fy;
+    ci.cx = k.cx;
+    ci.cy = k.cy;
+    rec::encode_camera_info(buf_, now, "tof_optical", ci);
+    write(tof_info_, now);
+    rec::encode_pose_stamped(buf_, now, "base_link", pose_of(tof->spec().mount.base_to_optical()));
+    write(tof_mount_, now);
+  }
+  if (sim::SimImu* imu = sensors_.imu()) {
+    rec::encode_pose_stamped(buf_, now, "base_link", pose_of(imu->spec().mount.base_to_link()));
+    write(imu_mount_, now);
+  }
+}
+
 void RecorderLoop::record_tof() {
   sim::SimTof* tof = sensors_.tof();
   if (!tof) return;
@@ -113,6 +154,7 @@ void RecorderLoop::record_tof() {
 
 void RecorderLoop::step(hal::timestamp_ns now) noexcept {
   try {
+    if (!calibration_written_) record_calibration(now);
     record_camera(sensors_.mono(), mono_, mono_pose_, "mono_camera_optical");
     record_camera(sensors_.forward(), fwd_, fwd_pose_, "forward_camera_optical");
     record_stereo();

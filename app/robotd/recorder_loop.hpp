@@ -40,6 +40,7 @@ class RecorderLoop final : public runtime::LoopBody {
   void record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame);
   void record_stereo();
   void record_tof();
+  void record_calibration(hal::timestamp_ns now);
 
   recording::McapWriter& writer_;
   SimSensorSuite& sensors_;
@@ -55,6 +56,8 @@ class RecorderLoop final : public runtime::LoopBody {
   // Channel ids.
   std::uint16_t mono_ = 0, mono_pose_ = 0, fwd_ = 0, fwd_pose_ = 0, left_ = 0, right_ = 0, stereo_pose_ = 0;
   std::uint16_t tof_depth_ = 0, tof_amp_ = 0, tof_pose_ = 0, imu_ = 0, wheels_ch_ = 0, odom_ = 0, gt_odom_ = 0;
+  std::uint16_t tof_info_ = 0, tof_mount_ = 0, imu_mount_ = 0;
+  bool calibration_written_ = false;
   std::vector<std::uint16_t> people_ch_, arm_ch_;
 };
 

@@ -5,10 +5,11 @@
 
 namespace robot::vision {
 
-void AmplitudeNormaliser::configure(int width, int height, double percentile) {
+void AmplitudeNormaliser::configure(int width, int height, double low_percentile, double high_percentile) {
   width_ = width;
   height_ = height;
-  percentile_ = percentile;
+  low_ = low_percentile;
+  high_ = high_percentile;
   hist_.assign(4096, 0);
 }
 
@@ -26,19 +27,25 @@ bool AmplitudeNormaliser::apply(const hal::ImageView& a, ImageF32& out) noexcept
       ++nonzero;
     }
   }
-  const auto target = static_cast<std::uint32_t>(percentile_ * nonzero);
-  std::uint32_t acc = 0;
-  std::size_t bin = 0;
-  for (; bin < hist_.size(); ++bin) {
-    acc += hist_[bin];
-    if (acc >= target) break;
-  }
-  scale_ = static_cast<double>((bin + 1) * 16);
-  const float inv = nonzero > 0 ? static_cast<float>(1.0 / std::sqrt(scale_)) : 0.0F;
+  auto percentile = [&](double q) {
+    const auto target = static_cast<std::uint32_t>(q * nonzero);
+    std::uint32_t acc = 0;
+    std::size_t bin = 0;
+    for (; bin + 1 < hist_.size(); ++bin) {
+      acc += hist_[bin];
+      if (acc > target) break;
+    }
+    return static_cast<double>(bin * 16 + 8);
+  };
+  floor_ = std::max(1.0, percentile(low_));
+  scale_ = std::max(floor_ * 1.01, percentile(high_));
+  const float lo = static_cast<float>(std::log(floor_));
+  const float inv = nonzero > 0 ? static_cast<float>(1.0 / (std::log(scale_) - std::log(floor_))) : 0.0F;
   for (int y = 0; y < height_; ++y) {
     const std::uint16_t* r = a.row<const std::uint16_t>(y);
     float* d = out.row(y);
-    for (int x = 0; x < width_; ++x) d[x] = std::min(1.0F, std::sqrt(static_cast<float>(r[x])) * inv);
+    for (int x = 0; x < width_; ++x)
+      d[x] = r[x] == 0 ? 0.0F : std::clamp((std::log(static_cast<float>(r[x])) - lo) * inv, 0.0F, 1.0F);
   }
   return true;
 }

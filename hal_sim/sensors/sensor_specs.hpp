@@ -42,7 +42,7 @@ struct StereoSpec {
 
 struct TofEpisode {
   double at_s = 0, duration_s = 1;
-  std::string kind = "multipath";  // multipath | flying_pixels
+  std::string kind = "multipath";  // multipath | flying_pixels | blackout (no frames at all)
   double strength = 1.0;
 };
 

@@ -47,6 +47,11 @@ hal::Status SimTof::read(hal::TofPool::Lease& out) noexcept {
 void SimTof::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
   if (!active()) return;
   const double t = ctx_.scenario_time_s(now);
+  for (const TofEpisode& e : spec_.episodes)
+    if (e.kind == "blackout" && t >= e.at_s && t < e.at_s + e.duration_s) {
+      counters_.increment(Counter::BlackoutFrames);  // the camera delivers nothing (cable, USB reset)
+      return;
+    }
   dynamic_.clear();
   ctx_.actors->rects_at(t, dynamic_);
   const Eigen::Isometry3d T_world_cam = world_to_base(truth.pose) * spec_.mount.base_to_optical();

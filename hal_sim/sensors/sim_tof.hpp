@@ -23,7 +23,7 @@ constexpr double kSpeedOfLight = 299'792'458.0;
 
 class SimTof final : public hal::DeviceBase<hal::TofDevice> {
  public:
-  enum class Counter : std::uint8_t { Frames, InvalidPixels, DistortedFrames, kCount };
+  enum class Counter : std::uint8_t { Frames, InvalidPixels, DistortedFrames, BlackoutFrames, kCount };
   SimTof(const TofSpec& spec, const SimContext& ctx);
   const char* name() const noexcept override { return spec_.name.c_str(); }
   hal::Status configure() noexcept override;
@@ -49,7 +49,7 @@ class SimTof final : public hal::DeviceBase<hal::TofDevice> {
   hal::SpscQueue<SensorTruth, 64> truth_out_;
   SimRng rng_;
   std::uint32_t seq_ = 0;
-  hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{{"frames", "invalid_pixels", "distorted_frames"}};
+  hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{{"frames", "invalid_pixels", "distorted_frames", "blackout_frames"}};
 };
 
 }  // namespace robot::sim

@@ -1,0 +1,107 @@
+#include "estimation/filters/planar_velocity_ekf.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace robot::filters {
+
+void PlanarVelocityEkf::reset(double x_m, double y_m, double yaw_rad, std::int64_t t_ns) {
+  x_.setZero();
+  x_(Px) = x_m;
+  x_(Py) = y_m;
+  x_(Yaw) = yaw_rad;
+  P_.setZero();
+  P_.diagonal() << 1e-6, 1e-6, 1e-6, 1e-4, 1e-4, 1e-4, p_.gyro_bias_initial_sigma * p_.gyro_bias_initial_sigma;
+  t_ns_ = t_ns;
+  initialised_ = true;
+}
+
+void PlanarVelocityEkf::propagate(double gz, double ax, double ay, double dt) noexcept {
+  const double yaw = x_(Yaw), vx = x_(Vx), vy = x_(Vy), w = x_(Omega), b = x_(Bias);
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double w_new = gz - b;
+  State xn = x_;
+  xn(Px) += (vx * c - vy * s) * dt;
+  xn(Py) += (vx * s + vy * c) * dt;
+  xn(Yaw) = std::remainder(yaw + w_new * dt, 2.0 * M_PI);
+  // Body-frame velocity: the specific force plus the rotation of the frame (gravity is along z).
+  xn(Vx) += (ax + w * vy) * dt;
+  xn(Vy) += (ay - w * vx) * dt;
+  xn(Omega) = w_new;
+  Covariance F = Covariance::Identity();
+  F(Px, Yaw) = (-vx * s - vy * c) * dt;
+  F(Px, Vx) = c * dt;
+  F(Px, Vy) = -s * dt;
+  F(Py, Yaw) = (vx * c - vy * s) * dt;
+  F(Py, Vx) = s * dt;
+  F(Py, Vy) = c * dt;
+  F(Yaw, Bias) = -dt;
+  F(Vx, Vy) = w * dt;
+  F(Vx, Omega) = vy * dt;
+  F(Vy, Vx) = -w * dt;
+  F(Vy, Omega) = -vx * dt;
+  F(Omega, Omega) = 0;  // replaced by the gyro reading
+  F(Omega, Bias) = -1;
+  // Process noise: white gyro and accelerometer noise over dt, the model's own slack, bias walk.
+  const double g2 = p_.gyro_noise_density * p_.gyro_noise_density / std::max(dt, 1e-4);  // per-sample variance
+  const double a2 = p_.accel_noise_density * p_.accel_noise_density / std::max(dt, 1e-4) +
+                    p_.accel_model_sigma * p_.accel_model_sigma;
+  Covariance Q = Covariance::Zero();
+  Q(Yaw, Yaw) = g2 * dt * dt;
+  Q(Yaw, Omega) = Q(Omega, Yaw) = g2 * dt;
+  Q(Omega, Omega) = g2;
+  Q(Vx, Vx) = a2 * dt * dt;
+  Q(Vy, Vy) = a2 * dt * dt;
+  Q(Bias, Bias) = p_.gyro_bias_walk * p_.gyro_bias_walk * dt;
+  x_ = xn;
+  P_ = F * P_ * F.transpose() + Q;
+  P_ = 0.5 * (P_ + P_.transpose());
+}
+
+void PlanarVelocityEkf::predict(double gz, double ax, double ay, std::int64_t t_ns) noexcept {
+  if (!initialised_ || !std::isfinite(gz) || !std::isfinite(ax) || !std::isfinite(ay)) return;
+  double dt = static_cast<double>(t_ns - t_ns_) * 1e-9;
+  if (dt <= 0) return;
+  t_ns_ = t_ns;
+  while (dt > 1e-12) {
+    const double h = std::min(dt, p_.max_dt_s);
+    propagate(gz, ax, ay, h);
+    dt -= h;
+  }
+}
+
+template <int M>
+double PlanarVelocityEkf::update(const Eigen::Matrix<double, M, 1>& y, const Eigen::Matrix<double, M, kN>& H,
+                                 const Eigen::Matrix<double, M, M>& R, double gate) noexcept {
+  if (!initialised_ || !y.allFinite() || !R.allFinite()) return -1;
+  const Eigen::Matrix<double, M, M> S = H * P_ * H.transpose() + R;
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
+  if (llt.info() != Eigen::Success) return -1;
+  const double nis = y.dot(llt.solve(y));
+  if (nis > gate) return -nis;
+  const Eigen::Matrix<double, kN, M> K = P_ * H.transpose() * llt.solve(Eigen::Matrix<double, M, M>::Identity());
+  x_ += K * y;
+  x_(Yaw) = std::remainder(x_(Yaw), 2.0 * M_PI);
+  // Joseph form: stays symmetric positive definite in floating point.
+  const Covariance IKH = Covariance::Identity() - K * H;
+  P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose());
+  return nis;
+}
+
+double PlanarVelocityEkf::observe_velocity(const Eigen::Vector3d& z, const Eigen::Matrix3d& R, double gate) noexcept {
+  Eigen::Matrix<double, 3, kN> H = Eigen::Matrix<double, 3, kN>::Zero();
+  H(0, Vx) = H(1, Vy) = H(2, Omega) = 1;
+  const Eigen::Vector3d y = z - Eigen::Vector3d(x_(Vx), x_(Vy), x_(Omega));
+  return update<3>(y, H, R, gate);
+}
+
+double PlanarVelocityEkf::observe_wheels(double v, double w, double sv, double sw, double svy, double gate) noexcept {
+  Eigen::Matrix<double, 3, kN> H = Eigen::Matrix<double, 3, kN>::Zero();
+  H(0, Vx) = H(1, Vy) = H(2, Omega) = 1;
+  const Eigen::Vector3d y(v - x_(Vx), 0.0 - x_(Vy), w - x_(Omega));
+  const Eigen::Matrix3d R = Eigen::Vector3d(sv * sv, svy * svy, sw * sw).asDiagonal();
+  return update<3>(y, H, R, gate);
+}
+
+}  // namespace robot::filters

@@ -1,0 +1,60 @@
+#pragma once
+// An extended Kalman filter over a ground robot's planar pose and body velocities with a gyro
+// bias: x = (px, py, yaw, vx, vy, omega, b_gyro), pose in the odom frame, velocities in base_link.
+// The IMU drives the prediction (rate of turn and specific force as control input, at the IMU
+// rate); observations of the body velocities come from the ToF registration (covariance from its
+// RMS residual, as in the method) and, optionally, from the wheels (vx and omega, with vy = 0 for a
+// differential drive). Without observations the filter carries on on the IMU alone and its
+// covariance grows. Fixed-size Eigen throughout: nothing allocates.
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace robot::filters {
+
+struct PlanarEkfParams {
+  double gyro_noise_density = 0.0011;    // rad/s/sqrt(Hz)
+  double gyro_bias_walk = 0.0002;        // rad/s/sqrt(s)
+  double gyro_bias_initial_sigma = 0.01; // rad/s
+  double accel_noise_density = 0.0008;   // m/s^2/sqrt(Hz)
+  double accel_model_sigma = 0.05;       // m/s^2: bias, tilt and lever-arm effects the model leaves out
+  double max_dt_s = 0.1;                 // a longer gap is integrated in steps of this size
+};
+
+class PlanarVelocityEkf {
+ public:
+  static constexpr int kN = 7;
+  enum Index { Px = 0, Py, Yaw, Vx, Vy, Omega, Bias };
+  using State = Eigen::Matrix<double, kN, 1>;
+  using Covariance = Eigen::Matrix<double, kN, kN>;
+
+  void configure(const PlanarEkfParams& p) { p_ = p; }
+  void reset(double x_m, double y_m, double yaw_rad, std::int64_t t_ns);
+  // IMU sample in base_link axes at t_ns: rate of turn about z, specific force along x and y.
+  void predict(double gyro_z_radps, double accel_x_mps2, double accel_y_mps2, std::int64_t t_ns) noexcept;
+  // Body velocities (vx, vy, omega) with their covariance. Returns the normalised innovation
+  // squared (chi-square, 3 dof) or a negative value if rejected as an outlier (> gate).
+  double observe_velocity(const Eigen::Vector3d& z, const Eigen::Matrix3d& R, double gate = 16.3) noexcept;
+  // Wheel odometry: forward speed and yaw rate, plus the no-side-slip constraint vy = 0.
+  double observe_wheels(double v_mps, double omega_radps, double sigma_v, double sigma_omega, double sigma_vy = 0.02,
+                        double gate = 16.3) noexcept;
+
+  const State& state() const { return x_; }
+  const Covariance& covariance() const { return P_; }
+  std::int64_t time_ns() const { return t_ns_; }
+  bool initialised() const { return initialised_; }
+
+ private:
+  template <int M>
+  double update(const Eigen::Matrix<double, M, 1>& innovation, const Eigen::Matrix<double, M, kN>& H,
+                const Eigen::Matrix<double, M, M>& R, double gate) noexcept;
+  void propagate(double gz, double ax, double ay, double dt) noexcept;
+
+  PlanarEkfParams p_;
+  State x_ = State::Zero();
+  Covariance P_ = Covariance::Identity();
+  std::int64_t t_ns_ = 0;
+  bool initialised_ = false;
+};
+
+}  // namespace robot::filters

@@ -1,0 +1,77 @@
+#pragma once
+// The ToF odometry of the robot: frame-to-frame ToF ego-motion, integrated on its own
+// ("camera only", as in the method's baseline) and fused with the IMU (and the wheels) in the
+// planar EKF, whose camera observation covariance comes from the registration's RMS residual.
+// A registration marked invalid is never fused: the filter carries on on the IMU and wheels, and
+// the camera-only track on its last valid velocity. Allocation-free after configure().
+#include <cstdint>
+
+#include <Eigen/Geometry>
+
+#include "drivers/hal/imu_sample.hpp"
+#include "drivers/hal/tof_frame.hpp"
+#include "drivers/hal/wheel_state.hpp"
+#include "estimation/filters/planar_velocity_ekf.hpp"
+#include "estimation/tof_odometry/tof_ego_motion.hpp"
+
+namespace robot::tof {
+
+struct PlanarPose {
+  double x_m = 0, y_m = 0, yaw_rad = 0;
+};
+
+struct TofOdometryParams {
+  TofIntrinsics intrinsics;
+  Eigen::Isometry3d base_to_optical = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d base_from_imu = Eigen::Matrix3d::Identity();  // rotation of imu_link in base_link
+  TofEgoMotionParams ego;
+  filters::PlanarEkfParams ekf;
+  bool use_camera = true;
+  bool use_wheels = true;
+  double wheel_radius_m = 0.1, wheel_separation_m = 0.45;
+  double wheel_sigma_mps = 0.02, wheel_sigma_radps = 0.05;
+  // Camera observation: translation sigma = rms / sqrt(inliers) * gain (at least floor_m).
+  double camera_sigma_gain = 3.0, camera_sigma_floor_m = 0.001;
+};
+
+struct TofOdometryCounters {
+  std::uint64_t frames = 0, registrations = 0, invalid_registrations = 0, gaps = 0, fused = 0, gated = 0;
+  std::uint64_t imu_samples = 0, wheel_updates = 0;
+};
+
+class TofOdometry {
+ public:
+  void configure(const TofOdometryParams& p);
+  void reset(const PlanarPose& start, std::int64_t t_ns);
+  void on_imu(const hal::ImuSample& s) noexcept;
+  void on_wheels(const hal::WheelState& w) noexcept;
+  const TofMotion& on_tof(const hal::TofFrame& f) noexcept;
+
+  PlanarPose camera_only_pose() const { return camera_; }
+  const Eigen::Isometry3d& camera_only_pose_3d() const { return camera_3d_; }  // base_link(start) <- base_link(now)
+  PlanarPose fused_pose() const;
+  Eigen::Matrix3d fused_covariance_xy_yaw() const;
+  const filters::PlanarVelocityEkf& filter() const { return ekf_; }
+  const TofOdometryCounters& counters() const { return counters_; }
+  const TofMotion& last_motion() const { return last_; }
+
+ private:
+  void bring_filter_to(std::int64_t t_ns) noexcept;
+  void integrate_camera(const PlanarDelta& d) noexcept;
+
+  TofOdometryParams p_;
+  TofEgoMotion ego_;
+  filters::PlanarVelocityEkf ekf_;
+  TofMotion last_;
+  PlanarPose camera_;
+  Eigen::Isometry3d camera_3d_ = Eigen::Isometry3d::Identity();
+  PlanarDelta last_valid_rate_;  // per second
+  bool have_rate_ = false;
+  double gz_ = 0, ax_ = 0, ay_ = 0;  // last IMU sample in base_link
+  bool have_imu_ = false;
+  hal::WheelState last_wheels_{};
+  bool have_wheels_ = false;
+  TofOdometryCounters counters_;
+};
+
+}  // namespace robot::tof
