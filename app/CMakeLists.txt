@@ -3,7 +3,7 @@ add_subdirectory(config)
 add_subdirectory(recording)
 
 robot_library(report
-  SOURCES report/json_writer.cpp report/canvas.cpp report/font5x7.cpp report/process_memory.cpp
+  SOURCES report/json_writer.cpp report/canvas.cpp report/plot_frame.cpp report/font5x7.cpp report/process_memory.cpp
   DEPS PNG::PNG)
 
 robot_library(robotd_core
@@ -30,3 +30,8 @@ install(TARGETS robotd robot RUNTIME DESTINATION bin)
 install(DIRECTORY config/ DESTINATION share/robotd/config FILES_MATCHING PATTERN "*.yaml")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/hal_sim/scenarios/ DESTINATION share/robotd/scenarios FILES_MATCHING PATTERN "*.yaml")
 install(FILES systemd/robotd.service DESTINATION lib/systemd/system)
+
+# Offline ToF odometry over recordings (`robot tof-odometry`).
+robot_library(tof_tools
+  SOURCES tof/tof_recording.cpp tof/tof_odometry_run.cpp tof/tof_plot.cpp
+  DEPS robot::replay robot::recording robot::report robot::estimation_tof)

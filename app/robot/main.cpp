@@ -16,6 +16,8 @@
 #include "app/robot/sim_preview.hpp"
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/sim_config.hpp"
+#include "app/tof/tof_odometry_run.hpp"
+#include "app/tof/tof_plot.hpp"
 #include "hal_sim/world/world_builder.hpp"
 
 namespace {
@@ -29,6 +31,10 @@ const char* kUsage =
     "  info FILE.mcap      channels, message counts, rates, time range; says if the file was cut off\n"
     "  replay FILE.mcap    run the recorded wheel readings through robotd's base I/O and control loops\n"
     "                      (lockstep) and compare the odometry with the recorded ground truth\n"
+    "  tof-odometry FILE.mcap [--out TRAJ.tum] [--plot TRAJ.png] [--frames FRAMES.csv]\n"
+    "                      [--no-wheels] [--no-camera]\n"
+    "                      ToF ego-motion on a recording, camera only and fused with the IMU (and the\n"
+    "                      wheels), against ground truth\n"
     "With --json the last line of stdout is one JSON object.\n";
 
 int check_config(const std::string& file, bool json) {
@@ -124,6 +130,52 @@ int sim(const std::string& scenario, double seconds, long long seed, const std::
   }
 }
 
+int tof_odometry(const std::string& file, const std::string& out, const std::string& plot, const std::string& frames_csv,
+                 bool no_wheels, bool no_camera, bool json) {
+  robot::app::TofRecording recording;
+  std::string err = robot::app::load_tof_recording(file, recording);
+  if (!err.empty()) {
+    std::fprintf(stderr, "robot tof-odometry: %s\n", err.c_str());
+    return 2;
+  }
+  robot::app::TofRunOptions opt;
+  opt.use_wheels = !no_wheels;
+  opt.use_camera = !no_camera;
+  try {  // the wheel geometry of the robot that recorded (the simulated one)
+    const robot::app::RobotConfig cfg = robot::app::load_sim_config("");
+    opt.wheel_radius_m = cfg.base.wheel_radius_m;
+    opt.wheel_separation_m = cfg.base.wheel_separation_m;
+  } catch (const robot::app::ConfigError& e) {
+    std::fprintf(stderr, "robot: %s\n", e.what());
+    return 2;
+  }
+  robot::app::TofRunResult r;
+  err = robot::app::run_tof_odometry(recording, opt, r);
+  if (!err.empty()) {
+    std::fprintf(stderr, "robot tof-odometry: %s\n", err.c_str());
+    return 2;
+  }
+  if (!out.empty() && !robot::app::write_tum(out, r, &err)) {
+    std::fprintf(stderr, "robot tof-odometry: %s\n", err.c_str());
+    return 1;
+  }
+  if (!frames_csv.empty() && !robot::app::write_frames_csv(frames_csv, r, &err)) {
+    std::fprintf(stderr, "robot tof-odometry: %s\n", err.c_str());
+    return 1;
+  }
+  if (!plot.empty() && !robot::app::write_tof_plot(plot, "ToF odometry: " + file.substr(file.find_last_of('/') + 1), r, &err)) {
+    std::fprintf(stderr, "robot tof-odometry: %s\n", err.c_str());
+    return 1;
+  }
+  std::printf("%s: %llu frames over %.1f s, %llu invalid registrations, %llu gaps; camera only ATE %.3f m (yaw %.2f deg), "
+              "fused ATE %.3f m (yaw %.2f deg); %.2f ms per frame (median)\n",
+              file.c_str(), static_cast<unsigned long long>(r.counters.frames), r.duration_s,
+              static_cast<unsigned long long>(r.counters.invalid_registrations), static_cast<unsigned long long>(r.counters.gaps),
+              r.camera_only.ate_m, r.camera_only.yaw_error_deg, r.fused.ate_m, r.fused.yaw_error_deg, r.ms_per_frame_median);
+  if (json) std::printf("%s\n", robot::app::tof_run_json(recording, r).c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -132,6 +184,9 @@ int main(int argc, char** argv) {
   std::string positional;
   std::string preview;
   std::string out_file;
+  std::string plot_file;
+  std::string frames_file;
+  bool no_wheels = false, no_camera = false;
   double seconds = 6.0;
   long long seed = -1;
   for (int i = 1; i < argc; ++i) {
@@ -146,6 +201,10 @@ int main(int argc, char** argv) {
     if (a == "--json") json = true;
     else if (a == "--preview") preview = value("--preview");
     else if (a == "--out") out_file = value("--out");
+    else if (a == "--plot") plot_file = value("--plot");
+    else if (a == "--frames") frames_file = value("--frames");
+    else if (a == "--no-wheels") no_wheels = true;
+    else if (a == "--no-camera") no_camera = true;
     else if (a == "--seconds") {
       const std::string v = value("--seconds");
       char* end = nullptr;
@@ -187,6 +246,10 @@ int main(int argc, char** argv) {
                   r.odometry_final_error_m, r.odometry_ate_m, r.truncated ? " (truncated recording)" : "");
     }
     return 0;
+  }
+  if (sub == "tof-odometry") {
+    if (positional.empty()) { std::fprintf(stderr, "robot: tof-odometry needs a FILE.mcap\n"); return 2; }
+    return tof_odometry(positional, out_file, plot_file, frames_file, no_wheels, no_camera, json);
   }
   if (sub == "info") {
     if (positional.empty()) { std::fprintf(stderr, "robot: info needs a FILE.mcap\n"); return 2; }

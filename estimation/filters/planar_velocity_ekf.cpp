@@ -11,13 +11,16 @@ void PlanarVelocityEkf::reset(double x_m, double y_m, double yaw_rad, std::int64
   x_(Py) = y_m;
   x_(Yaw) = yaw_rad;
   P_.setZero();
-  P_.diagonal() << 1e-6, 1e-6, 1e-6, 1e-4, 1e-4, 1e-4, p_.gyro_bias_initial_sigma * p_.gyro_bias_initial_sigma;
+  const double gb = p_.gyro_bias_initial_sigma * p_.gyro_bias_initial_sigma;
+  const double ab = p_.accel_bias_initial_sigma * p_.accel_bias_initial_sigma;
+  P_.diagonal() << 1e-6, 1e-6, 1e-6, 1e-4, 1e-4, 1e-4, gb, ab, ab;
   t_ns_ = t_ns;
   initialised_ = true;
 }
 
 void PlanarVelocityEkf::propagate(double gz, double ax, double ay, double dt) noexcept {
   const double yaw = x_(Yaw), vx = x_(Vx), vy = x_(Vy), w = x_(Omega), b = x_(Bias);
+  const double bax = x_(AccelBiasX), bay = x_(AccelBiasY);
   const double c = std::cos(yaw), s = std::sin(yaw);
   const double w_new = gz - b;
   State xn = x_;
@@ -25,8 +28,8 @@ void PlanarVelocityEkf::propagate(double gz, double ax, double ay, double dt) no
   xn(Py) += (vx * s + vy * c) * dt;
   xn(Yaw) = std::remainder(yaw + w_new * dt, 2.0 * M_PI);
   // Body-frame velocity: the specific force plus the rotation of the frame (gravity is along z).
-  xn(Vx) += (ax + w * vy) * dt;
-  xn(Vy) += (ay - w * vx) * dt;
+  xn(Vx) += (ax - bax + w * vy) * dt;
+  xn(Vy) += (ay - bay - w * vx) * dt;
   xn(Omega) = w_new;
   Covariance F = Covariance::Identity();
   F(Px, Yaw) = (-vx * s - vy * c) * dt;
@@ -38,6 +41,8 @@ void PlanarVelocityEkf::propagate(double gz, double ax, double ay, double dt) no
   F(Yaw, Bias) = -dt;
   F(Vx, Vy) = w * dt;
   F(Vx, Omega) = vy * dt;
+  F(Vx, AccelBiasX) = -dt;
+  F(Vy, AccelBiasY) = -dt;
   F(Vy, Vx) = -w * dt;
   F(Vy, Omega) = -vx * dt;
   F(Omega, Omega) = 0;  // replaced by the gyro reading
@@ -53,6 +58,7 @@ void PlanarVelocityEkf::propagate(double gz, double ax, double ay, double dt) no
   Q(Vx, Vx) = a2 * dt * dt;
   Q(Vy, Vy) = a2 * dt * dt;
   Q(Bias, Bias) = p_.gyro_bias_walk * p_.gyro_bias_walk * dt;
+  Q(AccelBiasX, AccelBiasX) = Q(AccelBiasY, AccelBiasY) = p_.accel_bias_walk * p_.accel_bias_walk * dt;
   x_ = xn;
   P_ = F * P_ * F.transpose() + Q;
   P_ = 0.5 * (P_ + P_.transpose());
@@ -102,6 +108,14 @@ double PlanarVelocityEkf::observe_wheels(double v, double w, double sv, double s
   const Eigen::Vector3d y(v - x_(Vx), 0.0 - x_(Vy), w - x_(Omega));
   const Eigen::Matrix3d R = Eigen::Vector3d(sv * sv, svy * svy, sw * sw).asDiagonal();
   return update<3>(y, H, R, gate);
+}
+
+double PlanarVelocityEkf::observe_lateral(double sigma_vy, double gate) noexcept {
+  Eigen::Matrix<double, 1, kN> H = Eigen::Matrix<double, 1, kN>::Zero();
+  H(0, Vy) = 1;
+  const Eigen::Matrix<double, 1, 1> y(-x_(Vy));
+  const Eigen::Matrix<double, 1, 1> R(sigma_vy * sigma_vy);
+  return update<1>(y, H, R, gate);
 }
 
 }  // namespace robot::filters

@@ -1,6 +1,8 @@
 #pragma once
-// An extended Kalman filter over a ground robot's planar pose and body velocities with a gyro
-// bias: x = (px, py, yaw, vx, vy, omega, b_gyro), pose in the odom frame, velocities in base_link.
+// An extended Kalman filter over a ground robot's planar pose and body velocities with IMU biases:
+// x = (px, py, yaw, vx, vy, omega, b_gyro, b_ax, b_ay), pose in the odom frame, velocities in
+// base_link. The accelerometer biases matter: with vy pinned by the no-side-slip constraint, an
+// uncorrected 0.02 m/s^2 lateral bias would read as a 0.08 rad/s gyro bias at 0.25 m/s.
 // The IMU drives the prediction (rate of turn and specific force as control input, at the IMU
 // rate); observations of the body velocities come from the ToF registration (covariance from its
 // RMS residual, as in the method) and, optionally, from the wheels (vx and omega, with vy = 0 for a
@@ -17,14 +19,16 @@ struct PlanarEkfParams {
   double gyro_bias_walk = 0.0002;        // rad/s/sqrt(s)
   double gyro_bias_initial_sigma = 0.01; // rad/s
   double accel_noise_density = 0.0008;   // m/s^2/sqrt(Hz)
-  double accel_model_sigma = 0.05;       // m/s^2: bias, tilt and lever-arm effects the model leaves out
+  double accel_bias_walk = 0.0004;       // m/s^2/sqrt(s)
+  double accel_bias_initial_sigma = 0.05; // m/s^2 (MTi turn-on bias is about 0.02)
+  double accel_model_sigma = 0.05;       // m/s^2: tilt and lever-arm effects the model leaves out
   double max_dt_s = 0.1;                 // a longer gap is integrated in steps of this size
 };
 
 class PlanarVelocityEkf {
  public:
-  static constexpr int kN = 7;
-  enum Index { Px = 0, Py, Yaw, Vx, Vy, Omega, Bias };
+  static constexpr int kN = 9;
+  enum Index { Px = 0, Py, Yaw, Vx, Vy, Omega, Bias, AccelBiasX, AccelBiasY };
   using State = Eigen::Matrix<double, kN, 1>;
   using Covariance = Eigen::Matrix<double, kN, kN>;
 
@@ -38,6 +42,9 @@ class PlanarVelocityEkf {
   // Wheel odometry: forward speed and yaw rate, plus the no-side-slip constraint vy = 0.
   double observe_wheels(double v_mps, double omega_radps, double sigma_v, double sigma_omega, double sigma_vy = 0.02,
                         double gate = 16.3) noexcept;
+
+  // The no-side-slip constraint alone: vy = 0 with the given sigma.
+  double observe_lateral(double sigma_vy, double gate = 10.8) noexcept;
 
   const State& state() const { return x_; }
   const Covariance& covariance() const { return P_; }

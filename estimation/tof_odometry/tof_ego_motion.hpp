@@ -4,6 +4,8 @@
 // (valid pixels only, with a depth-gradient check against flying pixels at edges), and registered
 // in closed form (SVD) inside RANSAC. The result is the camera's motion and its planar part in
 // base_link, with the registration's RMS residual and a status that says whether it can be used.
+// Frames are registered against a keyframe, not against the previous frame, until the overlap
+// shrinks: while the robot stands still or moves slowly the error does not grow frame by frame.
 // Everything is allocated in configure(); step() allocates nothing.
 #include <cstdint>
 #include <span>
@@ -30,10 +32,21 @@ struct TofEgoMotionParams {
   double ratio = 0.6;
   bool mutual_check = true;
   double min_depth_m = 0.2, max_depth_m = 7.0;
-  double max_depth_step_m = 0.03;     // to any 4-neighbour, plus max_depth_step_per_m * depth
-  double max_depth_step_per_m = 0.02;
+  // Depth at a feature: a plane fitted to the valid pixels of a (2 r + 1)^2 window, evaluated at
+  // the sub-pixel position. A window whose residual exceeds what the sensor's noise explains
+  // straddles an edge (flying pixels) and is rejected. ToF range noise follows shot noise:
+  // sigma = noise_at_reference_m * sqrt(reference_amplitude / amplitude).
+  int depth_window_radius = 2;
+  double min_valid_fraction = 0.7;
+  double noise_at_reference_m = 0.008, reference_amplitude = 20000;
+  double edge_residual_sigmas = 2.5, edge_residual_floor_m = 0.005;
+  double feature_localisation_px = 0.3;  // 1-sigma of a SIFT location on these images
   vision::RansacParams ransac;
   double max_frame_gap_s = 0.25;      // a longer gap (dropped frames, blackout): no registration across it
+  // A new keyframe when the inliers fall below this share of the keyframe's first registration,
+  // or the camera has moved this far from it.
+  double keyframe_inlier_share = 0.6;
+  double keyframe_max_translation_m = 0.25, keyframe_max_rotation_rad = 0.07;
 };
 
 // One planar motion increment of base_link, from the previous frame to this one.
@@ -62,22 +75,29 @@ class TofEgoMotion {
   std::uint64_t frames() const { return frames_; }
 
  private:
-  bool lift(const hal::ImageView& depth, double u, double v, Eigen::Vector3d& out) const noexcept;
+  // The feature's 3D point and its expected error (depth noise of the fitted plane, and the
+  // feature's image localisation along the other two axes).
+  bool lift(const hal::ImageView& depth, const hal::ImageView& amplitude, double u, double v, Eigen::Vector3d& out,
+            double& sigma_m) const noexcept;
 
   TofIntrinsics k_;
   TofEgoMotionParams p_;
   Eigen::Isometry3d base_to_optical_ = Eigen::Isometry3d::Identity();
   vision::AmplitudeNormaliser normaliser_;
   vision::ImageF32 image_;
-  vision::SiftDetector detector_[2];  // alternate: the previous frame's features stay valid
+  vision::SiftDetector detector_[2];  // the keyframe's and the current frame's
   std::span<const vision::SiftFeature> features_[2];
   std::vector<Eigen::Vector3d> points_[2];
   std::vector<unsigned char> point_ok_[2];
+  std::vector<double> point_sigma_[2];
   vision::DescriptorMatcher matcher_;
   vision::RansacRigid ransac_;
   std::vector<Eigen::Vector3d> src_, dst_;
-  int cur_ = 0;
-  bool have_prev_ = false;
+  std::vector<double> pair_sigma_;
+  int kf_ = 0;                        // which buffer holds the keyframe
+  bool have_kf_ = false;
+  int kf_reference_inliers_ = 0;
+  Eigen::Isometry3d kf_from_prev_ = Eigen::Isometry3d::Identity();  // camera: previous frame -> keyframe
   std::int64_t prev_ns_ = 0;
   std::uint64_t frames_ = 0;
 };

@@ -19,6 +19,7 @@ void TofOdometry::reset(const PlanarPose& start, std::int64_t t_ns) {
   camera_3d_.translation() = Eigen::Vector3d(start.x_m, start.y_m, 0);
   camera_3d_.linear() = Eigen::AngleAxisd(start.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   have_rate_ = have_imu_ = have_wheels_ = false;
+  last_imu_ns_ = -1;
   counters_ = {};
   last_ = {};
 }
@@ -29,15 +30,24 @@ void TofOdometry::bring_filter_to(std::int64_t t_ns) noexcept {
 }
 
 void TofOdometry::on_imu(const hal::ImuSample& s) noexcept {
-  const Eigen::Vector3d w = p_.base_from_imu * Eigen::Vector3d(s.rate_of_turn_radps[0], s.rate_of_turn_radps[1], s.rate_of_turn_radps[2]);
-  const Eigen::Vector3d a = p_.base_from_imu * Eigen::Vector3d(s.acceleration_mps2[0], s.acceleration_mps2[1], s.acceleration_mps2[2]);
+  const Eigen::Matrix3d& R = p_.base_to_imu.linear();
+  const Eigen::Vector3d w = R * Eigen::Vector3d(s.rate_of_turn_radps[0], s.rate_of_turn_radps[1], s.rate_of_turn_radps[2]);
+  Eigen::Vector3d a = R * Eigen::Vector3d(s.acceleration_mps2[0], s.acceleration_mps2[1], s.acceleration_mps2[2]);
   if (!w.allFinite() || !a.allFinite()) return;
-  // The sample holds from the previous one to this one: integrate with the previous reading, then switch.
-  if (have_imu_) ekf_.predict(gz_, ax_, ay_, s.timestamp_ns);
+  // The accelerometer sits at r from base_link: remove the tangential (alpha x r) and centripetal
+  // (w x (w x r)) terms, which while the robot turns are as large as its own acceleration.
+  const Eigen::Vector3d r = p_.base_to_imu.translation();
+  const double dt = last_imu_ns_ >= 0 ? static_cast<double>(s.timestamp_ns - last_imu_ns_) * 1e-9 : 0.0;
+  const double alpha = have_imu_ && dt > 1e-4 && dt < 0.1 ? (w.z() - gz_) / dt : 0.0;
+  a.x() += alpha * r.y() + w.z() * w.z() * r.x();
+  a.y() += -alpha * r.x() + w.z() * w.z() * r.y();
+  last_imu_ns_ = s.timestamp_ns;
+  // An MTi-class sample is the mean over the interval that ends at its stamp: integrate it over
+  // that interval (from the filter's time, which the previous sample or an observation left there).
   gz_ = w.z();
   ax_ = a.x();
   ay_ = a.y();
-  if (!have_imu_ && s.timestamp_ns > ekf_.time_ns()) ekf_.predict(gz_, ax_, ay_, s.timestamp_ns);
+  if (s.timestamp_ns > ekf_.time_ns()) ekf_.predict(gz_, ax_, ay_, s.timestamp_ns);
   have_imu_ = true;
   ++counters_.imu_samples;
 }
@@ -67,12 +77,17 @@ void TofOdometry::integrate_camera(const PlanarDelta& d) noexcept {
 }
 
 const TofMotion& TofOdometry::on_tof(const hal::TofFrame& f) noexcept {
-  last_ = ego_.step(f);
+  on_motion(ego_.step(f));
+  return last_;
+}
+
+void TofOdometry::on_motion(const TofMotion& motion) noexcept {
+  last_ = motion;
   ++counters_.frames;
   const TofMotion& m = last_;
   if (!m.has_previous) {
     if (counters_.frames > 1) ++counters_.gaps;
-    return last_;
+    return;
   }
   ++counters_.registrations;
   const double dt = m.dt_s();
@@ -88,14 +103,15 @@ const TofMotion& TofOdometry::on_tof(const hal::TofFrame& f) noexcept {
       const double sv = st / dt, sw = st / std::max(r.spread_m, 0.1) / dt;
       const Eigen::Vector3d z(m.planar.dx_m / dt, m.planar.dy_m / dt, m.planar.dyaw_rad / dt);
       const Eigen::Matrix3d R = Eigen::Vector3d(sv * sv, sv * sv, sw * sw).asDiagonal();
-      bring_filter_to(f.timestamp_ns);
-      if (ekf_.observe_velocity(z, R) >= 0) ++counters_.fused; else ++counters_.gated;
+      bring_filter_to(m.timestamp_ns);
+      if (!p_.use_wheels) ekf_.observe_lateral(p_.nonholonomic_sigma_mps);
+      const double nis = ekf_.observe_velocity(z, R);
+      if (nis >= 0) ++counters_.fused; else ++counters_.gated;
     }
   } else {
     ++counters_.invalid_registrations;
     if (have_rate_) integrate_camera({last_valid_rate_.dx_m * dt, last_valid_rate_.dy_m * dt, last_valid_rate_.dyaw_rad * dt});
   }
-  return last_;
 }
 
 PlanarPose TofOdometry::fused_pose() const {

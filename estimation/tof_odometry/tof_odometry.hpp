@@ -23,15 +23,20 @@ struct PlanarPose {
 struct TofOdometryParams {
   TofIntrinsics intrinsics;
   Eigen::Isometry3d base_to_optical = Eigen::Isometry3d::Identity();
-  Eigen::Matrix3d base_from_imu = Eigen::Matrix3d::Identity();  // rotation of imu_link in base_link
+  Eigen::Isometry3d base_to_imu = Eigen::Isometry3d::Identity();  // imu_link in base_link (calibration)
   TofEgoMotionParams ego;
   filters::PlanarEkfParams ekf;
   bool use_camera = true;
   bool use_wheels = true;
   double wheel_radius_m = 0.1, wheel_separation_m = 0.45;
-  double wheel_sigma_mps = 0.02, wheel_sigma_radps = 0.05;
-  // Camera observation: translation sigma = rms / sqrt(inliers) * gain (at least floor_m).
-  double camera_sigma_gain = 3.0, camera_sigma_floor_m = 0.001;
+  double wheel_sigma_mps = 0.005, wheel_sigma_radps = 0.01;
+  // Camera observation: translation sigma = rms / sqrt(inliers) * gain (at least floor_m), yaw sigma
+  // the same over the inliers' spread. (Gain 2: measured per-frame errors on tof_square are 1.1 to
+  // 2.3 times rms / sqrt(inliers).)
+  double camera_sigma_gain = 2.0, camera_sigma_floor_m = 0.0005;
+  // A differential-drive base does not slide sideways: vy = 0 with this sigma at every ToF frame
+  // when the wheels (which carry the same constraint) are not used.
+  double nonholonomic_sigma_mps = 0.02;
 };
 
 struct TofOdometryCounters {
@@ -46,6 +51,9 @@ class TofOdometry {
   void on_imu(const hal::ImuSample& s) noexcept;
   void on_wheels(const hal::WheelState& w) noexcept;
   const TofMotion& on_tof(const hal::TofFrame& f) noexcept;
+  // A motion computed elsewhere (another TofOdometry's last_motion()): lets several filter
+  // configurations share one ego-motion run.
+  void on_motion(const TofMotion& m) noexcept;
 
   PlanarPose camera_only_pose() const { return camera_; }
   const Eigen::Isometry3d& camera_only_pose_3d() const { return camera_3d_; }  // base_link(start) <- base_link(now)
@@ -67,7 +75,8 @@ class TofOdometry {
   Eigen::Isometry3d camera_3d_ = Eigen::Isometry3d::Identity();
   PlanarDelta last_valid_rate_;  // per second
   bool have_rate_ = false;
-  double gz_ = 0, ax_ = 0, ay_ = 0;  // last IMU sample in base_link
+  double gz_ = 0, ax_ = 0, ay_ = 0;  // last IMU sample in base_link, at base_link's origin
+  std::int64_t last_imu_ns_ = -1;
   bool have_imu_ = false;
   hal::WheelState last_wheels_{};
   bool have_wheels_ = false;

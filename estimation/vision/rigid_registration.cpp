@@ -20,19 +20,24 @@ const char* to_string(RegistrationStatus s) {
 }
 
 bool rigid_transform_svd(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst,
-                         std::span<const std::uint16_t> indices, Eigen::Isometry3d& T) noexcept {
+                         std::span<const std::uint16_t> indices, Eigen::Isometry3d& T, std::span<const double> weights) noexcept {
   const std::size_t n = indices.empty() ? std::min(src.size(), dst.size()) : indices.size();
   if (n < 3) return false;
   auto at = [&](std::size_t k) { return indices.empty() ? k : static_cast<std::size_t>(indices[k]); };
+  auto w = [&](std::size_t i) { return weights.empty() ? 1.0 : weights[i]; };
   Eigen::Vector3d ms = Eigen::Vector3d::Zero(), md = Eigen::Vector3d::Zero();
+  double wsum = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    ms += src[at(k)];
-    md += dst[at(k)];
+    const double wk = w(at(k));
+    ms += wk * src[at(k)];
+    md += wk * dst[at(k)];
+    wsum += wk;
   }
-  ms /= static_cast<double>(n);
-  md /= static_cast<double>(n);
+  if (!(wsum > 0)) return false;
+  ms /= wsum;
+  md /= wsum;
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (std::size_t k = 0; k < n; ++k) H += (src[at(k)] - ms) * (dst[at(k)] - md).transpose();
+  for (std::size_t k = 0; k < n; ++k) H += w(at(k)) * (src[at(k)] - ms) * (dst[at(k)] - md).transpose();
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d sv = svd.singularValues();
   if (!(sv(1) > 1e-12 * std::max(1.0, sv(0)))) return false;  // points on a line (or one point)
@@ -50,22 +55,32 @@ void RansacRigid::configure(std::size_t max_pairs, const RansacParams& p) {
   p_ = p;
   current_.assign(max_pairs, 0);
   best_.assign(max_pairs, 0);
+  weights_.assign(max_pairs, 1.0);
+  threshold2_.assign(max_pairs, p.inlier_threshold_m * p.inlier_threshold_m);
 }
 
 int RansacRigid::count_inliers(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst,
                                const Eigen::Isometry3d& T, std::vector<std::uint16_t>& out, std::size_t& n) const noexcept {
-  const double t2 = p_.inlier_threshold_m * p_.inlier_threshold_m;
   n = 0;
   for (std::size_t i = 0; i < src.size(); ++i)
-    if ((T * src[i] - dst[i]).squaredNorm() < t2) out[n++] = static_cast<std::uint16_t>(i);
+    if ((T * src[i] - dst[i]).squaredNorm() < threshold2_[i]) out[n++] = static_cast<std::uint16_t>(i);
   return static_cast<int>(n);
 }
 
-RigidRegistration RansacRigid::estimate(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst) noexcept {
+RigidRegistration RansacRigid::estimate(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst,
+                                        std::span<const double> sigma_m) noexcept {
   RigidRegistration r;
   const std::size_t n = std::min({src.size(), dst.size(), best_.size()});
   src = src.first(n);
   dst = dst.first(n);
+  const bool weighted = sigma_m.size() >= n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = weighted && sigma_m[i] > 0 ? sigma_m[i] : p_.inlier_threshold_m / 3.0;
+    weights_[i] = weighted ? 1.0 / (s * s) : 1.0;
+    const double t = std::max(p_.inlier_threshold_m, 3.0 * s);
+    threshold2_[i] = t * t;
+  }
+  const std::span<const double> w(weights_.data(), n);
   r.pairs = static_cast<int>(n);
   n_best_ = 0;
   if (n < static_cast<std::size_t>(std::max(3, p_.min_inliers))) {
@@ -98,8 +113,8 @@ RigidRegistration RansacRigid::estimate(std::span<const Eigen::Vector3d> src, st
       n_best_ = n_current_;
       best_T = T;
       // Adaptive stop: iterations enough to draw one all-inlier sample with the given confidence.
-      const double w = static_cast<double>(k) / static_cast<double>(n);
-      const double p_fail = 1.0 - w * w * w;
+      const double share = static_cast<double>(k) / static_cast<double>(n);
+      const double p_fail = 1.0 - share * share * share;
       if (p_fail <= 1e-12) {
         iterations = it + 1;
       } else {
@@ -112,7 +127,7 @@ RigidRegistration RansacRigid::estimate(std::span<const Eigen::Vector3d> src, st
   // Refit on the inliers, then once more on the inliers of the refit.
   for (int pass = 0; pass < 2 && n_best_ >= 3; ++pass) {
     Eigen::Isometry3d T;
-    if (!rigid_transform_svd(src, dst, std::span<const std::uint16_t>(best_.data(), n_best_), T)) break;
+    if (!rigid_transform_svd(src, dst, std::span<const std::uint16_t>(best_.data(), n_best_), T, w)) break;
     best_T = T;
     count_inliers(src, dst, best_T, best_, n_best_);
   }

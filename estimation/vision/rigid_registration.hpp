@@ -11,9 +11,11 @@
 
 namespace robot::vision {
 
-// T minimising sum |T src_i - dst_i|^2 over the given indices (all if empty). False if degenerate.
+// T minimising sum w_i |T src_i - dst_i|^2 over the given indices (all if empty), w_i = 1 when no
+// weights are given. False if degenerate.
 bool rigid_transform_svd(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst,
-                         std::span<const std::uint16_t> indices, Eigen::Isometry3d& T) noexcept;
+                         std::span<const std::uint16_t> indices, Eigen::Isometry3d& T,
+                         std::span<const double> weights = {}) noexcept;
 
 struct RansacParams {
   int max_iterations = 300;
@@ -43,13 +45,17 @@ struct RigidRegistration {
 class RansacRigid {
  public:
   void configure(std::size_t max_pairs, const RansacParams& p = {});
-  RigidRegistration estimate(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst) noexcept;
+  // sigma_m (optional): each pair's expected residual; the fit weighs pairs by 1 / sigma^2 and a
+  // pair is an inlier within max(inlier_threshold_m, 3 sigma).
+  RigidRegistration estimate(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst,
+                             std::span<const double> sigma_m = {}) noexcept;
   std::span<const std::uint16_t> inlier_indices() const { return {best_.data(), n_best_}; }
   const RansacParams& params() const { return p_; }
 
  private:
   int count_inliers(std::span<const Eigen::Vector3d> src, std::span<const Eigen::Vector3d> dst, const Eigen::Isometry3d& T,
                     std::vector<std::uint16_t>& out, std::size_t& n) const noexcept;
+  std::vector<double> weights_, threshold2_;
   RansacParams p_;
   std::vector<std::uint16_t> current_, best_;
   std::size_t n_current_ = 0, n_best_ = 0;
