@@ -18,6 +18,7 @@ class GaussianBlur {
   double sigma_ = 0;
   std::vector<float> kernel_;  // 2 r + 1 taps
   ImageF32 tmp_;
+  std::vector<float> row_;  // one padded input row
 };
 
 }  // namespace robot::vision

@@ -19,6 +19,20 @@ constexpr float kDescClamp = 0.2F;
 constexpr float kPi = 3.14159265358979F;
 
 int index(int o, int i, int per_octave) { return o * per_octave + i; }
+
+// atan2 to within 0.0015 rad (a third-order minimax fit on [0, 1] folded into every octant),
+// several times faster than the library's: orientations go into 10 and 45 degree bins.
+inline float fast_atan2(float y, float x) {
+  const float ax = std::abs(x), ay = std::abs(y);
+  const float mx = std::max(ax, ay), mn = std::min(ax, ay);
+  if (mx == 0.0F) return 0.0F;
+  const float a = mn / mx;
+  const float s = a * a;
+  float r = ((-0.0464964749F * s + 0.15931422F) * s - 0.327622764F) * s * a + a;
+  if (ay > ax) r = 1.57079637F - r;
+  if (x < 0) r = 3.14159274F - r;
+  return y < 0 ? -r : r;
+}
 }  // namespace
 
 void SiftDetector::configure(int width, int height, const SiftParams& p) {
@@ -190,7 +204,7 @@ int SiftDetector::orientations(const Candidate& c, float* angles) const noexcept
       const float gx = g.at(x + 1, y) - g.at(x - 1, y);
       const float gy = g.at(x, y - 1) - g.at(x, y + 1);
       const float w = std::exp(static_cast<float>(dx * dx + dy * dy) * wscale);
-      const float ang = std::atan2(gy, gx);
+      const float ang = fast_atan2(gy, gx);
       int bin = static_cast<int>(std::lround(kOriBins * (ang + kPi) / (2 * kPi)));
       bin = (bin % kOriBins + kOriBins) % kOriBins;
       h[bin] += w * std::sqrt(gx * gx + gy * gy);
@@ -238,7 +252,7 @@ void SiftDetector::describe(const Candidate& c, float angle, SiftFeature& f) noe
       if (x <= 0 || x >= g.width - 1 || y <= 0 || y >= g.height - 1) continue;
       const float gx = g.at(x + 1, y) - g.at(x - 1, y);
       const float gy = g.at(x, y - 1) - g.at(x, y + 1);
-      float ori = std::atan2(gy, gx) - angle;
+      float ori = fast_atan2(gy, gx) - angle;
       while (ori < 0) ori += 2 * kPi;
       while (ori >= 2 * kPi) ori -= 2 * kPi;
       const float obin = ori * (kDescBins / (2 * kPi));
