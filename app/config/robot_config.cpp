@@ -122,6 +122,11 @@ RobotConfig load_robot_config(const std::string& file) {
   read_sim(root.map("sim"), cfg);
   read_sensors(root.map("sensors"), cfg.sensors);
   read_driver_sections(root, cfg.base.driver, cfg.drivers);
+  {
+    ConfigMap m = root.map("estimators");
+    cfg.tof_odometry = m.boolean("tof_odometry", cfg.tof_odometry);
+    m.finish();
+  }
   root.finish();
 
   auto& mp = cfg.sim.base.model;

@@ -53,6 +53,7 @@ struct RobotConfig {
   double watchdog_check_s = 0.5;
   SimSettings sim;
   DriverSettings drivers;    // real drivers (base.driver cia402, imu, safety_io) and HIL
+  bool tof_odometry = true;  // estimators.tof_odometry: runs when the robot has a ToF camera and an IMU
   sim::SensorSpecs sensors;  // simulated sensors (robot file, overridden by the scenario)
   sim::WorldSpec world;      // from the scenario
 };

@@ -28,6 +28,7 @@ class BaseIoLoop final : public runtime::LoopBody {
   const BaseIoCounters& counters() const { return counters_; }
   // Also queue every reading here (for the recorder); start-up only.
   void set_recording_feed(hal::SpscQueue<hal::WheelState, 512>* q) { feed_ = q; }
+  void set_fusion_feed(hal::SpscQueue<hal::WheelState, 256>* q) { fusion_ = q; }  // start-up only
 
  private:
   hal::BaseDevice& base_;
@@ -38,6 +39,7 @@ class BaseIoLoop final : public runtime::LoopBody {
   std::uint32_t stop_seq_ = 0;
   BaseIoCounters counters_;
   hal::SpscQueue<hal::WheelState, 512>* feed_ = nullptr;
+  hal::SpscQueue<hal::WheelState, 256>* fusion_ = nullptr;
 };
 
 }  // namespace robot::app

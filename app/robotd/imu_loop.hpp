@@ -1,9 +1,13 @@
 #pragma once
-// The IMU loop: runs the IMU driver's state machine (start-up, streaming, recovery) and hands
-// every sample on. Polled at twice the device rate so that a sample waits at most half a period.
+// The IMU loop: runs the IMU driver's state machine when it has one (the MTi: start-up,
+// streaming, recovery) and hands every sample on: latest value, the odometry fusion and the
+// recorder (each its own queue). Polled at twice the device rate so that a sample waits at most
+// half a period.
 #include <cstdint>
 
+#include "app/robotd/tof_odometry_messages.hpp"
 #include "app/runtime/loop_body.hpp"
+#include "drivers/hal/device.hpp"
 #include "drivers/hal/imu_sample.hpp"
 #include "drivers/hal/mailbox.hpp"
 #include "drivers/xsens/xsens_mti.hpp"
@@ -12,20 +16,29 @@ namespace robot::app {
 
 class ImuLoop final : public runtime::LoopBody {
  public:
-  ImuLoop(drivers::xsens::XsensMti& imu, hal::Mailbox<hal::ImuSample>& out) : imu_(imu), out_(out) {}
+  ImuLoop(hal::ImuDevice& imu, drivers::xsens::XsensMti* driver, hal::Mailbox<hal::ImuSample>& out)
+      : imu_(imu), driver_(driver), out_(out) {}
+  // Start-up only.
+  void set_fusion_feed(ImuQueue* q) { fusion_ = q; }
+  void set_recording_feed(ImuQueue* q) { record_ = q; }
   void step(hal::timestamp_ns) noexcept override {
-    imu_.poll();
+    if (driver_) driver_->poll();
     hal::ImuSample s;
     while (imu_.read(s) == hal::Status::Ok) {
       out_.publish(s);
+      if (fusion_) fusion_->try_push(s);
+      if (record_) record_->try_push(s);
       ++samples_;
     }
   }
   std::uint64_t samples() const { return samples_; }
 
  private:
-  drivers::xsens::XsensMti& imu_;
+  hal::ImuDevice& imu_;
+  drivers::xsens::XsensMti* driver_;
   hal::Mailbox<hal::ImuSample>& out_;
+  ImuQueue* fusion_ = nullptr;
+  ImuQueue* record_ = nullptr;
   std::uint64_t samples_ = 0;
 };
 

@@ -138,11 +138,36 @@ void RecorderLoop::record_calibration(hal::timestamp_ns now) {
   }
 }
 
+void RecorderLoop::set_fused_source(FusedQueue* q) {
+  fused_source_ = q;
+  if (q && fused_ch_ == 0) fused_ch_ = channel(writer_, rec::kOdometrySchema, "/tof_odometry/odom");
+}
+
+void RecorderLoop::record_imu() {
+  sim::SimImu* imu = sensors_.imu();
+  if (!imu) return;
+  const double gv = std::pow(imu->spec().gyro_noise_density, 2) * imu->spec().rate_hz;
+  const double av = std::pow(imu->spec().accel_noise_density, 2) * imu->spec().rate_hz;
+  hal::ImuSample s;
+  auto next = [&] { return imu_source_ ? imu_source_->try_pop(s) : imu->read(s) == hal::Status::Ok; };
+  while (next()) {
+    rec::encode_imu(buf_, s, "imu_link", gv, av);
+    write(imu_, s.timestamp_ns);
+  }
+}
+
 void RecorderLoop::record_tof() {
   sim::SimTof* tof = sensors_.tof();
   if (!tof) return;
   hal::TofPool::Lease lease;
-  while (tof->read(lease) == hal::Status::Ok) {
+  auto next = [&] {
+    if (tof_source_) {
+      lease = tof_source_->acquire_oldest();
+      return lease.valid();
+    }
+    return tof->read(lease) == hal::Status::Ok;
+  };
+  while (next()) {
     const hal::TofFrame& f = lease.meta();
     rec::encode_image(buf_, f.timestamp_ns, "tof_optical", f.depth_m.width, f.depth_m.height, "32FC1", f.depth_m.stride_bytes, f.depth_m.data);
     write(tof_depth_, f.timestamp_ns);
@@ -159,13 +184,14 @@ void RecorderLoop::step(hal::timestamp_ns now) noexcept {
     record_camera(sensors_.forward(), fwd_, fwd_pose_, "forward_camera_optical");
     record_stereo();
     record_tof();
-    if (sim::SimImu* imu = sensors_.imu()) {
-      hal::ImuSample s;
-      const double gv = std::pow(imu->spec().gyro_noise_density, 2) * imu->spec().rate_hz;
-      const double av = std::pow(imu->spec().accel_noise_density, 2) * imu->spec().rate_hz;
-      while (imu->read(s) == hal::Status::Ok) {
-        rec::encode_imu(buf_, s, "imu_link", gv, av);
-        write(imu_, s.timestamp_ns);
+    record_imu();
+    if (fused_source_) {
+      FusedOdometry f;
+      while (fused_source_->try_pop(f)) {
+        const double lin[3] = {f.vx_mps, f.vy_mps, 0}, ang[3] = {0, 0, f.omega_radps};
+        rec::encode_odometry(buf_, f.timestamp_ns, "odom", "base_link", rec::planar_pose(f.x_m, f.y_m, f.yaw_rad), lin, ang,
+                             f.cov_xy_yaw);
+        write(fused_ch_, f.timestamp_ns);
       }
     }
     hal::WheelState ws;

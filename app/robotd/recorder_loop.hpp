@@ -12,6 +12,7 @@
 #include "app/recording/ros_messages.hpp"
 #include "app/robotd/loop_messages.hpp"
 #include "app/robotd/sim_sensor_suite.hpp"
+#include "app/robotd/tof_odometry_messages.hpp"
 #include "app/runtime/loop_body.hpp"
 #include "drivers/hal/base_command.hpp"
 #include "drivers/hal/mailbox.hpp"
@@ -32,6 +33,12 @@ class RecorderLoop final : public runtime::LoopBody {
   std::string finish(hal::timestamp_ns now);
   std::uint64_t messages() const { return writer_.message_count(); }
   std::uint64_t write_errors() const { return write_errors_; }
+  // Start-up only. When a loop already reads a device, the recorder takes its copy from that loop:
+  // IMU samples from the IMU loop, ToF frames from the ToF pipeline's pool; and the fused ToF
+  // odometry goes on /tof_odometry/odom.
+  void set_imu_source(ImuQueue* q) { imu_source_ = q; }
+  void set_tof_source(hal::TofPool* p) { tof_source_ = p; }
+  void set_fused_source(FusedQueue* q);
 
  private:
   std::uint16_t channel(recording::McapWriter& w, const recording::RosSchema& s, const std::string& topic);
@@ -41,6 +48,7 @@ class RecorderLoop final : public runtime::LoopBody {
   void record_stereo();
   void record_tof();
   void record_calibration(hal::timestamp_ns now);
+  void record_imu();
 
   recording::McapWriter& writer_;
   SimSensorSuite& sensors_;
@@ -58,6 +66,10 @@ class RecorderLoop final : public runtime::LoopBody {
   std::uint16_t tof_depth_ = 0, tof_amp_ = 0, tof_pose_ = 0, imu_ = 0, wheels_ch_ = 0, odom_ = 0, gt_odom_ = 0;
   std::uint16_t tof_info_ = 0, tof_mount_ = 0, imu_mount_ = 0;
   bool calibration_written_ = false;
+  ImuQueue* imu_source_ = nullptr;
+  hal::TofPool* tof_source_ = nullptr;
+  FusedQueue* fused_source_ = nullptr;
+  std::uint16_t fused_ch_ = 0;
   std::vector<std::uint16_t> people_ch_, arm_ch_;
 };
 

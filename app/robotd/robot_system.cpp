@@ -66,12 +66,16 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
       std::make_unique<runtime::LoopRunner>(*housekeeping_, loop_config("housekeeping", cfg_.housekeeping_loop, false));
   housekeeping_->watch(*base_io_runner_);
   housekeeping_->watch(*control_runner_);
-  if (devices_->imu()) {
-    imu_loop_ = std::make_unique<ImuLoop>(*devices_->imu(), imu_samples_);
-    LoopSettings imu{2.0 * cfg_.drivers.mti.rate_hz, std::max(1, cfg_.base_io_loop.priority - 4), cfg_.base_io_loop.cpu};
+  // The IMU loop: the MTi driver (HIL, robot) or the simulated IMU, read in one place.
+  hal::ImuDevice* imu_device = devices_->imu() ? static_cast<hal::ImuDevice*>(devices_->imu()) : sensors_->imu();
+  if (imu_device) {
+    imu_loop_ = std::make_unique<ImuLoop>(*imu_device, devices_->imu(), imu_samples_);
+    const double rate = devices_->imu() ? cfg_.drivers.mti.rate_hz : cfg_.sensors.imu.rate_hz;
+    LoopSettings imu{2.0 * rate, std::max(1, cfg_.base_io_loop.priority - 4), cfg_.base_io_loop.cpu};
     imu_runner_ = std::make_unique<runtime::LoopRunner>(*imu_loop_, loop_config("imu", imu, true));
     housekeeping_->watch(*imu_runner_);
   }
+  build_tof_odometry();
   if (devices_->hil()) {
     hil_loop_ = std::make_unique<HilTwinLoop>(*devices_->hil());
     hil_runner_ = std::make_unique<runtime::LoopRunner>(*hil_loop_, loop_config("hil_twins", physics_settings, false));
@@ -79,6 +83,39 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
 }
 
 RobotSystem::~RobotSystem() = default;
+
+void RobotSystem::build_tof_odometry() {
+  sim::SimTof* tof = sensors_->tof();
+  if (!cfg_.tof_odometry || !tof || !imu_loop_) return;
+  const render::CameraIntrinsics k = tof->intrinsics();
+  tof::TofOdometryParams p;
+  p.intrinsics = {k.width, k.height, k.fx, k.fy, k.cx, k.cy};
+  p.base_to_optical = tof->spec().mount.base_to_optical();
+  p.base_to_imu = devices_->imu() ? Eigen::Isometry3d::Identity() : cfg_.sensors.imu.mount.base_to_link();
+  p.wheel_radius_m = cfg_.base.wheel_radius_m;
+  p.wheel_separation_m = cfg_.base.wheel_separation_m;
+  imu_fusion_q_ = std::make_unique<ImuQueue>();
+  wheel_fusion_q_ = std::make_unique<FusionWheelQueue>();
+  motion_q_ = std::make_unique<MotionQueue>();
+  imu_loop_->set_fusion_feed(imu_fusion_q_.get());
+  base_io_->set_fusion_feed(wheel_fusion_q_.get());
+  tof_loop_ = std::make_unique<TofPipelineLoop>(*tof, p.intrinsics, p.base_to_optical, *motion_q_);
+  const auto& start = cfg_.sim.base.start;
+  fusion_loop_ = std::make_unique<OdometryFusionLoop>(p, tof::PlanarPose{start.x_m, start.y_m, start.yaw_rad}, *imu_fusion_q_,
+                                                      *wheel_fusion_q_, *motion_q_, fused_);
+  // Frame-driven: polled at twice the frame rate, so that a frame waits at most half a period.
+  LoopSettings tof_settings{2.0 * tof->spec().rate_hz, std::max(1, cfg_.base_io_loop.priority - 10), -1};
+  tof_runner_ = std::make_unique<runtime::LoopRunner>(*tof_loop_, loop_config("tof_pipeline", tof_settings, false));
+  LoopSettings fusion_settings{cfg_.sensors.imu.rate_hz, std::max(1, cfg_.base_io_loop.priority - 6), -1};
+  fusion_runner_ = std::make_unique<runtime::LoopRunner>(*fusion_loop_, loop_config("odometry_fusion", fusion_settings, true));
+  housekeeping_->watch(*fusion_runner_);
+}
+
+FusedOdometry RobotSystem::tof_odometry() const {
+  FusedOdometry f;
+  fused_.read(f);
+  return f;
+}
 
 std::string RobotSystem::start_devices() {
   const std::string dev_err = devices_->start();
@@ -93,6 +130,21 @@ std::string RobotSystem::start_devices() {
   base_io_->set_recording_feed(wheel_feed_.get());
   control_->set_recording_feed(snapshot_feed_.get());
   recorder_ = std::make_unique<RecorderLoop>(*writer_, *sensors_, *wheel_feed_, *snapshot_feed_, world_->add_truth_subscriber());
+  if (imu_loop_ && sensors_->imu()) {
+    imu_record_q_ = std::make_unique<ImuQueue>();
+    imu_loop_->set_recording_feed(imu_record_q_.get());
+    recorder_->set_imu_source(imu_record_q_.get());
+  }
+  if (tof_loop_) {
+    const sim::TofSpec& ts = sensors_->tof()->spec();
+    const std::size_t bytes = static_cast<std::size_t>(ts.width) * static_cast<std::size_t>(ts.height) * (sizeof(float) + sizeof(std::uint16_t));
+    if (tof_record_pool_.configure(8, bytes) != hal::Status::Ok) return "recording: cannot allocate the ToF frame pool";
+    tof_loop_->set_recording_pool(&tof_record_pool_);
+    recorder_->set_tof_source(&tof_record_pool_);
+    fused_record_q_ = std::make_unique<FusedQueue>();
+    fusion_loop_->set_recording_feed(fused_record_q_.get());
+    recorder_->set_fused_source(fused_record_q_.get());
+  }
   runtime::LoopConfig rc;
   rc.name = "recorder";
   rc.rate_hz = opt_.record_rate_hz;
@@ -107,7 +159,9 @@ std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
   if (hil_runner_) r.push_back(hil_runner_.get());
   for (runtime::LoopRunner* s : sensors_->runners()) r.push_back(s);
   if (imu_runner_) r.push_back(imu_runner_.get());
+  if (tof_runner_) r.push_back(tof_runner_.get());
   r.push_back(base_io_runner_.get());
+  if (fusion_runner_) r.push_back(fusion_runner_.get());
   r.push_back(control_runner_.get());
   if (recorder_runner_) r.push_back(recorder_runner_.get());
   r.push_back(housekeeping_runner_.get());

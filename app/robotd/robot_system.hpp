@@ -11,6 +11,8 @@
 #include "app/robotd/hil_twin_loop.hpp"
 #include "app/robotd/housekeeping_loop.hpp"
 #include "app/robotd/imu_loop.hpp"
+#include "app/robotd/odometry_fusion_loop.hpp"
+#include "app/robotd/tof_pipeline_loop.hpp"
 #include "app/robotd/recorder_loop.hpp"
 #include "app/robotd/robot_devices.hpp"
 #include "app/robotd/sd_notify.hpp"
@@ -77,6 +79,10 @@ class RobotSystem {
   RobotDevices& devices() { return *devices_; }
   const runtime::LoopRunner* imu_runner() const { return imu_runner_.get(); }
   const runtime::LoopRunner* hil_runner() const { return hil_runner_.get(); }
+  const runtime::LoopRunner* tof_runner() const { return tof_runner_.get(); }
+  const runtime::LoopRunner* fusion_runner() const { return fusion_runner_.get(); }
+  // The ToF odometry's latest estimate (initialised == false when it does not run).
+  FusedOdometry tof_odometry() const;
   const TrajectoryLog& trajectory() const { return trajectory_; }
   sim::SimWorld& world() { return *world_; }
   SimSensorSuite& sensors() { return *sensors_; }
@@ -112,6 +118,17 @@ class RobotSystem {
   std::unique_ptr<HilTwinLoop> hil_loop_;
   std::unique_ptr<runtime::LoopRunner> imu_runner_;
   std::unique_ptr<runtime::LoopRunner> hil_runner_;
+  // ToF odometry (when the robot has a ToF camera and an IMU).
+  void build_tof_odometry();
+  std::unique_ptr<ImuQueue> imu_fusion_q_, imu_record_q_;
+  std::unique_ptr<FusionWheelQueue> wheel_fusion_q_;
+  std::unique_ptr<MotionQueue> motion_q_;
+  std::unique_ptr<FusedQueue> fused_record_q_;
+  hal::TofPool tof_record_pool_;
+  mutable hal::Mailbox<FusedOdometry> fused_;
+  std::unique_ptr<TofPipelineLoop> tof_loop_;
+  std::unique_ptr<OdometryFusionLoop> fusion_loop_;
+  std::unique_ptr<runtime::LoopRunner> tof_runner_, fusion_runner_;
   std::unique_ptr<runtime::LoopRunner> physics_runner_;
   std::unique_ptr<runtime::LoopRunner> base_io_runner_;
   std::unique_ptr<runtime::LoopRunner> control_runner_;

@@ -43,6 +43,37 @@ void loop_section(JsonWriter& j, const char* key, const runtime::LoopRunner& r, 
 }
 
 
+// The ToF odometry as robotd ran it: registrations, and the fused and camera-only estimates
+// distance from ground truth at the end (when the simulator gives one).
+void tof_odometry_section(JsonWriter& j, const RobotSystem& sys, const HousekeepingLoop& hk) {
+  const FusedOdometry f = sys.tof_odometry();
+  if (!f.initialised) {
+    j.null("tof_odometry");
+    return;
+  }
+  j.begin_object("tof_odometry");
+  j.value("frames", f.frames);
+  j.value("registrations", f.registrations);
+  j.value("invalid_registrations", f.invalid_registrations);
+  j.value("frame_gaps", f.gaps);
+  j.value("fused_registrations", f.fused);
+  j.value("gated_registrations", f.gated);
+  j.value("fused_position_sigma_m", std::sqrt(std::max(0.0, f.cov_xy_yaw[0] + f.cov_xy_yaw[4])));
+  if (hk.has_truth()) {
+    const sim::GroundTruth& gt = hk.truth();
+    j.value("fused_final_error_m", std::hypot(f.x_m - gt.pose.x_m, f.y_m - gt.pose.y_m));
+    j.value("fused_yaw_error_deg", std::abs(std::remainder(f.yaw_rad - gt.pose.yaw_rad, 2 * M_PI)) * 180 / M_PI);
+    j.value("camera_only_final_error_m", std::hypot(f.camera_x_m - gt.pose.x_m, f.camera_y_m - gt.pose.y_m));
+    j.value("camera_only_yaw_error_deg", std::abs(std::remainder(f.camera_yaw_rad - gt.pose.yaw_rad, 2 * M_PI)) * 180 / M_PI);
+  } else {
+    j.null("fused_final_error_m");
+    j.null("fused_yaw_error_deg");
+    j.null("camera_only_final_error_m");
+    j.null("camera_only_yaw_error_deg");
+  }
+  j.end_object();
+}
+
 // A device's own counters under `key`, with the driver's name: the per-driver figures (for the
 // CiA 402 drives sync_sent, tpdo_missed, faults, ...; for the MTi samples, checksum_errors, ...).
 void device_section(JsonWriter& j, const char* key, const hal::Device* d) {
@@ -103,6 +134,10 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   loop_section(j, "housekeeping_loop", sys.housekeeping_runner(), sys.options().mode);
   if (sys.imu_runner()) loop_section(j, "imu_loop", *sys.imu_runner(), sys.options().mode); else j.null("imu_loop");
   if (sys.hil_runner()) loop_section(j, "hil_twin_loop", *sys.hil_runner(), sys.options().mode); else j.null("hil_twin_loop");
+  if (sys.tof_runner()) loop_section(j, "tof_pipeline_loop", *sys.tof_runner(), sys.options().mode); else j.null("tof_pipeline_loop");
+  if (sys.fusion_runner()) loop_section(j, "odometry_fusion_loop", *sys.fusion_runner(), sys.options().mode);
+  else j.null("odometry_fusion_loop");
+  tof_odometry_section(j, sys, hk);
   j.value("hil", cfg.drivers.hil);
   device_section(j, "base", &sys.devices().base_device());
   device_section(j, "imu", sys.devices().imu_device());

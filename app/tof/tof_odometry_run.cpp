@@ -124,8 +124,8 @@ std::string run_tof_odometry(const TofRecording& recording, const TofRunOptions&
     const auto t0 = std::chrono::steady_clock::now();
     const tof::TofMotion& m = odo.on_tof(f);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    odo_imu_camera.on_motion(m);
-    odo_imu_wheels.on_motion(m);
+    odo_imu_camera.on_motion(odo.last_planar_motion());
+    odo_imu_wheels.on_motion(odo.last_planar_motion());
     TrackPoint tp;
     tp.t_ns = t;
     tp.truth = {gt.x_m, gt.y_m, gt.yaw_rad};

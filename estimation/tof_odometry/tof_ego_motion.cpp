@@ -5,6 +5,25 @@
 
 namespace robot::tof {
 
+PlanarMotion summarize(const TofMotion& m) {
+  PlanarMotion p;
+  p.timestamp_ns = m.timestamp_ns;
+  p.previous_ns = m.previous_ns;
+  p.has_previous = m.has_previous;
+  p.valid = m.valid();
+  p.planar = m.planar;
+  p.rms_m = m.registration.rms_m;
+  p.spread_m = m.registration.spread_m;
+  p.inliers = m.registration.inliers;
+  const Eigen::Quaterniond q(m.base_delta.linear());
+  for (int i = 0; i < 3; ++i) p.translation[i] = m.base_delta.translation()(i);
+  p.rotation_xyzw[0] = q.x();
+  p.rotation_xyzw[1] = q.y();
+  p.rotation_xyzw[2] = q.z();
+  p.rotation_xyzw[3] = q.w();
+  return p;
+}
+
 void TofEgoMotion::configure(const TofIntrinsics& k, const Eigen::Isometry3d& base_to_optical, const TofEgoMotionParams& p) {
   k_ = k;
   p_ = p;

@@ -65,6 +65,19 @@ struct TofMotion {
   double dt_s() const { return static_cast<double>(timestamp_ns - previous_ns) * 1e-9; }
 };
 
+// What the fusion needs of a TofMotion, as a plain record that can cross between loops.
+struct PlanarMotion {
+  std::int64_t timestamp_ns = 0, previous_ns = 0;
+  bool has_previous = false, valid = false;
+  PlanarDelta planar;
+  double rms_m = 0, spread_m = 0;
+  int inliers = 0;
+  double translation[3] = {0, 0, 0};         // base_delta, for the 6-DOF track
+  double rotation_xyzw[4] = {0, 0, 0, 1};
+  double dt_s() const { return static_cast<double>(timestamp_ns - previous_ns) * 1e-9; }
+};
+PlanarMotion summarize(const TofMotion& m);
+
 class TofEgoMotion {
  public:
   // base_to_optical: the ToF camera's optical frame in base_link (calibration).

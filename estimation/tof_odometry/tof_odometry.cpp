@@ -77,30 +77,33 @@ void TofOdometry::integrate_camera(const PlanarDelta& d) noexcept {
 }
 
 const TofMotion& TofOdometry::on_tof(const hal::TofFrame& f) noexcept {
-  on_motion(ego_.step(f));
+  last_ = ego_.step(f);
+  on_motion(summarize(last_));
   return last_;
 }
 
-void TofOdometry::on_motion(const TofMotion& motion) noexcept {
-  last_ = motion;
+void TofOdometry::on_motion(const PlanarMotion& motion) noexcept {
+  last_planar_ = motion;
   ++counters_.frames;
-  const TofMotion& m = last_;
+  const PlanarMotion& m = last_planar_;
   if (!m.has_previous) {
     if (counters_.frames > 1) ++counters_.gaps;
     return;
   }
   ++counters_.registrations;
   const double dt = m.dt_s();
-  if (m.valid()) {
+  if (m.valid) {
     integrate_camera(m.planar);
-    camera_3d_ = camera_3d_ * m.base_delta;
+    Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
+    delta.translation() = Eigen::Vector3d(m.translation[0], m.translation[1], m.translation[2]);
+    delta.linear() = Eigen::Quaterniond(m.rotation_xyzw[3], m.rotation_xyzw[0], m.rotation_xyzw[1], m.rotation_xyzw[2]).toRotationMatrix();
+    camera_3d_ = camera_3d_ * delta;
     last_valid_rate_ = {m.planar.dx_m / dt, m.planar.dy_m / dt, m.planar.dyaw_rad / dt};
     have_rate_ = true;
     if (p_.use_camera) {
       // The method's choice: the registration's RMS error sets the observation covariance.
-      const vision::RigidRegistration& r = m.registration;
-      const double st = std::max(p_.camera_sigma_floor_m, r.rms_m / std::sqrt(std::max(1, r.inliers)) * p_.camera_sigma_gain);
-      const double sv = st / dt, sw = st / std::max(r.spread_m, 0.1) / dt;
+      const double st = std::max(p_.camera_sigma_floor_m, m.rms_m / std::sqrt(std::max(1, m.inliers)) * p_.camera_sigma_gain);
+      const double sv = st / dt, sw = st / std::max(m.spread_m, 0.1) / dt;
       const Eigen::Vector3d z(m.planar.dx_m / dt, m.planar.dy_m / dt, m.planar.dyaw_rad / dt);
       const Eigen::Matrix3d R = Eigen::Vector3d(sv * sv, sv * sv, sw * sw).asDiagonal();
       bring_filter_to(m.timestamp_ns);

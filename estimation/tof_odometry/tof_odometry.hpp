@@ -53,7 +53,7 @@ class TofOdometry {
   const TofMotion& on_tof(const hal::TofFrame& f) noexcept;
   // A motion computed elsewhere (another TofOdometry's last_motion()): lets several filter
   // configurations share one ego-motion run.
-  void on_motion(const TofMotion& m) noexcept;
+  void on_motion(const PlanarMotion& m) noexcept;
 
   PlanarPose camera_only_pose() const { return camera_; }
   const Eigen::Isometry3d& camera_only_pose_3d() const { return camera_3d_; }  // base_link(start) <- base_link(now)
@@ -62,6 +62,7 @@ class TofOdometry {
   const filters::PlanarVelocityEkf& filter() const { return ekf_; }
   const TofOdometryCounters& counters() const { return counters_; }
   const TofMotion& last_motion() const { return last_; }
+  const PlanarMotion& last_planar_motion() const { return last_planar_; }
 
  private:
   void bring_filter_to(std::int64_t t_ns) noexcept;
@@ -71,6 +72,7 @@ class TofOdometry {
   TofEgoMotion ego_;
   filters::PlanarVelocityEkf ekf_;
   TofMotion last_;
+  PlanarMotion last_planar_;
   PlanarPose camera_;
   Eigen::Isometry3d camera_3d_ = Eigen::Isometry3d::Identity();
   PlanarDelta last_valid_rate_;  // per second
