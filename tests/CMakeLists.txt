@@ -4,13 +4,14 @@ robot_set_warnings(robot_test_support)
 
 robot_test(app_test
   SOURCES app/config_test.cpp app/json_writer_test.cpp app/canvas_test.cpp app/sd_notify_test.cpp app/watchdog_test.cpp
-          app/estop_edge_test.cpp
+          app/estop_edge_test.cpp app/crc32_test.cpp
   DEPS robot::robotd_core robot_test_support)
 target_compile_definitions(app_test PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 robot_test(robotd_integration_test
   SOURCES integration/robotd_sim_test.cpp integration/robotd_config_errors_test.cpp
           integration/robotd_realtime_test.cpp integration/robot_tool_test.cpp integration/robotd_hil_test.cpp
+          integration/tof_odometry_test.cpp
   DEPS robot_test_support
   LABELS integration TIMEOUT 300)
 target_compile_definitions(robotd_integration_test PRIVATE
