@@ -6,3 +6,11 @@ target_link_libraries(bench_runtime PRIVATE robot::robotd_core benchmark::benchm
 add_executable(bench_render render_bench.cpp)
 robot_set_warnings(bench_render)
 target_link_libraries(bench_render PRIVATE robot::robotd_core benchmark::benchmark benchmark::benchmark_main)
+
+# The ToF pipeline beside OpenCV's SIFT and brute-force matcher (features2d: scripts/packages.txt).
+if(TARGET OpenCV::features2d)
+  add_executable(bench_tof tof_bench.cpp)
+  robot_set_warnings(bench_tof)
+  target_link_libraries(bench_tof PRIVATE robot::robotd_core robot::estimation_tof OpenCV::features2d OpenCV::core
+                        benchmark::benchmark benchmark::benchmark_main)
+endif()
