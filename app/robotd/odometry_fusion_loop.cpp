@@ -1,5 +1,8 @@
 #include "app/robotd/odometry_fusion_loop.hpp"
 
+#include <algorithm>
+#include <climits>
+
 namespace robot::app {
 
 OdometryFusionLoop::OdometryFusionLoop(const tof::TofOdometryParams& p, const tof::PlanarPose& start, ImuQueue& imu,
@@ -9,29 +12,43 @@ OdometryFusionLoop::OdometryFusionLoop(const tof::TofOdometryParams& p, const to
 }
 
 void OdometryFusionLoop::step(hal::timestamp_ns now) noexcept {
-  std::size_t ni = 0, nw = 0, nm = 0;
-  while (ni < kBatch && imu_.try_pop(imu_batch_[ni])) ++ni;
-  while (nw < kBatch && wheels_.try_pop(wheel_batch_[nw])) ++nw;
-  while (nm < kBatch && motions_.try_pop(motion_batch_[nm])) ++nm;
+  const std::size_t before = imu_pending_.n + motion_pending_.n;
+  while (imu_pending_.n < kPending && imu_.try_pop(imu_pending_.items[imu_pending_.n])) {
+    imu_seen_ns_ = imu_pending_.items[imu_pending_.n].timestamp_ns;
+    ++imu_pending_.n;
+  }
+  while (wheel_pending_.n < kPending && wheels_.try_pop(wheel_pending_.items[wheel_pending_.n])) {
+    wheels_seen_ns_ = wheel_pending_.items[wheel_pending_.n].timestamp_ns;
+    ++wheel_pending_.n;
+  }
+  while (motion_pending_.n < kPending && motions_.try_pop(motion_pending_.items[motion_pending_.n])) ++motion_pending_.n;
+  const bool fresh = imu_pending_.n + motion_pending_.n > before;
   if (!started_) {
     odo_.reset(start_, now);
     started_ = true;
   }
-  // Each queue is in time order: a three-way merge. A motion can trail the IMU by a loop period
-  // (its frame took that long); the filter then applies it at its own, slightly later, time.
+  // Everything up to the time both regular streams have reached; a full buffer forces progress.
+  std::int64_t safe = std::min(imu_seen_ns_, wheels_seen_ns_);
+  if (wheels_seen_ns_ == INT64_MIN) safe = imu_seen_ns_;  // no wheel readings (yet): do not wait for them
+  if (imu_pending_.n == kPending || wheel_pending_.n == kPending || motion_pending_.n == kPending) safe = INT64_MAX;
   std::size_t i = 0, w = 0, m = 0;
-  while (i < ni || w < nw || m < nm) {
-    const std::int64_t ti = i < ni ? imu_batch_[i].timestamp_ns : INT64_MAX;
-    const std::int64_t tw = w < nw ? wheel_batch_[w].timestamp_ns : INT64_MAX;
-    const std::int64_t tm = m < nm ? motion_batch_[m].timestamp_ns : INT64_MAX;
-    if (ti <= tw && ti <= tm) {
-      odo_.on_imu(imu_batch_[i++]);
-    } else if (tw <= tm) {
-      odo_.on_wheels(wheel_batch_[w++]);
+  for (;;) {
+    const std::int64_t ti = i < imu_pending_.n ? imu_pending_.items[i].timestamp_ns : INT64_MAX;
+    const std::int64_t tw = w < wheel_pending_.n ? wheel_pending_.items[w].timestamp_ns : INT64_MAX;
+    const std::int64_t tm = m < motion_pending_.n ? motion_pending_.items[m].timestamp_ns : INT64_MAX;
+    const std::int64_t t = std::min({ti, tw, tm});
+    if (t == INT64_MAX || t > safe) break;
+    if (ti == t) {
+      odo_.on_imu(imu_pending_.items[i++]);
+    } else if (tw == t) {
+      odo_.on_wheels(wheel_pending_.items[w++]);
     } else {
-      odo_.on_motion(motion_batch_[m++]);
+      odo_.on_motion(motion_pending_.items[m++]);
     }
   }
+  imu_pending_.drop_front(i);
+  wheel_pending_.drop_front(w);
+  motion_pending_.drop_front(m);
   FusedOdometry f;
   f.timestamp_ns = odo_.filter().time_ns();
   const tof::PlanarPose p = odo_.fused_pose(), c = odo_.camera_only_pose();
@@ -57,7 +74,7 @@ void OdometryFusionLoop::step(hal::timestamp_ns now) noexcept {
   f.gated = k.gated;
   f.initialised = true;
   out_.publish(f);
-  if (feed_ && (ni > 0 || nm > 0)) feed_->try_push(f);
+  if (feed_ && fresh) feed_->try_push(f);
 }
 
 }  // namespace robot::app

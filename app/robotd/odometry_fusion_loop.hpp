@@ -1,7 +1,10 @@
 #pragma once
 // The fusion loop at the IMU rate: IMU samples, wheel readings and ToF motions from their queues,
 // applied to the ToF odometry filter in time order; the fused odom -> base_link estimate is
-// published (latest value) and queued for the recorder.
+// published (latest value) and queued for the recorder. On threads the three producers run apart,
+// so samples wait here until both the IMU and the wheels have delivered up to their time (the
+// filter cannot go back); a ToF motion that arrives after that (its frame took a while) is applied
+// at the filter's current time.
 #include <cstdint>
 
 #include "app/robotd/tof_odometry_messages.hpp"
@@ -19,7 +22,16 @@ class OdometryFusionLoop final : public runtime::LoopBody {
   void step(hal::timestamp_ns now) noexcept override;
 
  private:
-  static constexpr std::size_t kBatch = 64;
+  static constexpr std::size_t kPending = 128;
+  template <typename T>
+  struct Pending {
+    T items[kPending];
+    std::size_t n = 0;
+    void drop_front(std::size_t k) {
+      for (std::size_t i = k; i < n; ++i) items[i - k] = items[i];
+      n -= k;
+    }
+  };
   tof::TofOdometry odo_;
   tof::PlanarPose start_;
   ImuQueue& imu_;
@@ -28,10 +40,10 @@ class OdometryFusionLoop final : public runtime::LoopBody {
   hal::Mailbox<FusedOdometry>& out_;
   FusedQueue* feed_ = nullptr;
   bool started_ = false;
-  // One step's samples, merged by time before they are applied.
-  hal::ImuSample imu_batch_[kBatch];
-  hal::WheelState wheel_batch_[kBatch];
-  tof::PlanarMotion motion_batch_[kBatch];
+  Pending<hal::ImuSample> imu_pending_;
+  Pending<hal::WheelState> wheel_pending_;
+  Pending<tof::PlanarMotion> motion_pending_;
+  std::int64_t imu_seen_ns_ = INT64_MIN, wheels_seen_ns_ = INT64_MIN;
 };
 
 }  // namespace robot::app
