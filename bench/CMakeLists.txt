@@ -13,4 +13,12 @@ if(TARGET OpenCV::features2d)
   robot_set_warnings(bench_tof)
   target_link_libraries(bench_tof PRIVATE robot::robotd_core robot::estimation_tof OpenCV::features2d OpenCV::core
                         benchmark::benchmark benchmark::benchmark_main)
+  # Open3D's RGB-D odometry as a second peer, when Debian's libopen3d-dev is installed.
+  find_package(Open3D CONFIG QUIET)
+  if(Open3D_FOUND)
+    target_link_libraries(bench_tof PRIVATE Open3D::Open3D)
+    target_compile_definitions(bench_tof PRIVATE ROBOT_HAVE_OPEN3D=1)
+  else()
+    target_compile_definitions(bench_tof PRIVATE ROBOT_HAVE_OPEN3D=0)
+  endif()
 endif()

@@ -1,7 +1,9 @@
 // ToF pipeline cost per 176 x 144 frame (issue 5 budget: <= 5 ms on one core), on frames the
 // simulator renders for the tof_square scenario, beside the obvious peer: OpenCV's SIFT
 // (detectAndCompute, one thread) on the same normalised amplitude images, and OpenCV's
-// brute-force matcher with the same ratio test.
+// brute-force matcher with the same ratio test; and, when Debian's Open3D is installed, Open3D's
+// RGB-D odometry (hybrid photometric + geometric term) on the same frames, with both methods'
+// drift measured against the simulator's true camera poses.
 #include <benchmark/benchmark.h>
 
 #include <atomic>
@@ -18,6 +20,13 @@
 #include "estimation/vision/descriptor_matcher.hpp"
 #include "estimation/vision/sift_detector.hpp"
 
+#if ROBOT_HAVE_OPEN3D
+#include <open3d/camera/PinholeCameraIntrinsic.h>
+#include <open3d/geometry/Image.h>
+#include <open3d/geometry/RGBDImage.h>
+#include <open3d/pipelines/odometry/Odometry.h>
+#endif
+
 using namespace robot;
 
 namespace {
@@ -27,6 +36,7 @@ struct Frames {
   std::vector<std::vector<float>> depth;
   std::vector<std::vector<std::uint16_t>> amp;
   std::vector<vision::ImageF32> normalised;
+  std::vector<Eigen::Isometry3d> truth;  // world <- camera optical frame, per frame
   hal::TofFrame frame(std::size_t i, std::int64_t t_ns) {
     hal::TofFrame f;
     f.timestamp_ns = t_ns;
@@ -49,6 +59,13 @@ Frames& frames() {
     std::atomic<bool> stop{false};
     sys.advance_lockstep(4.0, stop);
     sim::SimTof* tof = sys.sensors().tof();
+    {  // frames and poses of the first 4 s are not used: drop them so that the two stay paired
+      hal::TofPool::Lease old;
+      while (tof->read(old) == hal::Status::Ok) old = hal::TofPool::Lease();
+      sim::SensorTruth st;
+      while (tof->truth_out().try_pop(st)) {
+      }
+    }
     const render::CameraIntrinsics ki = tof->intrinsics();
     out.k = {ki.width, ki.height, ki.fx, ki.fy, ki.cx, ki.cy};
     out.mount = tof->spec().mount.base_to_optical();
@@ -58,7 +75,7 @@ Frames& frames() {
     for (int step = 0; step < 1000 && out.depth.size() < 100; ++step) {
       sys.advance_lockstep(0.04, stop);
       hal::TofPool::Lease lease;
-      while (tof->read(lease) == hal::Status::Ok && out.depth.size() < 100) {
+      while (out.depth.size() < 100 && tof->read(lease) == hal::Status::Ok) {
         const hal::TofFrame& f = lease.meta();
         out.depth.emplace_back(n);
         out.amp.emplace_back(n);
@@ -69,10 +86,29 @@ Frames& frames() {
         norm.apply(f.amplitude, im);
         out.normalised.push_back(std::move(im));
       }
+      sim::SensorTruth st;
+      while (tof->truth_out().try_pop(st)) {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() = Eigen::Vector3d(st.position_m[0], st.position_m[1], st.position_m[2]);
+        T.linear() = Eigen::Quaterniond(st.orientation_xyzw[3], st.orientation_xyzw[0], st.orientation_xyzw[1], st.orientation_xyzw[2])
+                         .toRotationMatrix();
+        if (out.truth.size() < 100) out.truth.push_back(T);
+      }
     }
     return out;
   }();
   return fr;
+}
+
+// RMS camera position error over the sequence, the estimated chain started at the true first pose.
+double camera_ate_m(const Frames& fr, const std::vector<Eigen::Isometry3d>& prev_from_cur) {
+  Eigen::Isometry3d T = fr.truth[0];
+  double sum2 = 0;
+  for (std::size_t i = 1; i < fr.truth.size() && i <= prev_from_cur.size(); ++i) {
+    T = T * prev_from_cur[i - 1];
+    sum2 += (T.translation() - fr.truth[i].translation()).squaredNorm();
+  }
+  return std::sqrt(sum2 / static_cast<double>(fr.truth.size() - 1));
 }
 
 cv::Mat to_mat8(const vision::ImageF32& im) {
@@ -102,6 +138,17 @@ static void BM_TofPipeline_PerFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(m);
   }
   state.counters["valid_share"] = total ? static_cast<double>(valid) / total : 0.0;
+  // Drift over the 100 frames (frame to frame, no keyframe carried across runs of the loop above).
+  tof::TofEgoMotionParams p;
+  p.keyframe_inlier_share = 1.0;  // every frame a keyframe: frame-to-frame, like the peer below
+  tof::TofEgoMotion once;
+  once.configure(fr.k, fr.mount, p);
+  std::vector<Eigen::Isometry3d> chain;
+  for (std::size_t k = 0; k < fr.depth.size(); ++k) {
+    const tof::TofMotion m = once.step(fr.frame(k, static_cast<std::int64_t>(k + 1) * 40'000'000));
+    if (k > 0) chain.push_back(m.valid() ? m.registration.transform : Eigen::Isometry3d::Identity());
+  }
+  state.counters["ate_m_100_frames"] = camera_ate_m(fr, chain);
 }
 BENCHMARK(BM_TofPipeline_PerFrame)->Unit(benchmark::kMillisecond);
 
@@ -202,3 +249,56 @@ static void BM_Match_OursOnOpenCvDescriptors(benchmark::State& state) {
   state.counters["features"] = static_cast<double>(fa.size());
 }
 BENCHMARK(BM_Match_OursOnOpenCvDescriptors)->Unit(benchmark::kMicrosecond);
+
+#if ROBOT_HAVE_OPEN3D
+// Open3D 0.16 RGB-D odometry between consecutive frames: the normalised amplitude as intensity,
+// the depth in metres (NaN as 0, invalid), default options (3 pyramid levels, 20/10/5 iterations).
+static void BM_TofOdometry_Open3dRgbd(benchmark::State& state) {
+  Frames& fr = frames();
+  using open3d::geometry::Image;
+  std::vector<std::shared_ptr<open3d::geometry::RGBDImage>> rgbd;
+  for (std::size_t i = 0; i < fr.depth.size(); ++i) {
+    Image intensity, depth;
+    intensity.Prepare(fr.k.width, fr.k.height, 1, 4);
+    depth.Prepare(fr.k.width, fr.k.height, 1, 4);
+    float* pi = intensity.PointerAs<float>();
+    float* pd = depth.PointerAs<float>();
+    for (int j = 0; j < fr.k.width * fr.k.height; ++j) {
+      pi[j] = fr.normalised[i].pixels[static_cast<std::size_t>(j)];
+      const float z = fr.depth[i][static_cast<std::size_t>(j)];
+      pd[j] = std::isfinite(z) ? z : 0.0F;
+    }
+    rgbd.push_back(std::make_shared<open3d::geometry::RGBDImage>(intensity, depth));
+  }
+  Eigen::Matrix3d K;
+  K << fr.k.fx, 0, fr.k.cx, 0, fr.k.fy, fr.k.cy, 0, 0, 1;
+  const open3d::camera::PinholeCameraIntrinsic intrinsic(fr.k.width, fr.k.height, K);
+  open3d::pipelines::odometry::OdometryOption option;
+  option.depth_max_ = 7.0;
+  std::size_t i = 1;
+  int ok = 0, runs = 0;
+  for (auto _ : state) {
+    if (i == rgbd.size()) i = 1;
+    // Source = this frame, target = the previous one: the motion maps this frame's points into the previous.
+    const auto r = open3d::pipelines::odometry::ComputeRGBDOdometry(*rgbd[i], *rgbd[i - 1], intrinsic, Eigen::Matrix4d::Identity(),
+                                                                    open3d::pipelines::odometry::RGBDOdometryJacobianFromHybridTerm(),
+                                                                    option);
+    ok += std::get<0>(r) ? 1 : 0;
+    ++runs;
+    ++i;
+    benchmark::DoNotOptimize(std::get<1>(r));
+  }
+  state.counters["success_share"] = runs ? static_cast<double>(ok) / runs : 0.0;
+  std::vector<Eigen::Isometry3d> chain;
+  for (std::size_t k = 1; k < rgbd.size(); ++k) {
+    const auto r = open3d::pipelines::odometry::ComputeRGBDOdometry(*rgbd[k], *rgbd[k - 1], intrinsic, Eigen::Matrix4d::Identity(),
+                                                                    open3d::pipelines::odometry::RGBDOdometryJacobianFromHybridTerm(),
+                                                                    option);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    if (std::get<0>(r)) T.matrix() = std::get<1>(r);
+    chain.push_back(T);
+  }
+  state.counters["ate_m_100_frames"] = camera_ate_m(fr, chain);
+}
+BENCHMARK(BM_TofOdometry_Open3dRgbd)->Unit(benchmark::kMillisecond);
+#endif
