@@ -34,3 +34,22 @@ TEST(RobotdHil, RealDriversAgainstTwinsCompleteTheMission) {
   EXPECT_EQ(j.at("imu_loop.allocations_after_warmup").num, 0.0);
   EXPECT_TRUE(j["zero_command_sent_at_stop"].b);
 }
+
+// The scenario's e-stop press reaches robotd through the emulated GPIO line and the real SafetyIo
+// driver: one debounced press, the supervisor latches, the robot stays stopped.
+TEST(RobotdHil, ScenarioEStopOnTheGpioLineLatchesTheStop) {
+  const std::string dir = robot::test::make_temp_dir("hilestop");
+  std::string cfg = robot::test::read_file(ROBOT_SOURCE_DIR "/app/config/hil.yaml");
+  const std::string from = "scenario: square";
+  ASSERT_NE(cfg.find(from), std::string::npos);
+  cfg.replace(cfg.find(from), from.size(), "scenario: estop");
+  robot::test::write_file(dir + "/hil_estop.yaml", cfg);
+  const auto proc = robot::test::run_args({ROBOTD_BIN, "--config", dir + "/hil_estop.yaml", "--duration", "10", "--report", dir, "--quiet"});
+  ASSERT_EQ(proc.exit_code, 0) << proc.err;
+  const Json j = JsonParser::parse(robot::test::read_file(dir + "/report.json"));
+  EXPECT_EQ(j.at("safety_io.estop_presses").num, 1.0);
+  EXPECT_EQ(j.at("safety.estops").num, 1.0);
+  EXPECT_EQ(j.at("safety.state").str, "estop_latched");
+  EXPECT_FALSE(j.at("mission.complete").b);
+  EXPECT_LT(j["distance_travelled_m"].num, 3.3);  // pressed at 5 s at up to 0.6 m/s, then it stayed
+}
