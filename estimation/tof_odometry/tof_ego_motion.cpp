@@ -60,7 +60,8 @@ bool TofEgoMotion::lift(const hal::ImageView& depth, const hal::ImageView& ampli
   if (xc < r || yc < r || xc + r >= depth.width || yc + r >= depth.height) return false;
   const double amp = amplitude.row<const std::uint16_t>(yc)[xc];
   if (amp <= 0) return false;
-  // Least-squares plane z = a + b dx + c dy over the window's valid pixels (normal equations).
+  // Least-squares plane over the window's valid pixels, fitted to 1 / z, which is linear in the
+  // pixel coordinates for a plane (fitting z itself overestimates depth on slanted surfaces).
   Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   int n = 0;
@@ -71,7 +72,7 @@ bool TofEgoMotion::lift(const hal::ImageView& depth, const hal::ImageView& ampli
       if (!std::isfinite(z) || z < p_.min_depth_m || z > p_.max_depth_m) continue;
       const Eigen::Vector3d g(1.0, dx, dy);
       A += g * g.transpose();
-      rhs += g * z;
+      rhs += g * (1.0 / z);
       ++n;
     }
   }
@@ -84,13 +85,13 @@ bool TofEgoMotion::lift(const hal::ImageView& depth, const hal::ImageView& ampli
     for (int dx = -r; dx <= r; ++dx) {
       const float z = row[xc + dx];
       if (!std::isfinite(z) || z < p_.min_depth_m || z > p_.max_depth_m) continue;
-      const double e = z - (plane(0) + plane(1) * dx + plane(2) * dy);
+      const double e = z - 1.0 / (plane(0) + plane(1) * dx + plane(2) * dy);
       res2 += e * e;
     }
   }
   const double sigma = p_.noise_at_reference_m * std::sqrt(p_.reference_amplitude / amp);
   if (std::sqrt(res2 / (n - 3 > 0 ? n - 3 : 1)) > p_.edge_residual_sigmas * sigma + p_.edge_residual_floor_m) return false;
-  const double z = plane(0) + plane(1) * (u - xc) + plane(2) * (v - yc);
+  const double z = 1.0 / (plane(0) + plane(1) * (u - xc) + plane(2) * (v - yc));
   if (!std::isfinite(z) || z < p_.min_depth_m || z > p_.max_depth_m) return false;
   out = Eigen::Vector3d((u - k_.cx) / k_.fx * z, (v - k_.cy) / k_.fy * z, z);
   const double lateral = p_.feature_localisation_px * z / k_.fx;
