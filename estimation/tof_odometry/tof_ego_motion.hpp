@@ -44,9 +44,11 @@ struct TofEgoMotionParams {
   vision::RansacParams ransac;
   double max_frame_gap_s = 0.25;      // a longer gap (dropped frames, blackout): no registration across it
   // A new keyframe when the inliers fall below this share of the keyframe's first registration,
-  // or the camera has moved this far from it.
+  // or the camera has moved this far from it. (The translation limit trades drift per keyframe
+  // against a bias that grows with the baseline; 0.15 m was the best of 0.10 / 0.15 / 0.25 m on the
+  // tof_square runs of seeds 1 to 3.)
   double keyframe_inlier_share = 0.6;
-  double keyframe_max_translation_m = 0.25, keyframe_max_rotation_rad = 0.07;
+  double keyframe_max_translation_m = 0.15, keyframe_max_rotation_rad = 0.07;
 };
 
 // One planar motion increment of base_link, from the previous frame to this one.
