@@ -53,3 +53,23 @@ TEST(RobotdHil, ScenarioEStopOnTheGpioLineLatchesTheStop) {
   EXPECT_FALSE(j.at("mission.complete").b);
   EXPECT_LT(j["distance_travelled_m"].num, 3.3);  // pressed at 5 s at up to 0.6 m/s, then it stayed
 }
+
+// The same robot file without `hil.enabled` opens the real CAN interface: on a machine without it
+// robotd says which interface and how to bring it up, and exits 1 (a runtime fault, not a config error).
+TEST(RobotdHil, WithoutHilAMissingCanInterfaceIsAClearRuntimeFault) {
+  const std::string dir = robot::test::make_temp_dir("hw");
+  std::string cfg = robot::test::read_file(ROBOT_SOURCE_DIR "/app/config/hil.yaml");
+  const std::string from = "enabled: true";
+  ASSERT_NE(cfg.find(from), std::string::npos);
+  cfg.replace(cfg.find(from), from.size(), "enabled: false");
+  const std::string iface = "interface: can0";
+  ASSERT_NE(cfg.find(iface), std::string::npos);
+  cfg.replace(cfg.find(iface), iface.size(), "interface: robotdtest9");  // no such interface anywhere
+  const std::string gpio = "driver: gpio";  // (the GPIO chip is not what this test is about)
+  ASSERT_NE(cfg.find(gpio), std::string::npos);
+  cfg.replace(cfg.find(gpio), gpio.size(), "driver: sim");
+  robot::test::write_file(dir + "/robot.yaml", cfg);
+  const auto proc = robot::test::run_args({ROBOTD_BIN, "--config", dir + "/robot.yaml", "--duration", "2", "--quiet"});
+  EXPECT_EQ(proc.exit_code, 1);
+  EXPECT_NE(proc.err.find("CAN interface 'robotdtest9' cannot be opened"), std::string::npos) << proc.err;
+}
