@@ -117,6 +117,26 @@ cv::Mat to_mat8(const vision::ImageF32& im) {
     for (int x = 0; x < im.width; ++x) m.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(im.at(x, y) * 255.0F + 0.5F);
   return m;
 }
+// OpenCV 4.6 SIFT (upsamples the image first, as Lowe's paper does), one thread, with our
+// parameters (its contrast threshold is on a 0..255 image with the same division by the layers).
+cv::Ptr<cv::SIFT> opencv_sift() {
+  cv::setNumThreads(1);
+  const tof::TofEgoMotionParams p;
+  return cv::SIFT::create(p.sift.max_features, p.sift.scales_per_octave, p.sift.contrast_threshold, p.sift.edge_ratio, p.sift.sigma);
+}
+
+// OpenCV's descriptors of the first two frames.
+struct OpenCvPair {
+  cv::Mat da, db;
+};
+OpenCvPair opencv_features(Frames& fr) {
+  const cv::Ptr<cv::SIFT> sift = opencv_sift();
+  std::vector<cv::KeyPoint> ka, kb;
+  OpenCvPair out;
+  sift->detectAndCompute(to_mat8(fr.normalised[0]), cv::noArray(), ka, out.da);
+  sift->detectAndCompute(to_mat8(fr.normalised[1]), cv::noArray(), kb, out.db);
+  return out;
+}
 }  // namespace
 
 // The whole per-frame pipeline: normalise, SIFT, match against the keyframe, lift to 3D, RANSAC.
@@ -168,13 +188,9 @@ static void BM_Sift_Ours(benchmark::State& state) {
 }
 BENCHMARK(BM_Sift_Ours)->Unit(benchmark::kMillisecond);
 
-// OpenCV 4.6 SIFT (upsamples the image first, as Lowe's paper does), one thread, contrast threshold
-// scaled to ours (theirs is on a 0..255 image with the same division by the octave layers).
 static void BM_Sift_OpenCv(benchmark::State& state) {
   Frames& fr = frames();
-  cv::setNumThreads(1);
-  tof::TofEgoMotionParams p;
-  auto sift = cv::SIFT::create(p.sift.max_features, p.sift.scales_per_octave, p.sift.contrast_threshold, p.sift.edge_ratio, p.sift.sigma);
+  const cv::Ptr<cv::SIFT> sift = opencv_sift();
   std::vector<cv::Mat> mats;
   for (const auto& im : fr.normalised) mats.push_back(to_mat8(im));
   std::vector<cv::KeyPoint> kp;
@@ -207,13 +223,8 @@ BENCHMARK(BM_Match_Ours)->Unit(benchmark::kMicrosecond);
 
 static void BM_Match_OpenCvBruteForceKnn(benchmark::State& state) {
   Frames& fr = frames();
-  cv::setNumThreads(1);
-  tof::TofEgoMotionParams p;
-  auto sift = cv::SIFT::create(p.sift.max_features, p.sift.scales_per_octave, p.sift.contrast_threshold, p.sift.edge_ratio, p.sift.sigma);
-  std::vector<cv::KeyPoint> ka, kb;
-  cv::Mat da, db;
-  sift->detectAndCompute(to_mat8(fr.normalised[0]), cv::noArray(), ka, da);
-  sift->detectAndCompute(to_mat8(fr.normalised[1]), cv::noArray(), kb, db);
+  const OpenCvPair cvp = opencv_features(fr);
+  const cv::Mat &da = cvp.da, &db = cvp.db;
   cv::BFMatcher bf(cv::NORM_L2);
   std::vector<std::vector<cv::DMatch>> knn;
   for (auto _ : state) {
@@ -222,20 +233,15 @@ static void BM_Match_OpenCvBruteForceKnn(benchmark::State& state) {
     for (const auto& k : knn) kept += k.size() == 2 && k[0].distance < 0.6F * k[1].distance;
     benchmark::DoNotOptimize(kept);
   }
-  state.counters["features"] = static_cast<double>(ka.size());
+  state.counters["features"] = static_cast<double>(da.rows);
 }
 BENCHMARK(BM_Match_OpenCvBruteForceKnn)->Unit(benchmark::kMicrosecond);
 
 // Our matcher on OpenCV's descriptors of the same two frames: the same work as the knn above.
 static void BM_Match_OursOnOpenCvDescriptors(benchmark::State& state) {
   Frames& fr = frames();
-  cv::setNumThreads(1);
-  tof::TofEgoMotionParams p;
-  auto sift = cv::SIFT::create(p.sift.max_features, p.sift.scales_per_octave, p.sift.contrast_threshold, p.sift.edge_ratio, p.sift.sigma);
-  std::vector<cv::KeyPoint> ka, kb;
-  cv::Mat da, db;
-  sift->detectAndCompute(to_mat8(fr.normalised[0]), cv::noArray(), ka, da);
-  sift->detectAndCompute(to_mat8(fr.normalised[1]), cv::noArray(), kb, db);
+  const OpenCvPair cvp = opencv_features(fr);
+  const cv::Mat &da = cvp.da, &db = cvp.db;
   auto convert = [](const cv::Mat& d) {
     std::vector<vision::SiftFeature> f(static_cast<std::size_t>(d.rows));
     for (int r = 0; r < d.rows; ++r)

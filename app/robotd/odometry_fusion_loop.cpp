@@ -65,13 +65,7 @@ void OdometryFusionLoop::step(hal::timestamp_ns now) noexcept {
   f.camera_x_m = c.x_m;
   f.camera_y_m = c.y_m;
   f.camera_yaw_rad = c.yaw_rad;
-  const tof::TofOdometryCounters& k = odo_.counters();
-  f.frames = k.frames;
-  f.registrations = k.registrations;
-  f.invalid_registrations = k.invalid_registrations;
-  f.gaps = k.gaps;
-  f.fused = k.fused;
-  f.gated = k.gated;
+  f.counters = odo_.counters();
   f.initialised = true;
   out_.publish(f);
   if (feed_ && fresh) feed_->try_push(f);

@@ -52,12 +52,12 @@ void tof_odometry_section(JsonWriter& j, const RobotSystem& sys, const Housekeep
     return;
   }
   j.begin_object("tof_odometry");
-  j.value("frames", f.frames);
-  j.value("registrations", f.registrations);
-  j.value("invalid_registrations", f.invalid_registrations);
-  j.value("frame_gaps", f.gaps);
-  j.value("fused_registrations", f.fused);
-  j.value("gated_registrations", f.gated);
+  j.value("frames", f.counters.frames);
+  j.value("registrations", f.counters.registrations);
+  j.value("invalid_registrations", f.counters.invalid_registrations);
+  j.value("frame_gaps", f.counters.gaps);
+  j.value("fused_registrations", f.counters.fused);
+  j.value("gated_registrations", f.counters.gated);
   j.value("fused_position_sigma_m", std::sqrt(std::max(0.0, f.cov_xy_yaw[0] + f.cov_xy_yaw[4])));
   if (hk.has_truth()) {
     const sim::GroundTruth& gt = hk.truth();

@@ -7,6 +7,7 @@
 #include "drivers/hal/spsc_queue.hpp"
 #include "drivers/hal/wheel_state.hpp"
 #include "estimation/tof_odometry/tof_ego_motion.hpp"
+#include "estimation/tof_odometry/tof_odometry.hpp"
 
 namespace robot::app {
 
@@ -17,7 +18,7 @@ struct FusedOdometry {
   double vx_mps = 0, vy_mps = 0, omega_radps = 0;
   double cov_xy_yaw[9] = {};
   double camera_x_m = 0, camera_y_m = 0, camera_yaw_rad = 0;  // the camera-only track
-  std::uint64_t frames = 0, registrations = 0, invalid_registrations = 0, gaps = 0, fused = 0, gated = 0;
+  tof::TofOdometryCounters counters;
   bool initialised = false;
 };
 

@@ -6,17 +6,9 @@
 #include "tests/support/run_process.hpp"
 
 using robot::test::JsonParser;
+using robot::test::last_line;
 using robot::test::run_args;
 using robot::test::run_process;
-
-namespace {
-std::string last_line(const std::string& s) {
-  std::string t = s;
-  while (!t.empty() && t.back() == '\n') t.pop_back();
-  const auto nl = t.rfind('\n');
-  return nl == std::string::npos ? t : t.substr(nl + 1);
-}
-}  // namespace
 
 TEST(RobotTool, CheckConfigJsonOnAGoodFile) {
   const auto p = run_args({ROBOT_BIN, "check-config", std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml", "--json"});

@@ -12,17 +12,12 @@
 
 using robot::test::Json;
 using robot::test::JsonParser;
+using robot::test::last_line;
 using robot::test::run_args;
 
 namespace {
-std::string last_line(const std::string& s) {
-  std::string t = s;
-  while (!t.empty() && t.back() == '\n') t.pop_back();
-  const auto nl = t.rfind('\n');
-  return nl == std::string::npos ? t : t.substr(nl + 1);
-}
 
-// One recording per scenario, shared by the tests of this binary.
+// One recording per scenario and test process (ctest runs each test on its own).
 const std::string& recording(const std::string& scenario) {
   static std::map<std::string, std::string> files;
   auto it = files.find(scenario);

@@ -95,4 +95,11 @@ ProcessResult run_process(const RunSpec& spec) {
   return r;
 }
 
+std::string last_line(const std::string& s) {
+  std::string t = s;
+  while (!t.empty() && t.back() == '\n') t.pop_back();
+  const auto nl = t.rfind('\n');
+  return nl == std::string::npos ? t : t.substr(nl + 1);
+}
+
 }  // namespace robot::test

@@ -30,6 +30,8 @@ inline ProcessResult run_args(const std::vector<std::string>& argv) {
   return run_process(s);
 }
 std::string read_file(const std::string& path);
+// The last line of a command's output (where `--json` puts its object).
+std::string last_line(const std::string& s);
 std::string make_temp_dir(const std::string& tag);
 void write_file(const std::string& path, const std::string& text);
 

@@ -50,7 +50,7 @@ class SiftOnPhotos : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SiftOnPhotos, MatchesSurviveRotationAndScale) {
   const cv::Mat img = load_small(GetParam(), 176, 144);
-  if (img.empty()) GTEST_SKIP() << "needs opencv-doc's " << GetParam();
+  ASSERT_FALSE(img.empty()) << "cannot read opencv-doc's " << GetParam() << " (scripts/dev setup installs opencv-doc)";
   // 20 degrees about the centre and 10 % larger: what a turning, approaching camera sees.
   const cv::Mat warp = cv::getRotationMatrix2D(cv::Point2f(88, 72), 20.0, 1.1);
   cv::Mat warped;
@@ -73,7 +73,7 @@ INSTANTIATE_TEST_SUITE_P(OpencvDoc, SiftOnPhotos, ::testing::Values("graf1.png",
 
 TEST(SiftDetector, SubPixelLocationFollowsAShift) {
   const cv::Mat img = load_small("graf1.png", 176, 144);
-  if (img.empty()) GTEST_SKIP() << "needs opencv-doc";
+  ASSERT_FALSE(img.empty()) << "cannot read opencv-doc's photographs (scripts/dev setup installs opencv-doc)";
   cv::Mat shifted;
   const cv::Mat warp = (cv::Mat_<double>(2, 3) << 1, 0, 2.5, 0, 1, -1.25);
   cv::warpAffine(img, shifted, warp, img.size(), cv::INTER_CUBIC, cv::BORDER_REFLECT);
@@ -107,7 +107,7 @@ TEST(SiftDetector, FlatImageHasNoFeaturesAndWrongSizeIsRefused) {
 TEST(SiftDetector, DetectAndMatchAllocateNothing) {
   ASSERT_TRUE(runtime::allocation_counting_active());
   const cv::Mat img = load_small("home.jpg", 176, 144);
-  if (img.empty()) GTEST_SKIP() << "needs opencv-doc";
+  ASSERT_FALSE(img.empty()) << "cannot read opencv-doc's photographs (scripts/dev setup installs opencv-doc)";
   const vision::ImageF32 im = to_f32(img);
   vision::SiftDetector d1, d2;
   d1.configure(176, 144);
