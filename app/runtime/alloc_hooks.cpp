@@ -1,5 +1,11 @@
 // Global allocation hooks that count every allocation. Linked as an object library so the
 // replacements are always taken, never dropped by the static linker.
+//
+// Outside sanitizer builds every way into glibc's allocator is replaced: malloc, calloc, realloc,
+// posix_memalign, aligned_alloc, memalign, valloc, pvalloc (glibc's list of functions a malloc
+// replacement must or may provide), and operator new in every form. A family left out would let
+// code allocate past the "zero allocations after warm-up" tests unseen.
+#include <cerrno>
 #include <cstdlib>
 #include <new>
 
@@ -25,6 +31,8 @@ void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
+void* __libc_valloc(std::size_t);
+void* __libc_pvalloc(std::size_t);
 void __libc_free(void*);
 
 void* malloc(std::size_t n) {
@@ -38,6 +46,40 @@ void* calloc(std::size_t n, std::size_t size) {
 void* realloc(void* p, std::size_t n) {
   rd::count_allocation();
   return __libc_realloc(p, n);
+}
+void* memalign(std::size_t alignment, std::size_t n) {
+  rd::count_allocation();
+  return __libc_memalign(alignment, n);
+}
+void* valloc(std::size_t n) {
+  rd::count_allocation();
+  return __libc_valloc(n);
+}
+void* pvalloc(std::size_t n) {
+  rd::count_allocation();
+  return __libc_pvalloc(n);
+}
+// POSIX: the alignment must be a power of two multiple of sizeof(void*), else EINVAL; ENOMEM when
+// the memory is not there; *out is left alone on failure and errno is not the channel.
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+  rd::count_allocation();
+  if (alignment == 0 || alignment % sizeof(void*) != 0 || (alignment & (alignment - 1)) != 0) return EINVAL;
+  const int saved_errno = errno;
+  void* p = __libc_memalign(alignment, n);
+  errno = saved_errno;
+  if (!p) return ENOMEM;
+  *out = p;
+  return 0;
+}
+// C17 (DR 460) and glibc 2.38: an alignment that is not a power of two fails with EINVAL (glibc
+// 2.36's memalign alias would round it up instead); the size need not be a multiple of it.
+void* aligned_alloc(std::size_t alignment, std::size_t n) {
+  rd::count_allocation();
+  if (alignment == 0 || (alignment & (alignment - 1)) != 0) {
+    errno = EINVAL;
+    return nullptr;
+  }
+  return __libc_memalign(alignment, n);  // sets ENOMEM itself
 }
 void free(void* p) { __libc_free(p); }
 }

@@ -3,6 +3,7 @@
 // real threads: the mission of `--sim square`, and the drivers' counters in the report.
 #include <gtest/gtest.h>
 
+#include "tests/support/allocation_counting.hpp"
 #include "tests/support/mini_json.hpp"
 #include "tests/support/run_process.hpp"
 
@@ -29,6 +30,7 @@ TEST(RobotdHil, RealDriversAgainstTwinsCompleteTheMission) {
   EXPECT_GT(j.at("imu.samples").num, 2500.0);  // 100 Hz
   EXPECT_EQ(j.at("imu.checksum_errors").num, 0.0);
   EXPECT_EQ(j.at("safety_io.driver").str, "safety_io");
+  ROBOT_CHECK_ALLOCATION_COUNTING(j.at("allocation_counting.active").b, j.at("allocation_counting.counts_malloc").b);
   EXPECT_EQ(j.at("control_loop.allocations_after_warmup").num, 0.0);
   EXPECT_EQ(j.at("base_io_loop.allocations_after_warmup").num, 0.0);
   EXPECT_EQ(j.at("imu_loop.allocations_after_warmup").num, 0.0);

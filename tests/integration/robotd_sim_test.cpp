@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "tests/support/allocation_counting.hpp"
 #include "tests/support/mini_json.hpp"
 #include "tests/support/run_process.hpp"
 
@@ -45,7 +46,7 @@ TEST(RobotdSim, SixtySecondMissionMeetsTheFoundationTargets) {
   EXPECT_LT(j["final_goal_error_m"].num, 0.10);
   EXPECT_NEAR(j.at("control_loop.rate_hz").num, 100.0, 0.01);
   EXPECT_EQ(j.at("control_loop.late_p99_us").num, 0.0);  // lockstep: zero by definition
-  ASSERT_TRUE(j.at("allocation_counting.active").b);
+  ROBOT_CHECK_ALLOCATION_COUNTING(j.at("allocation_counting.active").b, j.at("allocation_counting.counts_malloc").b);
   EXPECT_EQ(j.at("control_loop.allocations_after_warmup").num, 0.0);
   EXPECT_EQ(j.at("base_io_loop.allocations_after_warmup").num, 0.0);
   EXPECT_EQ(j.at("sim_physics_loop.allocations_after_warmup").num, 0.0);
@@ -109,6 +110,7 @@ TEST(RobotdSim, DefaultPatrolRunsEverySensorWithoutAllocating) {
   EXPECT_EQ(r.report["scenario"].str, "patrol");
   for (const char* s : {"mono_camera", "forward_camera", "stereo", "tof", "imu"}) EXPECT_TRUE(r.report.at("sensors").has(s)) << s;
   EXPECT_EQ(r.report.at("sensors.tof.frames").num, 151.0);  // 25 Hz over 6 s, both ends included
+  ROBOT_CHECK_ALLOCATION_COUNTING(r.report.at("allocation_counting.active").b, r.report.at("allocation_counting.counts_malloc").b);
   EXPECT_EQ(r.report.at("control_loop.allocations_after_warmup").num, 0.0);
 }
 

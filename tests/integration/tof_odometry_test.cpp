@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "tests/support/allocation_counting.hpp"
 #include "tests/support/mini_json.hpp"
 #include "tests/support/run_process.hpp"
 
@@ -102,6 +103,7 @@ TEST(RobotdTofOdometry, RunsLiveInTheSimulatorWithoutAllocating) {
   EXPECT_LE(j.at("tof_odometry.invalid_registrations").num, 10.0);
   EXPECT_LE(j.at("tof_odometry.fused_final_error_m").num, 0.05);
   EXPECT_LE(j.at("tof_odometry.fused_yaw_error_deg").num, 2.0);
+  ROBOT_CHECK_ALLOCATION_COUNTING(j.at("allocation_counting.active").b, j.at("allocation_counting.counts_malloc").b);
   EXPECT_EQ(j.at("tof_pipeline_loop.allocations_after_warmup").num, 0.0);
   EXPECT_EQ(j.at("odometry_fusion_loop.allocations_after_warmup").num, 0.0);
   EXPECT_EQ(j.at("imu_loop.allocations_after_warmup").num, 0.0);

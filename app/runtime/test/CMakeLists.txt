@@ -8,3 +8,5 @@ robot_tsan_test(runtime_tsan_test
   SOURCES realtime_executor_test.cpp ../realtime_executor.cpp ../loop_runner.cpp ../lateness_histogram.cpp
           ../thread_setup.cpp ../alloc_counter.cpp ../alloc_counter_state.cpp ${PROJECT_SOURCE_DIR}/drivers/hal/clock.cpp
   DEPS Threads::Threads)
+# Every allocator entry point is counted exactly once (and the aligned ones keep their errors).
+robot_test(alloc_hooks_test SOURCES alloc_hooks_test.cpp $<TARGET_OBJECTS:robot_alloc_hooks> DEPS robot::runtime)

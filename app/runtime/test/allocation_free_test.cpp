@@ -10,6 +10,7 @@
 #include "drivers/hal/mailbox.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "hal_sim/sim_world.hpp"
+#include "tests/support/allocation_counting.hpp"
 
 using namespace robot;
 
@@ -54,6 +55,7 @@ TEST(AllocationFree, ControlBaseIoAndSimStepsAfterWarmup) {
     control.step(t);
   };
   for (int k = 0; k < 200; ++k) cycle(k);  // warm-up
+  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
   const std::uint64_t before = runtime::thread_allocations();
   for (int k = 200; k < 5200; ++k) cycle(k);
   EXPECT_EQ(runtime::thread_allocations() - before, 0u);
@@ -75,6 +77,7 @@ TEST(AllocationFree, SpscQueueAndMailbox) {
     m->publish(s);
     m->read(out);
   }
+  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
   const std::uint64_t before = runtime::thread_allocations();
   for (int i = 0; i < 100000; ++i) {
     s.v[0] = i;

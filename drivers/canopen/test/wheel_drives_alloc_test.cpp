@@ -6,11 +6,12 @@
 #include "app/runtime/alloc_counter.hpp"
 #include "drivers/canopen/wheel_drives.hpp"
 #include "hal_sim/twins/cia402_drive_twin.hpp"
+#include "tests/support/allocation_counting.hpp"
 
 using namespace robot;
 
 TEST(WheelDrivesAllocations, SteadyStateWriteAndReadAllocateNothing) {
-  ASSERT_TRUE(runtime::allocation_counting_active());
+  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
   hal::SimClock clock(1'000'000'000);
   drivers::socketcan::CanSocket bus(clock);
   int fds[2];

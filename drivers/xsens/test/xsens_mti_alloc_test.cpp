@@ -5,12 +5,13 @@
 #include "app/runtime/alloc_counter.hpp"
 #include "drivers/xsens/xsens_mti.hpp"
 #include "hal_sim/twins/mti_twin.hpp"
+#include "tests/support/allocation_counting.hpp"
 #include "tests/support/run_process.hpp"
 
 using namespace robot;
 
 TEST(XsensMtiAllocations, SteadyStatePollAndReadAllocateNothing) {
-  ASSERT_TRUE(runtime::allocation_counting_active());
+  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
   hal::SimClock clock(1'000'000'000);
   const std::string link = test::make_temp_dir("mtialloc") + "/ttyMTI";
   sim::MtiTwin twin(link);

@@ -10,6 +10,7 @@
 
 #include "app/runtime/alloc_counter.hpp"
 #include "estimation/vision/descriptor_matcher.hpp"
+#include "tests/support/allocation_counting.hpp"
 
 using namespace robot;
 
@@ -105,7 +106,7 @@ TEST(SiftDetector, FlatImageHasNoFeaturesAndWrongSizeIsRefused) {
 }
 
 TEST(SiftDetector, DetectAndMatchAllocateNothing) {
-  ASSERT_TRUE(runtime::allocation_counting_active());
+  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
   const cv::Mat img = load_small("home.jpg", 176, 144);
   ASSERT_FALSE(img.empty()) << "cannot read opencv-doc's photographs (scripts/dev setup installs opencv-doc)";
   const vision::ImageF32 im = to_f32(img);
