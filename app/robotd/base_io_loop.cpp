@@ -26,6 +26,7 @@ void BaseIoLoop::step(hal::timestamp_ns now) noexcept {
     // The control loop has gone quiet: stop the base ourselves rather than repeat an old command.
     if (last_cmd_.sequence != 0) ++counters_.stale_commands;
     out = hal::BaseCommand{};
+    out.fault_reset = last_cmd_.fault_reset;  // a stop is not a reset request
     out.timestamp_ns = now;
     out.sequence = ++stop_seq_ | 0x80000000u;
   }

@@ -7,45 +7,15 @@ namespace robot::drivers::canopen {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-// Start-up writes per drive: (index, sub, value, size); `plus_node` adds the node ID (COB-IDs).
-// PDO mapping follows CiA 301: invalidate the PDO (COB-ID bit 31), clear the mapping count, write
-// the entries, set the count, validate the PDO again.
-struct SdoWrite {
-  std::uint16_t index;
-  std::uint8_t sub;
-  std::uint32_t value;
-  std::uint8_t size;
-  bool plus_node = false;
-};
 constexpr std::uint32_t kPdoInvalid = 0x80000000u;
-constexpr SdoWrite kStartup[] = {
-    {0x6060, 0, 3, 1},    // modes of operation: profile velocity
-    {0x1017, 0, 100, 2},  // heartbeat producer time: 100 ms
-    // RPDO1: controlword (0x6040, 16 bit) + target velocity (0x60FF, 32 bit), acted on at once.
-    {0x1400, 1, kPdoInvalid | 0x200, 4, true},
-    {0x1600, 0, 0, 1},
-    {0x1600, 1, 0x60400010, 4},
-    {0x1600, 2, 0x60FF0020, 4},
-    {0x1600, 0, 2, 1},
-    {0x1400, 2, 0xFF, 1},
-    {0x1400, 1, 0x200, 4, true},
-    // TPDO1: statusword + position actual (0x6064), sent on every SYNC.
-    {0x1800, 1, kPdoInvalid | 0x180, 4, true},
-    {0x1A00, 0, 0, 1},
-    {0x1A00, 1, 0x60410010, 4},
-    {0x1A00, 2, 0x60640020, 4},
-    {0x1A00, 0, 2, 1},
-    {0x1800, 2, 1, 1},
-    {0x1800, 1, 0x180, 4, true},
-    // TPDO2: velocity actual (0x606C), sent on every SYNC.
-    {0x1801, 1, kPdoInvalid | 0x280, 4, true},
-    {0x1A01, 0, 0, 1},
-    {0x1A01, 1, 0x606C0020, 4},
-    {0x1A01, 0, 1, 1},
-    {0x1801, 2, 1, 1},
-    {0x1801, 1, 0x280, 4, true},
-};
-constexpr int kStartupSteps = sizeof kStartup / sizeof kStartup[0];
+constexpr std::uint8_t kNmtStart = 0x01, kNmtStop = 0x02, kNmtPreOperational = 0x80;
+constexpr std::uint8_t kStateBootUp = 0x00, kStateOperational = 0x05;
+constexpr std::uint16_t kQuickStopOnCommunicationLoss = 3;  // 0x6007: 1 fault, 2 disable voltage, 3 quick stop
+
+std::uint16_t to_ms(double s) {
+  const double ms = std::lround(s * 1000.0);
+  return static_cast<std::uint16_t>(ms < 1 ? 1 : (ms > 65535 ? 65535 : ms));
+}
 }  // namespace
 
 WheelDrives::WheelDrives(const WheelDriveParams& p, socketcan::CanSocket& bus, const hal::Clock& clock)
@@ -54,11 +24,57 @@ WheelDrives::WheelDrives(const WheelDriveParams& p, socketcan::CanSocket& bus, c
   drives_[0].sign = p.left_sign;
   drives_[1].node = p.right_node;
   drives_[1].sign = p.right_sign;
+  build_startup();
+}
+
+void WheelDrives::build_startup() noexcept {
+  // PDO mapping follows CiA 301: invalidate the PDO (COB-ID bit 31), clear the mapping count,
+  // write the entries, set the count, validate the PDO again.
+  const SdoWrite list[] = {
+      {0x6060, 0, 3, 1, false},    // modes of operation: profile velocity
+      {0x1017, 0, 100, 2, false},  // heartbeat producer time: 100 ms
+      // Fail-safe: consume robotd's heartbeat; on its loss (or a missed RPDO deadline) quick stop.
+      {0x1016, 1, static_cast<std::uint32_t>(p_.master_node) << 16 | to_ms(p_.master_heartbeat_timeout_s), 4, false},
+      {0x6007, 0, kQuickStopOnCommunicationLoss, 2, false},
+      {0x6083, 0, to_counts_per_s2(p_.profile_accel_radps2), 4, false},
+      {0x6085, 0, to_counts_per_s2(p_.quick_stop_decel_radps2), 4, false},
+      // RPDO1: controlword (0x6040, 16 bit) + target velocity (0x60FF, 32 bit), acted on at once,
+      // with a reception deadline (event timer).
+      {0x1400, 1, kPdoInvalid | 0x200, 4, true},
+      {0x1600, 0, 0, 1, false},
+      {0x1600, 1, 0x60400010, 4, false},
+      {0x1600, 2, 0x60FF0020, 4, false},
+      {0x1600, 0, 2, 1, false},
+      {0x1400, 2, 0xFF, 1, false},
+      {0x1400, 5, to_ms(p_.rpdo_timeout_s), 2, false},
+      {0x1400, 1, 0x200, 4, true},
+      // TPDO1: statusword + position actual (0x6064), sent on every SYNC.
+      {0x1800, 1, kPdoInvalid | 0x180, 4, true},
+      {0x1A00, 0, 0, 1, false},
+      {0x1A00, 1, 0x60410010, 4, false},
+      {0x1A00, 2, 0x60640020, 4, false},
+      {0x1A00, 0, 2, 1, false},
+      {0x1800, 2, 1, 1, false},
+      {0x1800, 1, 0x180, 4, true},
+      // TPDO2: velocity actual (0x606C), sent on every SYNC.
+      {0x1801, 1, kPdoInvalid | 0x280, 4, true},
+      {0x1A01, 0, 0, 1, false},
+      {0x1A01, 1, 0x606C0020, 4, false},
+      {0x1A01, 0, 1, 1, false},
+      {0x1801, 2, 1, 1, false},
+      {0x1801, 1, 0x280, 4, true},
+  };
+  static_assert(sizeof list / sizeof list[0] <= sizeof startup_ / sizeof startup_[0]);
+  startup_steps_ = static_cast<int>(sizeof list / sizeof list[0]);
+  for (int i = 0; i < startup_steps_; ++i) startup_[i] = list[i];
 }
 
 hal::Status WheelDrives::configure() noexcept {
   if (p_.left_node == 0 || p_.right_node == 0 || p_.left_node > 127 || p_.right_node > 127 || p_.left_node == p_.right_node ||
-      p_.counts_per_motor_rev <= 0 || p_.gear_ratio <= 0)
+      p_.master_node == 0 || p_.master_node > 127 || p_.master_node == p_.left_node || p_.master_node == p_.right_node ||
+      p_.counts_per_motor_rev <= 0 || p_.gear_ratio <= 0 || !(p_.master_heartbeat_period_s > 0) ||
+      // The drives must hear at least two of our heartbeats within their consumer time.
+      p_.master_heartbeat_timeout_s < 2 * p_.master_heartbeat_period_s)
     return hal::Status::InvalidArgument;
   const std::uint32_t ids[] = {0x180u + p_.left_node, 0x180u + p_.right_node, 0x280u + p_.left_node, 0x280u + p_.right_node,
                                0x700u + p_.left_node, 0x700u + p_.right_node, 0x080u + p_.left_node, 0x080u + p_.right_node,
@@ -70,31 +86,54 @@ hal::Status WheelDrives::configure() noexcept {
 
 void WheelDrives::on_activate() noexcept {
   const hal::timestamp_ns now = clock_.now();
+  fault_ = false;
+  resetup_pending_ = false;
+  next_heartbeat_ = now;
+  for (Drive& d : drives_) d.have_position = false;
+  begin_setup(now);
+}
+
+void WheelDrives::begin_setup(hal::timestamp_ns now) noexcept {
   for (Drive& d : drives_) {
     d.last_heartbeat = now;
     d.missed = 0;
+    d.psm = PowerStateMachine{};
   }
   phase_ = Phase::Configuring;
   config_step_ = 0;
   retry_at_ = 0;
   sdo_left_.reset();
   sdo_right_.reset();
-  fault_ = false;
-  socketcan::CanFrame nmt;  // pre-operational for SDO set-up
-  nmt.id = 0x000;
-  nmt.dlc = 2;
-  nmt.data[0] = 0x80;
-  bus_.write(nmt);
+  send_nmt(kNmtPreOperational);  // SDO set-up; PDOs stop
+  send_heartbeat(now);
   configure_step(now);
 }
 
 void WheelDrives::on_deactivate() noexcept {
   for (const Drive& d : drives_) send_rpdo(d, controlword::kQuickStop, 0);
-  socketcan::CanFrame nmt;
-  nmt.id = 0x000;
-  nmt.dlc = 2;
-  nmt.data[0] = 0x02;  // stop
-  bus_.write(nmt);
+  send_nmt(kNmtStop);
+}
+
+void WheelDrives::send_nmt(std::uint8_t command) noexcept {
+  // Addressed to our nodes one by one: a broadcast (node 0) would stop every device on the bus.
+  for (const Drive& d : drives_) {
+    socketcan::CanFrame nmt;
+    nmt.id = 0x000;
+    nmt.dlc = 2;
+    nmt.data[0] = command;
+    nmt.data[1] = d.node;
+    bus_.write(nmt);
+  }
+}
+
+void WheelDrives::send_heartbeat(hal::timestamp_ns now) noexcept {
+  if (now < next_heartbeat_) return;
+  socketcan::CanFrame hb;
+  hb.id = 0x700u + p_.master_node;
+  hb.dlc = 1;
+  hb.data[0] = kStateOperational;
+  bus_.write(hb);
+  next_heartbeat_ = now + hal::from_seconds(p_.master_heartbeat_period_s);
 }
 
 void WheelDrives::configure_step(hal::timestamp_ns now) noexcept {
@@ -103,27 +142,30 @@ void WheelDrives::configure_step(hal::timestamp_ns now) noexcept {
   for (SdoClient* c : {&sdo_left_, &sdo_right_}) {
     c->poll(now);
     if (c->state() == SdoClient::State::Aborted || c->state() == SdoClient::State::TimedOut || c->state() == SdoClient::State::Failed) {
-      // A refused or unanswered set-up write: count it, keep the abort code, start over in a second.
+      // A refused or unanswered set-up write (a drive still booting, say): count it, keep the
+      // abort code, start over later. Nothing latches: the drives are not enabled until it works.
       counters_.increment(Counter::SdoErrors);
       if (c->state() == SdoClient::State::Aborted) sdo_abort_ = c->abort_code();
-      latch(Counter::SdoErrors);
-      c->reset();
+      sdo_left_.reset();
+      sdo_right_.reset();
       config_step_ = 0;
-      retry_at_ = now + hal::kNsPerS;
+      retry_at_ = now + hal::from_seconds(p_.startup_retry_s);
       return;
     }
   }
   if (sdo_left_.busy() || sdo_right_.busy()) return;
-  if (config_step_ >= kStartupSteps) {
-    socketcan::CanFrame nmt;  // operational: PDOs flow
-    nmt.id = 0x000;
-    nmt.dlc = 2;
-    nmt.data[0] = 0x01;
-    bus_.write(nmt);
+  if (config_step_ >= startup_steps_) {
+    send_nmt(kNmtStart);  // operational: PDOs flow
     phase_ = Phase::Running;
+    for (Drive& d : drives_) {
+      d.last_heartbeat = now;
+      d.nmt_state = kStateOperational;  // until the drive's own heartbeat says otherwise
+      d.missed = 0;
+      d.tpdo_seen = true;
+    }
     return;
   }
-  const SdoWrite& w = kStartup[config_step_++];
+  const SdoWrite& w = startup_[config_step_++];
   sdo_left_.write(w.index, w.sub, w.value + (w.plus_node ? p_.left_node : 0u), w.size, now);
   sdo_right_.write(w.index, w.sub, w.value + (w.plus_node ? p_.right_node : 0u), w.size, now);
 }
@@ -131,6 +173,11 @@ void WheelDrives::configure_step(hal::timestamp_ns now) noexcept {
 std::int32_t WheelDrives::to_counts_per_s(double wheel_radps, int sign) const noexcept {
   const double c = sign * wheel_radps / kTwoPi * p_.gear_ratio * p_.counts_per_motor_rev;
   return static_cast<std::int32_t>(std::lround(std::isfinite(c) ? c : 0.0));
+}
+
+std::uint32_t WheelDrives::to_counts_per_s2(double wheel_radps2) const noexcept {
+  const double c = std::fabs(wheel_radps2) / kTwoPi * p_.gear_ratio * p_.counts_per_motor_rev;
+  return std::isfinite(c) && c < 4e9 ? static_cast<std::uint32_t>(std::lround(c)) : 0xFFFFFFFFu;
 }
 
 void WheelDrives::send_rpdo(const Drive& d, std::uint16_t cw, std::int32_t velocity) noexcept {
@@ -147,7 +194,7 @@ void WheelDrives::latch(Counter why) noexcept {
   if (fault_) return;
   fault_ = true;
   counters_.increment(Counter::Faults);
-  if (why != Counter::Faults && why != Counter::SdoErrors && why != Counter::Emcy) counters_.increment(why);
+  if (why == Counter::HeartbeatTimeouts || why == Counter::BusOff) counters_.increment(why);
 }
 
 bool WheelDrives::enabled() const {
@@ -158,8 +205,19 @@ bool WheelDrives::enabled() const {
 hal::Status WheelDrives::write(const hal::BaseCommand& cmd) noexcept {
   if (!active()) return hal::Status::NotConfigured;
   const hal::timestamp_ns now = clock_.now();
+  send_heartbeat(now);
+  if (cmd.fault_reset != last_fault_reset_) {
+    last_fault_reset_ = cmd.fault_reset;
+    if (!request_recovery()) counters_.increment(Counter::RecoveriesRefused);
+  }
   if (phase_ == Phase::Configuring) {
     configure_step(now);
+    return hal::Status::Ok;
+  }
+  if (resetup_pending_ && (!enabled() || now >= resetup_at_)) {
+    // Both drives stopped (or given their time): set both up again from the start.
+    resetup_pending_ = false;
+    begin_setup(now);
     return hal::Status::Ok;
   }
   want_enable_ = cmd.enable && !fault_;
@@ -181,11 +239,44 @@ hal::Status WheelDrives::write(const hal::BaseCommand& cmd) noexcept {
   for (Drive& d : drives_) {  // a drive that answered no SYNC for N cycles is lost
     if (!d.tpdo_seen && ++d.missed > p_.tpdo_missed_limit) {
       counters_.increment(Counter::TpdoMissed);
-      latch(Counter::Faults);
+      latch(Counter::TpdoMissed);
     }
     d.tpdo_seen = false;
   }
   return hal::Status::Ok;
+}
+
+void WheelDrives::on_heartbeat(Drive& d, const socketcan::CanFrame& f, hal::timestamp_ns now) noexcept {
+  d.last_heartbeat = now;
+  if (f.dlc < 1) return;
+  const std::uint8_t state = f.data[0] & 0x7F;
+  const bool was_operational = d.nmt_state == kStateOperational;
+  d.nmt_state = state;
+  // A node that booted (0x00) or fell out of operational while we run has lost its set-up (PDO
+  // mapping, fail-safe timers): stop, latch, and set it up again; the operator resets the latch.
+  if (phase_ == Phase::Running && !resetup_pending_ && (state == kStateBootUp || (was_operational && state != kStateOperational))) {
+    counters_.increment(Counter::NodeReboots);
+    latch(Counter::NodeReboots);
+    d.have_position = false;  // its encoder count restarted
+    resetup_pending_ = true;
+    resetup_at_ = now + hal::from_seconds(0.5);
+  }
+}
+
+void WheelDrives::on_emcy(const socketcan::CanFrame& f) noexcept {
+  if (f.dlc < 3) return;
+  const auto code = static_cast<std::uint16_t>(f.data[0] | (f.data[1] << 8));
+  if (code == 0) return;  // "error reset / no error"
+  emcy_code_ = code;
+  emcy_register_ = f.data[2];
+  // CiA 301 error register bit 0 (generic error) is set while any error is present; an EMCY
+  // without it is a warning (temperature high, say) that leaves the drive running.
+  if (emcy_register_ & 0x01) {
+    counters_.increment(Counter::Emcy);
+    latch(Counter::Emcy);
+  } else {
+    counters_.increment(Counter::EmcyWarnings);
+  }
 }
 
 hal::Status WheelDrives::read(hal::WheelState& out) noexcept {
@@ -208,23 +299,23 @@ hal::Status WheelDrives::read(hal::WheelState& out) noexcept {
         d.tpdo_seen = true;
         d.missed = 0;
         fresh = true;
-        if (decode_statusword(d.statusword) == DriveState::Fault) latch(Counter::Faults);
+        // A new fault latches at once; one that outlasts a recovery's fault reset latches again.
+        const bool in_fault = decode_statusword(d.statusword) == DriveState::Fault;
+        if (in_fault && (!d.in_fault || now >= fault_grace_until_)) latch(Counter::Faults);
+        d.in_fault = in_fault;
       } else if (f.id == 0x280u + d.node && f.dlc >= 4) {
         std::memcpy(&d.velocity, f.data, 4);
       } else if (f.id == 0x700u + d.node) {
-        d.last_heartbeat = now;
-      } else if (f.id == 0x080u + d.node && f.dlc >= 2) {
-        emcy_code_ = static_cast<std::uint16_t>(f.data[0] | (f.data[1] << 8));
-        if (emcy_code_ != 0) {  // 0x0000 is "error reset / no error"
-          counters_.increment(Counter::Emcy);
-          latch(Counter::Emcy);
-        }
+        on_heartbeat(d, f, now);
+      } else if (f.id == 0x080u + d.node) {
+        on_emcy(f);
       }
     }
   }
   if (s == hal::Status::Unavailable || bus_.bus_state() == socketcan::BusState::BusOff) latch(Counter::BusOff);
-  for (const Drive& d : drives_)
-    if (now - d.last_heartbeat > hal::from_seconds(p_.heartbeat_timeout_s)) latch(Counter::HeartbeatTimeouts);
+  if (phase_ == Phase::Running)  // while set-up runs, a silent drive is one still booting
+    for (const Drive& d : drives_)
+      if (now - d.last_heartbeat > hal::from_seconds(p_.heartbeat_timeout_s)) latch(Counter::HeartbeatTimeouts);
   if (!fresh) return hal::Status::NoData;
   out.timestamp_ns = now;
   out.sequence = ++seq_;
@@ -240,11 +331,15 @@ hal::Status WheelDrives::read(hal::WheelState& out) noexcept {
 
 bool WheelDrives::request_recovery() noexcept {
   if (!fault_) return true;
+  if (phase_ != Phase::Running || resetup_pending_) return false;  // a node is being set up again
   const hal::timestamp_ns now = clock_.now();
-  for (const Drive& d : drives_)
+  for (const Drive& d : drives_) {
     if (now - d.last_heartbeat > hal::from_seconds(p_.heartbeat_timeout_s)) return false;  // still lost
+    if (d.nmt_state != kStateOperational) return false;
+  }
   if (bus_.bus_state() == socketcan::BusState::BusOff) return false;
   fault_ = false;
+  fault_grace_until_ = now + hal::from_seconds(0.5);  // the power state machines reset the drives' faults
   for (Drive& d : drives_) d.missed = 0;
   counters_.increment(Counter::Recoveries);
   return true;

@@ -1,10 +1,17 @@
 #pragma once
 // Two CiA 402 wheel drives (left, right) as the robot's BaseDevice. Start-up over SDO (profile
-// velocity mode, heartbeat producer time), NMT start, then each cycle: RPDO1 (controlword from the
-// power state machine + target velocity) and SYNC out; TPDO1/TPDO2 (statusword, position, velocity)
-// and heartbeats in. An EMCY, a heartbeat older than its timeout, TPDOs missing for N cycles or a
-// bus-off put both drives into quick stop and latch a fault, reported in WheelState::fault, until
-// request_recovery() (fault reset, re-enable) is called with the cause gone.
+// velocity mode, heartbeat producer time, PDO mapping, and the drives' own fail-safe: a consumer
+// of robotd's heartbeat (0x1016), an RPDO deadline (0x1400 sub 5) and quick stop as the
+// communication-loss reaction (0x6007), so the wheels stop by themselves if robotd dies), NMT start
+// of our nodes only, then each cycle: RPDO1 (controlword + target velocity), SYNC and, when due, our
+// heartbeat out; TPDO1/TPDO2 (statusword, position, velocity), heartbeats and EMCY in.
+// A start-up write that times out or is refused is retried every second without latching (the
+// drives are not enabled until it succeeds: a slowly booting drive just comes up later).
+// A fault-class EMCY (error register bit 0), a drive in Fault, a heartbeat older than its timeout,
+// TPDOs missing for N cycles, a node that rebooted or left operational, or a bus-off put both
+// drives into quick stop and latch a fault (WheelState::fault). A rebooted node gets the whole
+// set-up again at once; the fault stays latched until an operator reset reaches request_recovery()
+// (through BaseCommand::fault_reset) with the cause gone. Warning-class EMCYs are counted only.
 #include <cstdint>
 #include <span>
 
@@ -24,12 +31,23 @@ struct WheelDriveParams {
   int left_sign = 1, right_sign = -1;    // mirrored mounting: forward is opposite motor directions
   double heartbeat_timeout_s = 0.3;      // producers send every 0.1 s
   int tpdo_missed_limit = 5;             // SYNC cycles without a TPDO before the drive counts as lost
+  // The drives' supervision of robotd: its heartbeat (node master_node, every period) and its RPDOs.
+  std::uint8_t master_node = 127;
+  double master_heartbeat_period_s = 0.05;
+  double master_heartbeat_timeout_s = 0.15;  // the drives' consumer time
+  double rpdo_timeout_s = 0.1;               // the drives' RPDO deadline (RPDOs come every cycle)
+  double quick_stop_decel_radps2 = 40;       // wheel deceleration of a quick stop (0x6085)
+  double profile_accel_radps2 = 60;          // wheel acceleration limit in the drive (0x6083)
+  double startup_retry_s = 1.0;
   std::uint16_t device_id = 1;
 };
 
 class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
  public:
-  enum class Counter : std::uint8_t { SyncSent, TpdoMissed, Faults, Emcy, HeartbeatTimeouts, BusOff, SdoErrors, Recoveries, kCount };
+  enum class Counter : std::uint8_t {
+    SyncSent, TpdoMissed, Faults, Emcy, HeartbeatTimeouts, BusOff, SdoErrors, Recoveries, EmcyWarnings, NodeReboots,
+    RecoveriesRefused, kCount
+  };
 
   WheelDrives(const WheelDriveParams& p, socketcan::CanSocket& bus, const hal::Clock& clock);
   const char* name() const noexcept override { return "cia402_wheels"; }
@@ -39,10 +57,13 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
   hal::Status read(hal::WheelState& out) noexcept override;
 
   // Clears a latched fault if its cause is gone: fault reset, then the drives walk back up.
+  // Refused (false) while a drive is lost, the bus is off or the set-up is still running.
   bool request_recovery() noexcept;
+  bool configuring() const { return phase_ == Phase::Configuring; }
   bool fault_latched() const { return fault_; }
   bool enabled() const;
   std::uint16_t last_emcy_code() const { return emcy_code_; }
+  std::uint8_t last_emcy_register() const { return emcy_register_; }
   std::uint32_t last_sdo_abort() const { return sdo_abort_; }  // CiA 301 abort code of a refused set-up write
   bool running() const { return phase_ == Phase::Running; }
 
@@ -58,31 +79,56 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
     std::int64_t unwrapped = 0;  // counts, wrap-safe across the int32 range
     std::int32_t velocity = 0;
     hal::timestamp_ns last_heartbeat = 0;
+    std::uint8_t nmt_state = 0x7F;
     int missed = 0;
     bool tpdo_seen = false;
+    bool in_fault = false;
     PowerStateMachine psm;
   };
+  struct SdoWrite {
+    std::uint16_t index;
+    std::uint8_t sub;
+    std::uint32_t value;
+    std::uint8_t size;
+    bool plus_node;  // add the node ID (COB-IDs)
+  };
   enum class Phase : std::uint8_t { Configuring, Running };
+  void build_startup() noexcept;
+  void begin_setup(hal::timestamp_ns now) noexcept;
   void latch(Counter why) noexcept;
   void configure_step(hal::timestamp_ns now) noexcept;
   void send_rpdo(const Drive& d, std::uint16_t cw, std::int32_t velocity) noexcept;
+  void send_nmt(std::uint8_t command) noexcept;
+  void send_heartbeat(hal::timestamp_ns now) noexcept;
+  void on_heartbeat(Drive& d, const socketcan::CanFrame& f, hal::timestamp_ns now) noexcept;
+  void on_emcy(const socketcan::CanFrame& f) noexcept;
   std::int32_t to_counts_per_s(double wheel_radps, int sign) const noexcept;
+  std::uint32_t to_counts_per_s2(double wheel_radps2) const noexcept;
 
   WheelDriveParams p_;
   socketcan::CanSocket& bus_;
   const hal::Clock& clock_;
   Drive drives_[2];
   SdoClient sdo_left_, sdo_right_;
+  SdoWrite startup_[40] = {};
+  int startup_steps_ = 0;
   Phase phase_ = Phase::Configuring;
   int config_step_ = 0;
   bool fault_ = false;
+  bool resetup_pending_ = false;     // a node rebooted: stop both, then set both up again
+  hal::timestamp_ns resetup_at_ = 0;
+  hal::timestamp_ns next_heartbeat_ = 0;
+  hal::timestamp_ns fault_grace_until_ = 0;  // after a recovery: the drives' fault reset in progress
+  std::uint32_t last_fault_reset_ = 0;
   bool want_enable_ = false;
   std::uint16_t emcy_code_ = 0;
+  std::uint8_t emcy_register_ = 0;
   std::uint32_t sdo_abort_ = 0;
   hal::timestamp_ns retry_at_ = 0;
   std::uint32_t seq_ = 0;
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
-      {"sync_sent", "tpdo_missed", "faults", "emcy", "heartbeat_timeouts", "bus_off", "sdo_errors", "recoveries"}};
+      {"sync_sent", "tpdo_missed", "faults", "emcy", "heartbeat_timeouts", "bus_off", "sdo_errors", "recoveries",
+       "emcy_warnings", "node_reboots", "recoveries_refused"}};
 };
 
 }  // namespace robot::drivers::canopen

@@ -13,6 +13,9 @@ struct BaseCommand {
   std::uint16_t device_id = 0;
   double wheel_rate_radps[kWheelCount] = {0, 0};
   bool enable = false;  // false: drives hold zero velocity (quick stop)
+  // Operator reset requests, counted: when it changes, the base clears latched faults whose cause
+  // has gone. Never changed by anything but an explicit operator action.
+  std::uint32_t fault_reset = 0;
 };
 
 }  // namespace robot::hal

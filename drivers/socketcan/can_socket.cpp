@@ -100,6 +100,11 @@ void CanSocket::on_error_frame(std::uint32_t id, const std::uint8_t* data) noexc
     } else if (c & (CAN_ERR_CRTL_RX_WARNING | CAN_ERR_CRTL_TX_WARNING)) {
       if (bus_ == BusState::ErrorActive) bus_ = BusState::Warning;
       counters_.increment(Counter::Warning);
+    } else if (c & CAN_ERR_CRTL_ACTIVE) {
+      // The controller's error counters fell back below 96: the bus is healthy again (not after
+      // bus-off, which only a restart ends).
+      if (bus_ != BusState::BusOff) bus_ = BusState::ErrorActive;
+      counters_.increment(Counter::BackToActive);
     }
   }
   if (id & CAN_ERR_RESTARTED) {

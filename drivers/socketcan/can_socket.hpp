@@ -28,7 +28,8 @@ const char* to_string(BusState s);
 class CanSocket {
  public:
   enum class Counter : std::uint8_t {
-    Rx, Tx, RxFiltered, TxNoBuffers, NetDown, ErrorFrames, BusOff, Passive, Warning, Restarted, Malformed, kCount
+    Rx, Tx, RxFiltered, TxNoBuffers, NetDown, ErrorFrames, BusOff, Passive, Warning, Restarted, Malformed, BackToActive,
+    kCount
   };
 
   CanSocket(const hal::Clock& clock) : clock_(clock) {}
@@ -69,7 +70,7 @@ class CanSocket {
   BusState bus_ = BusState::ErrorActive;
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
       {"rx", "tx", "rx_filtered", "tx_no_buffers", "net_down", "error_frames", "bus_off", "error_passive",
-       "error_warning", "restarted", "malformed"}};
+       "error_warning", "restarted", "malformed", "back_to_error_active"}};
 };
 
 }  // namespace robot::drivers::socketcan

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace robot::sim {
@@ -14,26 +15,40 @@ Cia402DriveTwin::Cia402DriveTwin(int bus_fd, std::vector<std::uint8_t> nodes) : 
   for (std::uint8_t id : nodes) {
     Node n;
     n.id = id;
-    // CiA 402 default mapping, which the master may rewrite.
-    n.rpdo.cob_id = 0x200u + id;
-    n.rpdo.count = 2;
-    n.rpdo.map[0] = 0x60400010;
-    n.rpdo.map[1] = 0x60FF0020;
-    n.tpdo[0].cob_id = 0x180u + id;
-    n.tpdo[0].transmission = 1;
-    n.tpdo[0].count = 2;
-    n.tpdo[0].map[0] = 0x60410010;
-    n.tpdo[0].map[1] = 0x60640020;
-    n.tpdo[1].cob_id = 0x280u + id;
-    n.tpdo[1].transmission = 1;
-    n.tpdo[1].count = 1;
-    n.tpdo[1].map[0] = 0x606C0020;
+    reset_objects(n);
     nodes_.push_back(n);
   }
   for (const Node& n : nodes_) {
     const std::uint8_t boot = 0x00;  // boot-up message
     send(0x700u + n.id, &boot, 1);
   }
+}
+
+void Cia402DriveTwin::reset_objects(Node& n) {
+  // What a power cycle leaves: factory defaults, pre-operational, power stage off, and (an
+  // incremental encoder) position counting from zero again.
+  Node fresh;
+  fresh.id = n.id;
+  fresh.external = n.external;
+  if (n.external) fresh.position = n.position;
+  // CiA 402 default mapping, which the master may rewrite.
+  fresh.rpdo.cob_id = 0x200u + n.id;
+  fresh.rpdo.count = 2;
+  fresh.rpdo.map[0] = 0x60400010;
+  fresh.rpdo.map[1] = 0x60FF0020;
+  fresh.tpdo[0].cob_id = 0x180u + n.id;
+  fresh.tpdo[0].transmission = 1;
+  fresh.tpdo[0].count = 2;
+  fresh.tpdo[0].map[0] = 0x60410010;
+  fresh.tpdo[0].map[1] = 0x60640020;
+  fresh.tpdo[1].cob_id = 0x280u + n.id;
+  fresh.tpdo[1].transmission = 1;
+  fresh.tpdo[1].count = 1;
+  fresh.tpdo[1].map[0] = 0x606C0020;
+  fresh.comm_losses = n.comm_losses;
+  fresh.silent = n.silent;    // test hooks outlive a reboot
+  fresh.refused = n.refused;
+  n = fresh;
 }
 
 Cia402DriveTwin::~Cia402DriveTwin() {
@@ -79,7 +94,8 @@ void Cia402DriveTwin::on_controlword(Node& n, std::uint16_t cw) {
   const std::uint16_t prev = n.controlword;
   n.controlword = cw;
   if (n.power == Power::Fault) {
-    if ((cw & 0x80) && !(prev & 0x80)) n.power = Power::SwitchOnDisabled;  // fault reset on the rising edge
+    // Fault reset on the rising edge, refused while the cause persists.
+    if ((cw & 0x80) && !(prev & 0x80) && !n.fault_held) n.power = Power::SwitchOnDisabled;
     return;
   }
   if ((cw & 0x02) == 0) {  // disable voltage
@@ -102,7 +118,8 @@ void Cia402DriveTwin::on_controlword(Node& n, std::uint16_t cw) {
 namespace {
 constexpr std::uint32_t kAbortUnsupported = 0x06010000, kAbortReadOnly = 0x06010002, kAbortNoObject = 0x06020000,
                         kAbortNotMappable = 0x06040041, kAbortPdoTooLong = 0x06040042, kAbortSubIndex = 0x06090011,
-                        kAbortDeviceState = 0x08000022, kAbortCommand = 0x05040001;
+                        kAbortDeviceState = 0x08000022, kAbortCommand = 0x05040001,
+                        kAbortValueRange = 0x06090030;
 // Objects a PDO may carry, with their size in bits.
 int mappable_bits(std::uint16_t index) {
   switch (index) {
@@ -125,13 +142,22 @@ std::uint32_t Cia402DriveTwin::read_object(const Node& n, std::uint16_t index, s
       v = pdo.map[sub - 1];
       return 0;
     }
-    if (sub == 0) { v = 2; size = 1; return 0; }
+    if (sub == 0) { v = 5; size = 1; return 0; }
     if (sub == 1) { v = pdo.cob_id; return 0; }
     if (sub == 2) { v = pdo.transmission; size = 1; return 0; }
+    if (sub == 5 && !tx) { v = n.rpdo_deadline_ms; size = 2; return 0; }
     return kAbortSubIndex;
   }
   switch (index) {
     case 0x1000: v = 0x00020192; return 0;
+    case 0x1016:
+      if (sub == 0) { v = 1; size = 1; return 0; }
+      if (sub != 1) return kAbortSubIndex;
+      v = static_cast<std::uint32_t>(n.consumer_node) << 16 | n.consumer_ms;
+      return 0;
+    case 0x6007: v = static_cast<std::uint16_t>(n.comm_loss_option); size = 2; return 0;
+    case 0x6083: v = n.profile_accel; return 0;
+    case 0x6085: v = n.quick_stop_decel; return 0;
     case 0x1017: v = n.heartbeat_ms; size = 2; return 0;
     case 0x6040: v = n.controlword; size = 2; return 0;
     case 0x6041: v = statusword_of(n); size = 2; return 0;
@@ -181,7 +207,28 @@ std::uint32_t Cia402DriveTwin::write_pdo_parameter(Pdo& pdo, bool mapping, bool 
 std::uint32_t Cia402DriveTwin::write_object(Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t v) {
   if (n.refused != 0 && index == n.refused) return 0x06090030;  // value range of parameter exceeded
   switch (index) {
-    case 0x1400: return write_pdo_parameter(n.rpdo, false, true, sub, v);
+    case 0x1400:
+      if (sub == 5) {  // event timer of an RPDO: its reception deadline, ms (0: off)
+        if (v > 0xFFFF) return kAbortValueRange;
+        n.rpdo_deadline_ms = static_cast<std::uint16_t>(v);
+        n.last_rpdo = -1;
+        return 0;
+      }
+      return write_pdo_parameter(n.rpdo, false, true, sub, v);
+    case 0x1016:
+      if (sub == 0) return kAbortReadOnly;
+      if (sub != 1) return kAbortSubIndex;
+      if ((v >> 24) != 0) return kAbortValueRange;
+      n.consumer_node = static_cast<std::uint8_t>(v >> 16);
+      n.consumer_ms = static_cast<std::uint16_t>(v & 0xFFFF);
+      n.last_master_heartbeat = -1;
+      return 0;
+    case 0x6007:
+      if (static_cast<std::int16_t>(v) < 0 || static_cast<std::int16_t>(v) > 3) return kAbortValueRange;
+      n.comm_loss_option = static_cast<std::int16_t>(v);
+      return 0;
+    case 0x6083: n.profile_accel = v; return 0;
+    case 0x6085: n.quick_stop_decel = v; return 0;
     case 0x1600: return write_pdo_parameter(n.rpdo, true, true, sub, v);
     case 0x1800: case 0x1801: return write_pdo_parameter(n.tpdo[index & 1], false, false, sub, v);
     case 0x1A00: case 0x1A01: return write_pdo_parameter(n.tpdo[index & 1], true, false, sub, v);
@@ -254,17 +301,17 @@ void Cia402DriveTwin::on_rpdo(Node& n, const std::uint8_t* d, std::uint8_t dlc) 
   }
 }
 
-void Cia402DriveTwin::on_frame(std::uint32_t id, const std::uint8_t* d, std::uint8_t dlc, hal::timestamp_ns) {
+void Cia402DriveTwin::on_frame(std::uint32_t id, const std::uint8_t* d, std::uint8_t dlc, hal::timestamp_ns now) {
   if (id == 0x000 && dlc >= 2) {  // NMT
     for (Node& n : nodes_) {
-      if (d[1] != 0 && d[1] != n.id) continue;
+      if (!n.powered || (d[1] != 0 && d[1] != n.id)) continue;
       switch (d[0]) {
         case 0x01: n.nmt = 0x05; break;
         case 0x02: n.nmt = 0x04; break;
         case 0x80: n.nmt = 0x7F; break;
         case 0x81:
         case 0x82: {
-          n.nmt = 0x7F;
+          reset_objects(n);
           const std::uint8_t boot = 0x00;
           send(0x700u + n.id, &boot, 1);
           break;
@@ -276,21 +323,30 @@ void Cia402DriveTwin::on_frame(std::uint32_t id, const std::uint8_t* d, std::uin
   }
   if (id == 0x080) {  // SYNC: every operational node answers with its synchronous TPDOs
     for (Node& n : nodes_) {
-      if (n.nmt != 0x05) continue;
+      if (!n.powered || n.nmt != 0x05) continue;
       for (const Pdo& t : n.tpdo)
         if (t.transmission >= 1 && t.transmission <= 240) send_tpdo(n, t);
     }
     return;
   }
+  bool heard = false;
   for (Node& n : nodes_) {
-    if (n.nmt == 0x05 && (n.rpdo.cob_id & 0x80000000u) == 0 && id == (n.rpdo.cob_id & 0x7FFu)) {
+    if (n.powered && n.consumer_ms != 0 && id == 0x700u + n.consumer_node) {
+      n.last_master_heartbeat = now;
+      heard = true;
+    }
+  }
+  if (heard) return;
+  for (Node& n : nodes_) {
+    if (n.powered && n.nmt == 0x05 && (n.rpdo.cob_id & 0x80000000u) == 0 && id == (n.rpdo.cob_id & 0x7FFu)) {
+      n.last_rpdo = now;
       on_rpdo(n, d, dlc);
       return;
     }
   }
   const std::uint8_t node_id = static_cast<std::uint8_t>(id & 0x7F);
   Node* n = node(node_id);
-  if (!n) return;
+  if (!n || !n->powered) return;
   const std::uint32_t fn = id & 0x780;
   if (fn == 0x600 && dlc == 8) {
     on_sdo(*n, d);
@@ -308,12 +364,13 @@ void Cia402DriveTwin::step(hal::timestamp_ns now) {
   const double dt = last_ < 0 ? 0.0 : hal::to_seconds(now - last_);
   last_ = now;
   for (Node& n : nodes_) {
-    // The motor follows the target at once when enabled and stops otherwise (the base physics
-    // lives in the simulator; this twin speaks the protocol).
-    if (!n.external) {
-      n.velocity = n.power == Power::OperationEnabled ? n.target_velocity : 0;
-      n.position += n.velocity * dt;
+    if (!n.powered) {
+      n.speed = 0;
+      n.velocity = 0;
+      continue;
     }
+    supervise_master(n, now);
+    if (!n.external) move_motor(n, dt);
     if (!n.silent && n.heartbeat_ms > 0 && now >= n.next_heartbeat) {
       send(0x700u + n.id, &n.nmt, 1);
       n.next_heartbeat = now + static_cast<hal::timestamp_ns>(n.heartbeat_ms) * hal::kNsPerMs;
@@ -321,13 +378,81 @@ void Cia402DriveTwin::step(hal::timestamp_ns now) {
   }
 }
 
-void Cia402DriveTwin::inject_fault(std::uint8_t id, std::uint16_t code) {
+void Cia402DriveTwin::supervise_master(Node& n, hal::timestamp_ns now) {
+  // CiA 301: heartbeat consumption starts with the first heartbeat heard; the RPDO deadline with
+  // the first RPDO, and only while operational (PDOs flow only then).
+  std::uint16_t code = 0;
+  if (n.consumer_ms != 0 && n.last_master_heartbeat >= 0 && now - n.last_master_heartbeat > n.consumer_ms * hal::kNsPerMs) {
+    code = 0x8130;  // life guard / heartbeat error
+  } else if (n.nmt == 0x05 && n.rpdo_deadline_ms != 0 && n.last_rpdo >= 0 && now - n.last_rpdo > n.rpdo_deadline_ms * hal::kNsPerMs) {
+    code = 0x8250;  // RPDO timeout
+  }
+  if (code == 0) return;
+  n.last_master_heartbeat = -1;
+  n.last_rpdo = -1;
+  ++n.comm_losses;
+  emcy(n, code, 0x11);  // generic + communication error
+  switch (n.comm_loss_option) {  // 0x6007, abort connection option code
+    case 1: n.power = Power::Fault; break;
+    case 2: n.power = Power::SwitchOnDisabled; break;
+    case 3: if (n.power == Power::OperationEnabled) n.power = Power::QuickStop; break;
+    default: break;
+  }
+}
+
+void Cia402DriveTwin::move_motor(Node& n, double dt) {
+  // Enabled: towards the target at the profile acceleration. Otherwise down to standstill at the
+  // quick-stop deceleration (a drive with its power stage off brakes too; this twin does not coast).
+  const double target = n.power == Power::OperationEnabled ? n.target_velocity : 0.0;
+  const double rate = n.power == Power::OperationEnabled ? n.profile_accel : n.quick_stop_decel;
+  if (rate <= 0 || dt <= 0) {
+    n.speed = target;
+  } else {
+    const double step = rate * dt;
+    n.speed = std::clamp(target, n.speed - step, n.speed + step);
+  }
+  n.velocity = static_cast<std::int32_t>(std::lround(n.speed));
+  n.position += n.speed * dt;
+}
+
+void Cia402DriveTwin::emcy(const Node& n, std::uint16_t code, std::uint8_t error_register) {
+  std::uint8_t e[8] = {static_cast<std::uint8_t>(code & 0xFF), static_cast<std::uint8_t>(code >> 8), error_register, 0, 0, 0, 0, 0};
+  send(0x080u + n.id, e, 8);
+}
+
+void Cia402DriveTwin::inject_fault(std::uint8_t id, std::uint16_t code, bool held) {
   Node* n = node(id);
   if (!n) return;
   n->power = Power::Fault;
-  std::uint8_t e[8] = {static_cast<std::uint8_t>(code & 0xFF), static_cast<std::uint8_t>(code >> 8), 0x01, 0, 0, 0, 0, 0};
-  send(0x080u + id, e, 8);
+  n->fault_held = held;
+  emcy(*n, code, 0x01);
 }
+
+void Cia402DriveTwin::release_fault(std::uint8_t id) {
+  if (Node* n = node(id)) n->fault_held = false;
+}
+
+void Cia402DriveTwin::inject_warning(std::uint8_t id, std::uint16_t code) {
+  if (const Node* n = node(id)) emcy(*n, code, 0x00);
+}
+
+void Cia402DriveTwin::reboot(std::uint8_t id) {
+  Node* n = node(id);
+  if (!n) return;
+  reset_objects(*n);
+  const std::uint8_t boot = 0x00;
+  send(0x700u + id, &boot, 1);
+}
+
+void Cia402DriveTwin::set_powered(std::uint8_t id, bool on) {
+  Node* n = node(id);
+  if (!n || n->powered == on) return;
+  n->powered = on;
+  if (on) reboot(id);
+}
+
+int Cia402DriveTwin::communication_losses(std::uint8_t id) const { return node(id) ? node(id)->comm_losses : 0; }
+std::int32_t Cia402DriveTwin::velocity(std::uint8_t id) const { return node(id) ? node(id)->velocity : 0; }
 
 void Cia402DriveTwin::silence_heartbeat(std::uint8_t id, bool silent) {
   if (Node* n = node(id)) n->silent = silent;

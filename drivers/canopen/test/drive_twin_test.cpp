@@ -125,3 +125,37 @@ TEST(Cia402DriveTwin, SilencedHeartbeatStopsArriving) {
   for (int i = 0; i < 50; ++i) b.cycle();
   EXPECT_EQ(b.heartbeats, before);
 }
+
+// The twin's own supervision of its master: without the fail-safe objects a silent master leaves
+// the motor running at its last target (what a real drive with factory settings does); with a
+// heartbeat consumer, an RPDO deadline and 0x6007 = quick stop it stops by itself.
+TEST(Cia402DriveTwin, SilentMasterStopsTheMotorOnlyWithTheFailSafeObjects) {
+  for (bool failsafe : {false, true}) {
+    Bus b;
+    canopen::SdoClient sdo(b.master, 1);
+    auto write = [&](std::uint16_t index, std::uint8_t sub, std::uint32_t v, std::uint8_t size) {
+      ASSERT_EQ(sdo.write(index, sub, v, size, b.clock.now()), hal::Status::Ok);
+      b.cycle(&sdo);
+      ASSERT_EQ(sdo.state(), canopen::SdoClient::State::Done) << std::hex << index;
+    };
+    if (failsafe) {
+      write(0x1016, 1, 0x007F0000u | 150, 4);  // consume node 127's heartbeat, 150 ms
+      write(0x1400, 5, 100, 2);                // RPDO deadline 100 ms
+      write(0x6007, 0, 3, 2);                  // communication loss: quick stop
+    }
+    b.frame(0x000, {0x01, 0x01});
+    canopen::PowerStateMachine psm;
+    for (int i = 0; i < 50; ++i) {
+      b.frame(0x77F, {0x05});  // the master's heartbeat
+      b.cycle();
+      b.rpdo(1, psm.next(canopen::decode_statusword(b.statusword), canopen::PowerStateMachine::Target::Enabled), 20000);
+    }
+    ASSERT_EQ(b.twin->velocity(1), 20000);
+    for (int i = 0; i < 100; ++i) {  // the master is gone for a second
+      b.clock.advance_to(b.clock.now() + 10 * hal::kNsPerMs);
+      b.twin->step(b.clock.now());
+    }
+    EXPECT_EQ(b.twin->velocity(1), failsafe ? 0 : 20000) << (failsafe ? "with" : "without") << " the fail-safe objects";
+    EXPECT_EQ(b.twin->communication_losses(1), failsafe ? 1 : 0);
+  }
+}

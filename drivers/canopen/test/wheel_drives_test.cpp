@@ -7,53 +7,13 @@
 #include <cmath>
 #include <memory>
 
-#include "hal_sim/twins/cia402_drive_twin.hpp"
+#include "drivers/canopen/test/drive_rig.hpp"
 
 using namespace robot;
 using namespace robot::drivers;
 using C = canopen::WheelDrives::Counter;
+using robot::test::Rig;
 
-namespace {
-struct Rig {
-  hal::SimClock clock{1'000'000'000};
-  socketcan::CanSocket bus{clock};
-  std::unique_ptr<sim::Cia402DriveTwin> twin;
-  std::unique_ptr<canopen::WheelDrives> drives;
-  hal::WheelState ws;
-  int readings = 0;
-  Rig() {
-    int fds[2];
-    EXPECT_EQ(socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds), 0);
-    bus.adopt(fds[0]);
-    twin = std::make_unique<sim::Cia402DriveTwin>(fds[1], std::vector<std::uint8_t>{1, 2});
-    drives = std::make_unique<canopen::WheelDrives>(canopen::WheelDriveParams{}, bus, clock);
-  }
-  void cycles(int n, double left_radps, double right_radps, bool enable = true) {
-    for (int i = 0; i < n; ++i) {
-      clock.advance_to(clock.now() + 10 * hal::kNsPerMs);
-      hal::BaseCommand c;
-      c.enable = enable;
-      c.wheel_rate_radps[0] = left_radps;
-      c.wheel_rate_radps[1] = right_radps;
-      drives->write(c);
-      twin->step(clock.now());
-      if (drives->read(ws) == hal::Status::Ok) ++readings;
-    }
-  }
-  std::uint64_t count(C c) const { return drives->counters()[static_cast<int>(c)].get(); }
-  // configure + activate, then cycles until both drives are enabled (start-up is ~22 SDO writes each).
-  int start(double left_radps = 0, double right_radps = 0) {
-    EXPECT_EQ(drives->configure(), hal::Status::Ok);
-    EXPECT_EQ(drives->activate(), hal::Status::Ok);
-    int n = 0;
-    while (!drives->enabled() && n < 200) {
-      cycles(1, left_radps, right_radps);
-      ++n;
-    }
-    return n;
-  }
-};
-}  // namespace
 
 TEST(WheelDrives, StartsUpEnablesAndDrivesBothWheels) {
   Rig r;
@@ -157,12 +117,12 @@ TEST(WheelDrives, ARefusedSetUpWriteIsCountedAndRetried) {
   EXPECT_EQ(r.drives->activate(), hal::Status::Ok);
   r.cycles(150, 0, 0);  // 1.5 s: the first attempt and one retry a second later
   EXPECT_FALSE(r.drives->enabled());
-  EXPECT_TRUE(r.drives->fault_latched());
+  EXPECT_TRUE(r.drives->configuring());
+  EXPECT_FALSE(r.drives->fault_latched());  // never enabled, so nothing to latch: it keeps trying
   EXPECT_EQ(r.drives->last_sdo_abort(), 0x06090030u);  // value range of parameter exceeded
   EXPECT_EQ(r.count(C::SdoErrors), 2u);
   r.twin->refuse_object(2, 0);
-  r.cycles(120, 0, 0);
-  ASSERT_TRUE(r.drives->request_recovery());
-  r.cycles(10, 0, 0);
+  r.cycles(120, 0, 0);  // the next retry succeeds, with no recovery request
   EXPECT_TRUE(r.drives->enabled());
+  EXPECT_FALSE(r.drives->fault_latched());
 }

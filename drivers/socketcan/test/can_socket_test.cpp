@@ -90,6 +90,23 @@ TEST(CanSocket, ErrorFramesDriveTheBusStateAndAreNotDeliveredAsData) {
   EXPECT_EQ(p.sock.count(CanSocket::Counter::ErrorFrames), 4u);
 }
 
+TEST(CanSocket, BackToErrorActiveEndsPassiveButNotBusOff) {
+  Pair p;
+  CanFrame f;
+  p.send_raw(CAN_ERR_FLAG | CAN_ERR_CRTL, {0, CAN_ERR_CRTL_RX_PASSIVE});
+  p.sock.read(f);
+  ASSERT_EQ(p.sock.bus_state(), BusState::Passive);
+  p.send_raw(CAN_ERR_FLAG | CAN_ERR_CRTL, {0, CAN_ERR_CRTL_ACTIVE});
+  p.sock.read(f);
+  EXPECT_EQ(p.sock.bus_state(), BusState::ErrorActive);
+  EXPECT_EQ(p.sock.count(CanSocket::Counter::BackToActive), 1u);
+  p.send_raw(CAN_ERR_FLAG | CAN_ERR_BUSOFF, {});
+  p.sock.read(f);
+  p.send_raw(CAN_ERR_FLAG | CAN_ERR_CRTL, {0, CAN_ERR_CRTL_ACTIVE});
+  p.sock.read(f);
+  EXPECT_EQ(p.sock.bus_state(), BusState::BusOff);  // only a restart ends bus-off
+}
+
 TEST(CanSocket, WritesFramesAndReportsAClosedBus) {
   Pair p;
   CanFrame out;
