@@ -7,10 +7,16 @@
 
 namespace robot::drivers::xsens {
 
-XsensMti::XsensMti(const MtiParams& p, const hal::Clock& clock) : p_(p), clock_(clock) {}
+// A sample older than the data timeout on arrival is not trusted to the lock (sample_time.cpp).
+XsensMti::XsensMti(const MtiParams& p, const hal::Clock& clock)
+    : p_(p), clock_(clock), time_(200.0, hal::from_seconds(p.data_timeout_s)) {}
 
 hal::Status XsensMti::configure() noexcept {
-  if (!serial::SerialPort::baud_supported(p_.baud) || p_.rate_hz <= 0 || p_.rate_hz > 2000) return hal::Status::InvalidArgument;
+  if (!serial::SerialPort::baud_supported(p_.baud) || p_.rate_hz <= 0 || p_.rate_hz > 2000 || !(p_.data_timeout_s > 0))
+    return hal::Status::InvalidArgument;
+  // SetPeriod is 16 bits of 1/115200 s: below kLegacyMinRateHz the period does not fit.
+  if (p_.protocol == MtiParams::Protocol::LegacyMtData && legacy_period_for_rate(p_.rate_hz) == 0)
+    return hal::Status::InvalidArgument;
   return configured();
 }
 
@@ -36,6 +42,10 @@ void XsensMti::enter(State s) noexcept {
   state_ = s;
   state_since_ = clock_.now();
   attempts_ = 0;
+  // Every way into configuration (data timeout, restart, reopen) may follow a power cycle of the
+  // device, whose SampleTimeFine then restarts from 0: the old offset would date every later
+  // sample at the old power-up.
+  if (s == State::GoToConfig) restart_time();
   if (s != State::Closed && s != State::Measuring) request_for(s);
   if (s == State::Measuring) {
     last_data_ = clock_.now();
@@ -86,10 +96,14 @@ void XsensMti::request_for(State s) noexcept {
   }
 }
 
+void XsensMti::restart_time() noexcept {
+  if (time_.reset()) counters_.increment(Counter::TimeResets);
+}
+
 void XsensMti::restart() noexcept {
   counters_.increment(Counter::Restarts);
   port_.close();
-  time_.reset();
+  restart_time();
   parser_.reset();
   next_open_ = clock_.now() + hal::from_seconds(p_.reopen_interval_s);
   enter(State::Closed);
@@ -198,6 +212,24 @@ void XsensMti::on_data(const XbusMessage& m) noexcept {
   to_rep103(d);
   const hal::timestamp_ns now = clock_.now();
   last_data_ = now;
+  hal::timestamp_ns stamp = now;
+  if (d.has_sample_time_fine) {
+    bool relocked = false;
+    stamp = time_.convert(d.sample_time_fine, now, relocked);
+    if (relocked) {
+      counters_.increment(Counter::TimeResets);
+      counters_.increment(Counter::TimeJumps);
+      have_counter_ = false;  // the device restarted its packet counter too: not a gap
+    }
+  }
+  // Stamps leave the driver strictly increasing: the fusion orders its inputs by time and waits
+  // for each to reach a time, so one that goes back is processed out of order or dropped. The
+  // converter only steps back when it corrects its offset down (a first lock on a late sample).
+  if (stamp <= last_stamp_) {
+    if (stamp < last_stamp_) counters_.increment(Counter::TimeStepsBack);
+    stamp = last_stamp_ + 1;
+  }
+  last_stamp_ = stamp;
   if (d.has_packet_counter) {
     if (have_counter_) {
       const auto gap = static_cast<std::uint16_t>(d.packet_counter - last_counter_);
@@ -207,7 +239,7 @@ void XsensMti::on_data(const XbusMessage& m) noexcept {
     have_counter_ = true;
   }
   hal::ImuSample s;
-  s.timestamp_ns = d.has_sample_time_fine ? time_.convert(d.sample_time_fine, now) : now;
+  s.timestamp_ns = stamp;
   s.sequence = ++seq_;
   s.device_id = p_.device_id;
   for (int i = 0; i < 3; ++i) {

@@ -5,7 +5,9 @@
 //   configured rate) -> GoToMeasurement -> stream
 // Silence in measurement, a closed port or too many failures fall back to reopening and
 // reconfiguring, counted; robotd keeps running meanwhile (read() just reports NoData).
-// Samples are converted to REP-103 in imu_link and stamped on the robot's monotonic clock. The
+// Samples are converted to REP-103 in imu_link and stamped on the robot's monotonic clock, strictly
+// increasing; the SampleTimeFine conversion starts over on every (re)configuration and whenever the
+// device clock contradicts it (a reboot seen without a timeout), counted in time_resets. The
 // legacy protocol (MTData, 2008 generation) is configured with SetPeriod / SetOutputMode /
 // SetOutputSettings instead and has no SampleTimeFine: its samples are stamped on arrival.
 #include <cstdint>
@@ -43,7 +45,11 @@ class XsensMti final : public hal::DeviceBase<hal::ImuDevice> {
   };
   enum class Counter : std::uint8_t {
     Samples, ChecksumErrors, DroppedPackets, Timeouts, Restarts, Disconnects, DecodeErrors, DeviceErrors,
-    QueueOverflows, kCount
+    QueueOverflows,
+    TimeResets,     // the SampleTimeFine conversion lost its lock: (re)configuration, or a jump below
+    TimeJumps,      // ... of which found in the data: device clock went back (reboot) or stamp too old
+    TimeStepsBack,  // a stamp that would have gone back (offset corrected down), emitted 1 ns later instead
+    kCount
   };
 
   XsensMti(const MtiParams& p, const hal::Clock& clock);
@@ -68,6 +74,7 @@ class XsensMti final : public hal::DeviceBase<hal::ImuDevice> {
   void handle(const XbusMessage& m) noexcept;
   void on_data(const XbusMessage& m) noexcept;
   void restart() noexcept;
+  void restart_time() noexcept;
 
   MtiParams p_;
   const hal::Clock& clock_;
@@ -81,12 +88,13 @@ class XsensMti final : public hal::DeviceBase<hal::ImuDevice> {
   bool have_counter_ = false;
   std::uint16_t last_counter_ = 0;
   std::uint32_t seq_ = 0;
+  hal::timestamp_ns last_stamp_ = 0;
   std::uint32_t device_serial_ = 0;
   char product_[24] = {};
   std::uint64_t checksum_seen_ = 0;
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
       {"samples", "checksum_errors", "dropped_packets", "timeouts", "restarts", "disconnects", "decode_errors",
-       "device_errors", "queue_overflows"}};
+       "device_errors", "queue_overflows", "time_resets", "time_jumps", "time_steps_back"}};
 };
 
 }  // namespace robot::drivers::xsens

@@ -59,6 +59,22 @@ void MtiTwin::unplug() {
 
 void MtiTwin::replug() {
   if (master_ < 0) open_pty();
+  power_up_pending_ = true;  // a USB-powered MTi was off while unplugged
+  booting_ = false;
+}
+
+void MtiTwin::power_cycle(hal::timestamp_ns now, double boot_s) {
+  powered_at_ = now;
+  power_up_pending_ = false;
+  counter_ = 0;
+  measuring_ = false;
+  booting_ = true;
+  boot_done_ = now + hal::from_seconds(boot_s);
+}
+
+std::uint32_t MtiTwin::sample_time_fine(hal::timestamp_ns now) const {
+  const double uptime_ns = static_cast<double>(now - powered_at_) * (1.0 + clock_error_ppm_ * 1e-6);
+  return static_cast<std::uint32_t>(static_cast<std::uint64_t>(uptime_ns / 100'000.0) & 0xFFFFFFFFu);
 }
 
 void MtiTwin::send(std::uint8_t mid, const std::vector<std::uint8_t>& data) {
@@ -137,12 +153,25 @@ void MtiTwin::handle(std::uint8_t mid, const std::uint8_t* data, std::size_t len
 }
 
 void MtiTwin::step(hal::timestamp_ns now, const hal::ImuSample& s) {
+  if (power_up_pending_) {
+    powered_at_ = now;
+    counter_ = 0;
+    power_up_pending_ = false;
+  }
   if (master_ < 0) return;
   std::uint8_t buf[256];
   for (;;) {
     const ssize_t n = ::read(master_, buf, sizeof buf);
     if (n <= 0) break;
-    rx_.insert(rx_.end(), buf, buf + n);
+    if (!booting_) rx_.insert(rx_.end(), buf, buf + n);  // what arrives while it boots is lost
+  }
+  if (booting_) {
+    if (now < boot_done_) return;
+    booting_ = false;
+    rx_.clear();
+    send(xs::kWakeUp, {});
+    measuring_ = true;  // nobody acknowledged the WakeUp: measurement with the stored configuration
+    next_sample_ = 0;
   }
   // Parse whole frames from what the driver sent (the master never sends extended lengths).
   std::size_t pos = 0;
@@ -182,7 +211,7 @@ void MtiTwin::step(hal::timestamp_ns now, const hal::ImuSample& s) {
   put_be16(d, counter_++);
   put_be16(d, xs::kXdiSampleTimeFine);
   d.push_back(4);
-  put_be32(d, static_cast<std::uint32_t>((now / 100'000) & 0xFFFFFFFF));
+  put_be32(d, sample_time_fine(now));
   put_be16(d, xs::kXdiQuaternion);
   d.push_back(16);
   put_f32(d, s.orientation_xyzw[3]);

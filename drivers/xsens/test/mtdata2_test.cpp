@@ -113,3 +113,14 @@ TEST(MtDataLegacy, DecodesTheCalibratedPlusQuaternionLayout) {
   EXPECT_FALSE(decode_mtdata_legacy(p.data(), p.size(), d));  // wrong length: refused
   EXPECT_EQ(legacy_period_for_rate(100), 1152);
 }
+
+TEST(MtDataLegacy, SetPeriodIsTheNearestSixteenBitPeriodOrNone) {
+  EXPECT_EQ(legacy_period_for_rate(400), 288);
+  EXPECT_EQ(legacy_period_for_rate(512), 225);
+  EXPECT_EQ(legacy_period_for_rate(13), 8862);  // 8861.54: nearest, not truncated
+  EXPECT_EQ(legacy_period_for_rate(2), 57600);
+  EXPECT_EQ(legacy_period_for_rate(1), 0);  // 115200 does not fit 16 bits
+  EXPECT_EQ(legacy_period_for_rate(0), 0);
+  EXPECT_EQ(legacy_period_for_rate(-5), 0);
+  EXPECT_EQ(kLegacyMinRateHz, 2);
+}

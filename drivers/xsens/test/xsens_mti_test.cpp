@@ -1,54 +1,18 @@
 // The MTi driver against its byte-level twin on a pty: start-up, streaming, garbage, checksum
-// errors, a pause, and an unplug/replug, all without restarting the driver.
+// errors, a pause, and an unplug/replug, all without restarting the driver; the legacy protocol's
+// SetPeriod range. Power cycles are in xsens_mti_power_cycle_test.cpp.
 #include "drivers/xsens/xsens_mti.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <string>
-
-#include "hal_sim/twins/mti_twin.hpp"
-#include "tests/support/run_process.hpp"
+#include "drivers/xsens/mtdata_legacy.hpp"
+#include "drivers/xsens/test/mti_rig.hpp"
 
 using namespace robot;
 
 namespace {
-struct Rig {
-  hal::SimClock clock{1'000'000'000};
-  std::string link = robot::test::make_temp_dir("mti") + "/ttyMTI";
-  sim::MtiTwin twin{link};
-  drivers::xsens::XsensMti mti;
-  hal::ImuSample truth;
-  std::uint64_t samples = 0;
-
-  explicit Rig(bool legacy = false) : mti(params(legacy), clock) {
-    truth.rate_of_turn_radps[2] = 0.3;
-    truth.acceleration_mps2[2] = 9.81;
-  }
-  drivers::xsens::MtiParams params(bool legacy) const {
-    drivers::xsens::MtiParams p;
-    if (legacy) p.protocol = drivers::xsens::MtiParams::Protocol::LegacyMtData;
-    p.port = link;
-    p.rate_hz = 100;
-    p.reopen_interval_s = 0.2;
-    return p;
-  }
-  // Advances simulated time in 1 ms steps, stepping twin and driver like the loops do.
-  void run(double seconds) {
-    const int steps = static_cast<int>(seconds * 1000);
-    for (int i = 0; i < steps; ++i) {
-      clock.advance_to(clock.now() + hal::kNsPerMs);
-      twin.step(clock.now(), truth);
-      mti.poll();
-      hal::ImuSample s;
-      while (mti.read(s) == hal::Status::Ok) {
-        ++samples;
-        last = s;
-      }
-    }
-  }
-  std::uint64_t counter(drivers::xsens::XsensMti::Counter c) const { return mti.counters()[static_cast<int>(c)].get(); }
-  hal::ImuSample last;
+struct Rig : test::MtiRig {
+  explicit Rig(bool legacy = false) : test::MtiRig(test::RigOptions{.legacy = legacy}) {}
 };
 using C = drivers::xsens::XsensMti::Counter;
 using S = drivers::xsens::XsensMti::State;
@@ -117,4 +81,29 @@ TEST(XsensMti, LegacyMtDataConfigurationAndStreaming) {
   EXPECT_GT(r.samples, 80u);
   EXPECT_NEAR(r.last.rate_of_turn_radps[2], 0.3, 1e-6);
   EXPECT_EQ(r.counter(C::DecodeErrors), 0u);
+}
+
+// SetPeriod is 16 bits of 1/115200 s: 1 Hz (115200) does not fit and used to be sent truncated
+// (49664, 2.32 Hz). The legacy driver refuses it; MTData2 takes its rate in Hz and is not limited.
+TEST(XsensMti, LegacyRefusesARateWhosePeriodDoesNotFitSixteenBits) {
+  using drivers::xsens::kLegacyMinRateHz;
+  EXPECT_EQ(Rig(true).mti.configure(), hal::Status::Ok);
+  {
+    test::MtiRig r(test::RigOptions{.legacy = true, .rate_hz = kLegacyMinRateHz - 1});
+    EXPECT_EQ(r.mti.configure(), hal::Status::InvalidArgument);
+    EXPECT_EQ(r.mti.activate(), hal::Status::NotConfigured);
+  }
+  {
+    test::MtiRig r(test::RigOptions{.legacy = false, .rate_hz = kLegacyMinRateHz - 1});
+    EXPECT_EQ(r.mti.configure(), hal::Status::Ok);
+  }
+  // The slowest legacy rate goes over the wire intact: the twin decodes 57600 and streams at 2 Hz.
+  test::MtiRig r(test::RigOptions{.legacy = true, .rate_hz = kLegacyMinRateHz, .data_timeout_s = 1.0});
+  ASSERT_EQ(r.mti.configure(), hal::Status::Ok);
+  ASSERT_EQ(r.mti.activate(), hal::Status::Ok);
+  r.run(3.0);
+  EXPECT_EQ(r.mti.machine_state(), S::Measuring);
+  EXPECT_EQ(r.twin.configured_rate_hz(), 2);
+  EXPECT_GE(r.samples, 4u);
+  EXPECT_LE(r.samples, 7u);
 }
