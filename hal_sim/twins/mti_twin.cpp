@@ -74,6 +74,7 @@ void MtiTwin::power_cycle(hal::timestamp_ns now, double boot_s) {
 
 std::uint32_t MtiTwin::sample_time_fine(hal::timestamp_ns now) const {
   const double uptime_ns = static_cast<double>(now - powered_at_) * (1.0 + clock_error_ppm_ * 1e-6);
+  if (uptime_ns <= 0) return 0;  // asked about a time before its power-up
   return static_cast<std::uint32_t>(static_cast<std::uint64_t>(uptime_ns / 100'000.0) & 0xFFFFFFFFu);
 }
 
