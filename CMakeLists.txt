@@ -1,6 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
 project(robotd VERSION 0.1.0 LANGUAGES C CXX)
 
+# Install where the systemd unit and the FHS expect a system daemon (/usr/bin, /etc/robotd), not
+# CMake's /usr/local, unless a prefix was given (-DCMAKE_INSTALL_PREFIX=... / --prefix). Before
+# GNUInstallDirs, which derives the install directories from it (SYSCONFDIR /etc for /usr).
+if(CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX /usr CACHE PATH "Install path prefix" FORCE)
+endif()
+include(GNUInstallDirs)
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -26,10 +26,39 @@ target_link_libraries(robotd PRIVATE robot::robotd_core robot::replay)
 add_subdirectory(replay)
 add_subdirectory(robot)
 
-install(TARGETS robotd robot RUNTIME DESTINATION bin)
-install(DIRECTORY config/ DESTINATION share/robotd/config FILES_MATCHING PATTERN "*.yaml")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/hal_sim/scenarios/ DESTINATION share/robotd/scenarios FILES_MATCHING PATTERN "*.yaml")
-install(FILES systemd/robotd.service DESTINATION lib/systemd/system)
+# Installation. With the default prefix /usr (top-level CMakeLists.txt) the layout is the FHS one:
+#   /usr/bin/{robotd,robot}                    /usr/share/robotd/{config,scenarios}/*.yaml
+#   /etc/robotd/robot.yaml (the unit's file)    /usr/share/doc/robotd/README.md
+#   /usr/lib/systemd/system/robotd.service      /usr/lib/udev/rules.d/60-robotd.rules
+#   /usr/lib/sysusers.d/robotd.conf             (/lib is /usr/lib on Debian's merged /usr)
+# tests/check_install.sh installs into a temporary DESTDIR and checks that the pieces agree.
+set(ROBOT_CAN_INTERFACE can0 CACHE STRING "CAN interface robotd.service binds to (canopen.interface of the robot file)")
+set(ROBOT_SYSTEMD_UNIT_DIR lib/systemd/system CACHE STRING "systemd system unit directory (relative: under the prefix)")
+set(ROBOT_UDEV_RULES_DIR lib/udev/rules.d CACHE STRING "udev rules directory (relative: under the prefix)")
+set(ROBOT_SYSUSERS_DIR lib/sysusers.d CACHE STRING "sysusers.d directory (relative: under the prefix)")
+
+install(TARGETS robotd robot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robotd/config FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/hal_sim/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robotd/scenarios
+  FILES_MATCHING PATTERN "*.yaml")
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES udev/60-robotd.rules DESTINATION ${ROBOT_UDEV_RULES_DIR})
+install(FILES systemd/robotd.sysusers DESTINATION ${ROBOT_SYSUSERS_DIR} RENAME robotd.conf)
+# robotd.service and /etc/robotd/robot.yaml name other installed files, so they are written at
+# install time from the prefix the install uses (`cmake --install build --prefix DIR` included).
+install(CODE "
+  set(ROBOT_UNIT_TEMPLATE \"${CMAKE_CURRENT_SOURCE_DIR}/systemd/robotd.service.in\")
+  set(ROBOT_HIL_YAML \"${CMAKE_CURRENT_SOURCE_DIR}/config/hil.yaml\")
+  set(ROBOT_WORK_DIR \"${CMAKE_CURRENT_BINARY_DIR}/install-files\")
+  set(ROBOT_BINDIR \"${CMAKE_INSTALL_BINDIR}\")
+  set(ROBOT_SYSCONFDIR \"${CMAKE_INSTALL_SYSCONFDIR}\")
+  set(ROBOT_DATADIR \"${CMAKE_INSTALL_DATADIR}\")
+  set(ROBOT_DOCDIR \"${CMAKE_INSTALL_DOCDIR}\")
+  set(ROBOT_UNIT_DIR \"${ROBOT_SYSTEMD_UNIT_DIR}\")
+  set(ROBOT_UDEV_RULES_DIR \"${ROBOT_UDEV_RULES_DIR}\")
+  set(ROBOT_SYSUSERS_DIR \"${ROBOT_SYSUSERS_DIR}\")
+  set(ROBOT_CAN_INTERFACE \"${ROBOT_CAN_INTERFACE}\")
+  include(\"${CMAKE_CURRENT_SOURCE_DIR}/systemd/install_system_files.cmake\")")
 
 # Offline ToF odometry over recordings (`robot tof-odometry`).
 robot_library(tof_tools

@@ -25,3 +25,8 @@ set_tests_properties(architecture.dependency_rule PROPERTIES LABELS unit)
 # Our MCAP files read by the independent @mcap/core reader (installed by scripts/dev setup).
 add_test(NAME integration.mcap_read_by_mcap_core COMMAND ${PROJECT_SOURCE_DIR}/tests/mcap_js/run_check.sh $<TARGET_FILE:robot>)
 set_tests_properties(integration.mcap_read_by_mcap_core PROPERTIES LABELS integration TIMEOUT 300)
+
+# `cmake --install` into a throw-away DESTDIR: the unit's ExecStart, robot file, CAN device, user
+# and udev rules agree with what was installed (app/CMakeLists.txt, app/systemd/, app/udev/).
+add_test(NAME integration.install_tree COMMAND ${PROJECT_SOURCE_DIR}/tests/check_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND})
+set_tests_properties(integration.install_tree PROPERTIES LABELS integration TIMEOUT 300)
