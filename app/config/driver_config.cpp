@@ -17,6 +17,17 @@ void read_canopen(ConfigMap m, DriverSettings& d) {
   w.right_sign = m.integer("right_sign", w.right_sign, -1, 1) < 0 ? -1 : 1;
   w.heartbeat_timeout_s = m.number("heartbeat_timeout_s", w.heartbeat_timeout_s, 0.05, 10);
   w.tpdo_missed_limit = static_cast<int>(m.integer("tpdo_missed_limit", w.tpdo_missed_limit, 1, 1000));
+  // The drives' own supervision of robotd (written to them at start-up): what stops the wheels
+  // when robotd dies.
+  w.master_node = static_cast<std::uint8_t>(m.integer("master_node", w.master_node, 1, 127));
+  if (w.master_node == w.left_node || w.master_node == w.right_node) m.fail("master_node", "must differ from the drives' node IDs");
+  w.master_heartbeat_period_s = m.number("master_heartbeat_period_s", w.master_heartbeat_period_s, 0.01, 1);
+  w.master_heartbeat_timeout_s = m.number("master_heartbeat_timeout_s", w.master_heartbeat_timeout_s, 0.02, 5);
+  if (w.master_heartbeat_timeout_s < 2 * w.master_heartbeat_period_s)
+    m.fail("master_heartbeat_timeout_s", "must be at least twice master_heartbeat_period_s (the drives must hear two heartbeats)");
+  w.rpdo_timeout_s = m.number("rpdo_timeout_s", w.rpdo_timeout_s, 0.01, 5);
+  w.quick_stop_decel_radps2 = m.number("quick_stop_decel_radps2", w.quick_stop_decel_radps2, 1, 1000);
+  w.profile_accel_radps2 = m.number("profile_accel_radps2", w.profile_accel_radps2, 1, 1000);
   m.finish();
 }
 
@@ -33,6 +44,11 @@ void read_imu(ConfigMap m, DriverSettings& d) {
   const std::string proto = m.string("protocol", "mtdata2", {"mtdata2", "legacy_mtdata"});
   x.protocol = proto == "mtdata2" ? drivers::xsens::MtiParams::Protocol::MtData2 : drivers::xsens::MtiParams::Protocol::LegacyMtData;
   x.data_timeout_s = m.number("data_timeout_s", x.data_timeout_s, 0.01, 10);
+  // The legacy SetPeriod is 16 bits of 1/115200 s: 2 Hz is the slowest it can say.
+  if (x.protocol == drivers::xsens::MtiParams::Protocol::LegacyMtData && x.rate_hz < 2)
+    m.fail("rate_hz", "legacy_mtdata streams at 2 Hz or faster (its period is 16 bits of 1/115200 s)");
+  if (x.rate_hz * x.data_timeout_s < 2)
+    m.fail("data_timeout_s", "must span at least two samples at rate_hz, or every gap between samples is a timeout");
   x.reply_timeout_s = m.number("reply_timeout_s", x.reply_timeout_s, 0.01, 10);
   m.finish();
 }

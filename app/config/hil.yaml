@@ -27,6 +27,14 @@ canopen:
   right_sign: -1            # mirrored mounting
   heartbeat_timeout_s: 0.3  # the drives produce a heartbeat every 0.1 s
   tpdo_missed_limit: 5      # SYNC cycles without TPDO before the drive counts as lost
+  # What the drives do by themselves when robotd dies (written to them at start-up): they consume
+  # robotd's heartbeat (node master_node) and expect an RPDO every cycle; on silence they quick-stop.
+  master_node: 127
+  master_heartbeat_period_s: 0.05
+  master_heartbeat_timeout_s: 0.15
+  rpdo_timeout_s: 0.08
+  quick_stop_decel_radps2: 50   # wheel; from 0.6 m/s (6 rad/s) to standstill in 0.12 s
+  profile_accel_radps2: 60
 
 imu:
   driver: xsens

@@ -17,6 +17,7 @@
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/sim_config.hpp"
 #include "app/tof/tof_odometry_run.hpp"
+#include "app/robot/hil_twins_command.hpp"
 #include "app/tof/tof_plot.hpp"
 #include "hal_sim/world/world_builder.hpp"
 
@@ -35,6 +36,8 @@ const char* kUsage =
     "                      [--no-wheels] [--no-camera]\n"
     "                      ToF ego-motion on a recording, camera only and fused with the IMU (and the\n"
     "                      wheels), against ground truth\n"
+    "  hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
+    "                      CiA 402 drive twins in their own process on a CAN bus over a UNIX socket\n"
     "With --json the last line of stdout is one JSON object.\n";
 
 int check_config(const std::string& file, bool json) {
@@ -179,6 +182,8 @@ int tof_odometry(const std::string& file, const std::string& out, const std::str
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Subcommands with flags of their own.
+  if (argc > 1 && std::string(argv[1]) == "hil-twins") return robot::app::hil_twins_command(argc - 1, argv + 1);
   bool json = false;
   std::string sub;
   std::string positional;

@@ -11,9 +11,13 @@
 namespace robot::app {
 
 namespace {
+// `unix:PATH`: the CAN bus of drives in another process (`robot hil-twins`), over a UNIX socket.
+bool bus_is_unix_socket(const std::string& interface) { return interface.rfind("unix:", 0) == 0; }
+
 sim::HilTwinParams hil_params(const RobotConfig& cfg) {
   const DriverSettings& d = cfg.drivers;
   sim::HilTwinParams p;
+  p.drive_twins = !bus_is_unix_socket(d.can_interface);
   p.left_node = d.wheels.left_node;
   p.right_node = d.wheels.right_node;
   p.counts_per_motor_rev = d.wheels.counts_per_motor_rev;
@@ -40,7 +44,7 @@ RobotDevices::RobotDevices(const RobotConfig& cfg, sim::SimWorld& world, const h
 
   if (cfg.base.driver == "cia402") {
     can_ = std::make_unique<drivers::socketcan::CanSocket>(clock);
-    if (hil_) can_->adopt(hil_->take_robot_can_fd());
+    if (hil_ && !bus_is_unix_socket(d.can_interface)) can_->adopt(hil_->take_robot_can_fd());
     wheels_ = std::make_unique<drivers::canopen::WheelDrives>(d.wheels, *can_, clock);
     base_ = wheels_.get();
   } else {
@@ -79,9 +83,13 @@ std::string RobotDevices::start() {
     const std::string err = hil_->start();
     if (!err.empty()) return err;
   }
-  if (can_ && !hil_ && can_->open(cfg_.drivers.can_interface.c_str()) != hal::Status::Ok)
-    return "CAN interface '" + cfg_.drivers.can_interface + "' cannot be opened (is it up? `ip link set " +
-           cfg_.drivers.can_interface + " up type can bitrate 500000`)";
+  const std::string& bus = cfg_.drivers.can_interface;
+  if (can_ && bus_is_unix_socket(bus)) {
+    if (can_->connect_unix(bus.c_str() + 5) != hal::Status::Ok)
+      return "CAN bus '" + bus + "': nobody listens there (start `robot hil-twins --socket " + bus.substr(5) + "` first)";
+  } else if (can_ && !hil_ && can_->open(bus.c_str()) != hal::Status::Ok) {
+    return "CAN interface '" + bus + "' cannot be opened (is it up? `ip link set " + bus + " up type can bitrate 500000`)";
+  }
   hal::Device* devices[] = {base_, inputs_, mti_.get()};
   for (hal::Device* dev : devices) {
     if (!dev) continue;

@@ -35,8 +35,8 @@ struct WheelDriveParams {
   std::uint8_t master_node = 127;
   double master_heartbeat_period_s = 0.05;
   double master_heartbeat_timeout_s = 0.15;  // the drives' consumer time
-  double rpdo_timeout_s = 0.1;               // the drives' RPDO deadline (RPDOs come every cycle)
-  double quick_stop_decel_radps2 = 40;       // wheel deceleration of a quick stop (0x6085)
+  double rpdo_timeout_s = 0.08;              // the drives' RPDO deadline (RPDOs come every cycle)
+  double quick_stop_decel_radps2 = 50;       // wheel deceleration of a quick stop (0x6085)
   double profile_accel_radps2 = 60;          // wheel acceleration limit in the drive (0x6083)
   double startup_retry_s = 1.0;
   std::uint16_t device_id = 1;

@@ -6,6 +6,7 @@
 #include <net/if.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -111,6 +112,22 @@ void CanSocket::on_error_frame(std::uint32_t id, const std::uint8_t* data) noexc
     bus_ = BusState::ErrorActive;
     counters_.increment(Counter::Restarted);
   }
+}
+
+hal::Status CanSocket::connect_unix(const char* path) noexcept {
+  close();
+  sockaddr_un addr{};
+  if (std::strlen(path) >= sizeof addr.sun_path) return hal::Status::InvalidArgument;
+  const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+  if (fd < 0) return hal::Status::Unavailable;
+  addr.sun_family = AF_UNIX;
+  std::strcpy(addr.sun_path, path);
+  if (::connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
+    ::close(fd);
+    return hal::Status::Unavailable;
+  }
+  adopt(fd);
+  return hal::Status::Ok;
 }
 
 hal::Status CanSocket::read(CanFrame& out) noexcept {

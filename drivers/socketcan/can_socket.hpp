@@ -41,6 +41,9 @@ class CanSocket {
   hal::Status open(const char* interface) noexcept;
   // Takes ownership of a descriptor that carries struct can_frame records (tests: a socketpair).
   void adopt(int fd) noexcept;
+  // A bus carried over a UNIX seqpacket socket, one struct can_frame per record (the drive twins
+  // of `robot hil-twins` serve one). Unavailable if nobody listens there.
+  hal::Status connect_unix(const char* path) noexcept;
   void close() noexcept;
   bool is_open() const { return fd_ >= 0; }
 

@@ -55,6 +55,11 @@ Cia402DriveTwin::~Cia402DriveTwin() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+void Cia402DriveTwin::attach(int bus_fd) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = bus_fd;
+}
+
 Cia402DriveTwin::Node* Cia402DriveTwin::node(std::uint8_t id) {
   for (Node& n : nodes_)
     if (n.id == id) return &n;
@@ -370,7 +375,7 @@ void Cia402DriveTwin::step(hal::timestamp_ns now) {
       continue;
     }
     supervise_master(n, now);
-    if (!n.external) move_motor(n, dt);
+    move_motor(n, dt);
     if (!n.silent && n.heartbeat_ms > 0 && now >= n.next_heartbeat) {
       send(0x700u + n.id, &n.nmt, 1);
       n.next_heartbeat = now + static_cast<hal::timestamp_ns>(n.heartbeat_ms) * hal::kNsPerMs;
@@ -411,6 +416,7 @@ void Cia402DriveTwin::move_motor(Node& n, double dt) {
     const double step = rate * dt;
     n.speed = std::clamp(target, n.speed - step, n.speed + step);
   }
+  if (n.external) return;  // the simulated base reports position and velocity (set_actual)
   n.velocity = static_cast<std::int32_t>(std::lround(n.speed));
   n.position += n.speed * dt;
 }
@@ -452,6 +458,7 @@ void Cia402DriveTwin::set_powered(std::uint8_t id, bool on) {
 }
 
 int Cia402DriveTwin::communication_losses(std::uint8_t id) const { return node(id) ? node(id)->comm_losses : 0; }
+double Cia402DriveTwin::motor_speed(std::uint8_t id) const { return node(id) ? node(id)->speed : 0.0; }
 std::int32_t Cia402DriveTwin::velocity(std::uint8_t id) const { return node(id) ? node(id)->velocity : 0; }
 
 void Cia402DriveTwin::silence_heartbeat(std::uint8_t id, bool silent) {

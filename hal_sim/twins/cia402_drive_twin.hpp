@@ -26,6 +26,10 @@ class Cia402DriveTwin {
   Cia402DriveTwin(const Cia402DriveTwin&) = delete;
   Cia402DriveTwin& operator=(const Cia402DriveTwin&) = delete;
 
+  // Another master connection on the same bus (a restarted robotd): the drives keep their state,
+  // as real drives do when their master goes away and comes back. Takes ownership of fd.
+  void attach(int bus_fd);
+
   // Handles every frame the master sent, advances the drives by dt, sends heartbeats when due.
   void step(hal::timestamp_ns now);
 
@@ -42,6 +46,9 @@ class Cia402DriveTwin {
   // How often the node lost its master (heartbeat or RPDO deadline) and reacted by itself.
   int communication_losses(std::uint8_t node) const;
   std::int32_t velocity(std::uint8_t node) const;  // counts/s, actual
+  // The speed the drive's profile asks of its motor (counts/s): the target, ramped, or the
+  // quick-stop ramp to zero. What drives the simulated base in a HIL run.
+  double motor_speed(std::uint8_t node) const;
   void silence_heartbeat(std::uint8_t node, bool silent);
   // The controller's view of a bus-off: an error frame (CAN_ERR_BUSOFF), frames dropped both ways
   // until bus_restart(), which sends CAN_ERR_RESTARTED.

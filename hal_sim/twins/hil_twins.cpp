@@ -17,11 +17,13 @@ constexpr double kTwoPi = 6.283185307179586;
 HilTwins::HilTwins(const HilTwinParams& p, SimWorld& world)
     : p_(p), world_(world), truth_(world.add_truth_subscriber()),
       rad_per_count_(kTwoPi / (p.counts_per_motor_rev * p.gear_ratio)) {
-  int fds[2];
-  if (::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds) != 0)
-    throw std::runtime_error(std::string("HIL CAN bus: socketpair: ") + std::strerror(errno));
-  robot_fd_ = fds[0];
-  drives_ = std::make_unique<Cia402DriveTwin>(fds[1], std::vector<std::uint8_t>{p.left_node, p.right_node});
+  if (p.drive_twins) {
+    int fds[2];
+    if (::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds) != 0)
+      throw std::runtime_error(std::string("HIL CAN bus: socketpair: ") + std::strerror(errno));
+    robot_fd_ = fds[0];
+    drives_ = std::make_unique<Cia402DriveTwin>(fds[1], std::vector<std::uint8_t>{p.left_node, p.right_node});
+  }
   if (!p.mti_link.empty()) {
     mti_ = std::make_unique<MtiTwin>(p.mti_link);
     if (!mti_->ok()) throw std::runtime_error("HIL IMU: cannot create the MTi pty at " + p.mti_link);
@@ -66,19 +68,27 @@ void HilTwins::stop() {
 }
 
 void HilTwins::step(hal::timestamp_ns now) noexcept {
+  if (drives_) step_drives(now);
+  step_imu(now);
+
+  // The scenario's e-stop on its line (an edge only when it changes).
+  const bool pressed = world_.inputs().estop_pressed();
+  lines_.set_input(p_.estop_line, pressed ? p_.estop_pressed_level : !p_.estop_pressed_level);
+}
+
+void HilTwins::step_drives(hal::timestamp_ns now) noexcept {
   // 1. The drives hear the master (RPDOs, SYNC, SDO) and answer.
   drives_->step(now);
 
-  // 2. Their commanded motor velocities drive the simulated base; a drive that is not enabled
-  // holds its wheel (the base model brakes it within its acceleration limit).
+  // 2. The motor speeds the drives' profiles ask for (the target ramped, or a quick stop's ramp
+  // to zero) drive the simulated base.
   const std::uint8_t nodes[2] = {p_.left_node, p_.right_node};
   const int signs[2] = {p_.left_sign, p_.right_sign};
   hal::BaseCommand cmd;
   cmd.timestamp_ns = now;
   cmd.sequence = ++seq_;
-  cmd.enable = drives_->enabled(nodes[0]) && drives_->enabled(nodes[1]);
-  for (int i = 0; i < 2; ++i)
-    cmd.wheel_rate_radps[i] = cmd.enable ? drives_->target_velocity(nodes[i]) * signs[i] * rad_per_count_ : 0.0;
+  cmd.enable = true;
+  for (int i = 0; i < 2; ++i) cmd.wheel_rate_radps[i] = drives_->motor_speed(nodes[i]) * signs[i] * rad_per_count_;
   world_.base().write(cmd);
 
   // 3. The base's encoders become the drives' position actual and velocity actual.
@@ -90,9 +100,11 @@ void HilTwins::step(hal::timestamp_ns now) noexcept {
                           static_cast<std::int32_t>(std::lround(std::isfinite(v) ? v : 0.0)));
     }
   }
+}
 
-  // 4. The IMU sees the true motion at its own rate; the MTi twin streams it at the rate the
-  // driver configured.
+void HilTwins::step_imu(hal::timestamp_ns now) noexcept {
+  // The IMU sees the true motion at its own rate; the MTi twin streams it at the rate the driver
+  // configured.
   if (mti_) {
     GroundTruth gt;
     if (truth_.read(gt)) {
@@ -106,10 +118,6 @@ void HilTwins::step(hal::timestamp_ns now) noexcept {
     while (imu_->read(s) == hal::Status::Ok) imu_sample_ = s;
     mti_->step(now, imu_sample_);
   }
-
-  // 5. The scenario's e-stop on its line (an edge only when it changes).
-  const bool pressed = world_.inputs().estop_pressed();
-  lines_.set_input(p_.estop_line, pressed ? p_.estop_pressed_level : !p_.estop_pressed_level);
 }
 
 }  // namespace robot::sim

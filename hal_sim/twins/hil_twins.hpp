@@ -18,6 +18,7 @@
 namespace robot::sim {
 
 struct HilTwinParams {
+  bool drive_twins = true;  // false: the drives run elsewhere (`robot hil-twins`), the base idles
   std::uint8_t left_node = 1, right_node = 2;
   double counts_per_motor_rev = 4096;
   double gear_ratio = 20;
@@ -48,10 +49,12 @@ class HilTwins {
   void stop();
   void step(hal::timestamp_ns now) noexcept;
 
-  Cia402DriveTwin& drives() { return *drives_; }
+  Cia402DriveTwin* drives() { return drives_.get(); }
   MtiTwin* mti() { return mti_.get(); }
 
  private:
+  void step_drives(hal::timestamp_ns now) noexcept;
+  void step_imu(hal::timestamp_ns now) noexcept;
   HilTwinParams p_;
   SimWorld& world_;
   int robot_fd_ = -1;

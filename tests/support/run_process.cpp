@@ -34,6 +34,32 @@ std::string make_temp_dir(const std::string& tag) {
   return d ? std::string(d) : std::string("/tmp");
 }
 
+int spawn(const std::vector<std::string>& argv, const std::string& err_path) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    FILE* o = std::freopen(err_path.c_str(), "w", stdout);
+    (void)o;
+    ::dup2(STDOUT_FILENO, STDERR_FILENO);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execve(args[0], args.data(), environ);
+    std::fprintf(stderr, "exec %s failed: %s\n", args[0], std::strerror(errno));
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(int pid, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > end) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 ProcessResult run_process(const RunSpec& spec) {
   const std::string dir = make_temp_dir("proc");
   const std::string out_path = dir + "/out", err_path = dir + "/err";

@@ -24,6 +24,10 @@ struct RunSpec {
 };
 
 ProcessResult run_process(const RunSpec& spec);
+// Starts a program in the background (stdout and stderr to err_path); returns its pid or -1.
+int spawn(const std::vector<std::string>& argv, const std::string& err_path);
+// Waits up to timeout_s for pid to end; its exit code, 128 + signal, or -1 if still running.
+int wait_exit(int pid, double timeout_s);
 inline ProcessResult run_args(const std::vector<std::string>& argv) {
   RunSpec s;
   s.argv = argv;

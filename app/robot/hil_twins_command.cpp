@@ -1,0 +1,160 @@
+#include "app/robot/hil_twins_command.hpp"
+
+#include <fcntl.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "drivers/hal/clock.hpp"
+#include "hal_sim/twins/cia402_drive_twin.hpp"
+
+namespace robot::app {
+
+namespace {
+const char* kUsage =
+    "usage: robot hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
+    "  CiA 402 drive twins on a CAN bus served at PATH (UNIX seqpacket, struct can_frame records);\n"
+    "  robotd connects with `canopen.interface: unix:PATH`. --log writes t_ns,node,velocity,statusword,\n"
+    "  nmt_state,communication_losses every 2 ms (monotonic clock). Runs until SIGINT/SIGTERM or S seconds.\n";
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+bool parse_nodes(const std::string& s, std::vector<std::uint8_t>& out) {
+  std::size_t at = 0;
+  while (at <= s.size()) {
+    const std::size_t comma = s.find(',', at);
+    const std::string part = s.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+    char* end = nullptr;
+    const long v = std::strtol(part.c_str(), &end, 10);
+    if (part.empty() || *end || v < 1 || v > 127) return false;
+    out.push_back(static_cast<std::uint8_t>(v));
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return !out.empty();
+}
+
+int listen_at(const std::string& path) {
+  sockaddr_un addr{};
+  if (path.size() >= sizeof addr.sun_path) return -1;
+  const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (fd < 0) return -1;
+  addr.sun_family = AF_UNIX;
+  std::strcpy(addr.sun_path, path.c_str());
+  ::unlink(path.c_str());
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 2) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+}  // namespace
+
+int hil_twins_command(int argc, char** argv) {
+  std::string socket_path, log_path;
+  std::vector<std::uint8_t> nodes;
+  double seconds = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "robot hil-twins: %s needs a value\n%s", a.c_str(), kUsage);
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--socket") {
+      socket_path = value();
+    } else if (a == "--log") {
+      log_path = value();
+    } else if (a == "--nodes") {
+      if (!parse_nodes(value(), nodes)) {
+        std::fprintf(stderr, "robot hil-twins: --nodes: a comma-separated list of node IDs 1..127\n");
+        return 2;
+      }
+    } else if (a == "--seconds") {
+      char* end = nullptr;
+      const std::string v = value();
+      seconds = std::strtod(v.c_str(), &end);
+      if (*end || !(seconds > 0)) {
+        std::fprintf(stderr, "robot hil-twins: --seconds: '%s' is not a positive number\n", v.c_str());
+        return 2;
+      }
+    } else if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else {
+      std::fprintf(stderr, "robot hil-twins: unknown argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  if (socket_path.empty()) {
+    std::fprintf(stderr, "robot hil-twins: --socket PATH is required\n%s", kUsage);
+    return 2;
+  }
+  if (nodes.empty()) nodes = {1, 2};
+  std::FILE* log = nullptr;
+  if (!log_path.empty() && !(log = std::fopen(log_path.c_str(), "w"))) {
+    std::fprintf(stderr, "robot hil-twins: cannot write %s: %s\n", log_path.c_str(), std::strerror(errno));
+    return 2;
+  }
+  const int listener = listen_at(socket_path);
+  if (listener < 0) {
+    std::fprintf(stderr, "robot hil-twins: cannot listen at %s: %s\n", socket_path.c_str(), std::strerror(errno));
+    return 2;
+  }
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  // The twins exist before any master connects, as powered drives do; their first bus is a
+  // closed placeholder until robotd connects.
+  sim::Cia402DriveTwin twins(-1, nodes);
+  if (log) std::fprintf(log, "t_ns,node,velocity,statusword,nmt_state,communication_losses\n");
+  std::fprintf(stderr, "robot hil-twins: drives %zu at %s\n", nodes.size(), socket_path.c_str());
+  hal::MonotonicClock clock;
+  const hal::timestamp_ns start = clock.now();
+  const hal::timestamp_ns end = seconds > 0 ? start + hal::from_seconds(seconds) : INT64_MAX;
+  hal::timestamp_ns next = start, next_log = start;
+  int connections = 0;
+  while (!g_stop.load() && next < end) {
+    // A new master (robotd started or restarted) takes over the bus; the drives keep their state.
+    const int fd = ::accept4(listener, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    if (fd >= 0) {
+      twins.attach(fd);
+      ++connections;
+    }
+    const hal::timestamp_ns now = clock.now();
+    twins.step(now);
+    if (log && now >= next_log) {
+      for (std::uint8_t n : nodes)
+        std::fprintf(log, "%lld,%u,%d,%u,%u,%d\n", static_cast<long long>(now), n, twins.velocity(n), twins.statusword(n),
+                     twins.nmt_state(n), twins.communication_losses(n));
+      std::fflush(log);
+      next_log = now + 2 * hal::kNsPerMs;
+    }
+    next += hal::kNsPerMs;  // 1 kHz
+    timespec ts{static_cast<time_t>(next / hal::kNsPerS), static_cast<long>(next % hal::kNsPerS)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR && !g_stop.load()) {
+    }
+  }
+  ::close(listener);
+  ::unlink(socket_path.c_str());
+  if (log) std::fclose(log);
+  std::fprintf(stderr, "robot hil-twins: stopped after %d connection(s)\n", connections);
+  return 0;
+}
+
+}  // namespace robot::app
