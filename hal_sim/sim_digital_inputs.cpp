@@ -8,6 +8,7 @@ hal::Status SimDigitalInputs::read(hal::DigitalInputs& out) noexcept {
   out.sequence = ++seq_;
   out.estop_pressed = estop_.load(std::memory_order_relaxed);
   out.enable_switch = true;
+  out.reset_button = reset_.load(std::memory_order_relaxed);
   if (out.estop_pressed != last_estop_) counters_.increment(0);
   last_estop_ = out.estop_pressed;
   return hal::Status::Ok;

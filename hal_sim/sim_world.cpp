@@ -16,7 +16,11 @@ void SimWorld::step(hal::timestamp_ns now) noexcept {
   bool pressed = false;
   for (const EStopEvent& e : estop_events_) pressed |= (t >= e.at_s && t < e.at_s + e.duration_s);
   inputs_.set_estop(pressed);
+  bool reset = false;
+  for (const ResetEvent& e : reset_events_) reset |= (t >= e.at_s && t < e.at_s + 0.2);
+  inputs_.set_reset(reset);
   inputs_.set_time(now);
+  base_.set_motor_power(inputs_.motor_enabled());
 
   if (dt > 0) base_.physics_step(now, dt);
   const DiffDriveTruth& bt = base_.truth();

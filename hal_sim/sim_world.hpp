@@ -33,11 +33,17 @@ struct EStopEvent {
   double duration_s = 0;
 };
 
+// An operator pressing the reset button (for 0.2 s) at a scenario time.
+struct ResetEvent {
+  double at_s = 0;
+};
+
 class SimWorld {
  public:
   explicit SimWorld(const SimBaseParams& base);
   void add_sensor(SimSensor& s) { sensors_.push_back(&s); }            // start-up only
   void set_estop_events(const std::vector<EStopEvent>& e) { estop_events_ = e; }  // start-up only
+  void set_reset_events(const std::vector<ResetEvent>& e) { reset_events_ = e; }  // start-up only
   // One physics step ending at `now`.
   void step(hal::timestamp_ns now) noexcept;
 
@@ -52,6 +58,7 @@ class SimWorld {
   SimDigitalInputs inputs_;
   std::vector<SimSensor*> sensors_;
   std::vector<EStopEvent> estop_events_;
+  std::vector<ResetEvent> reset_events_;
   hal::Mailbox<GroundTruth> truth_out_;
   std::deque<hal::Mailbox<GroundTruth>> subscribers_;  // deque: references stay valid
   double last_v_ = 0, last_w_ = 0;

@@ -61,6 +61,7 @@ void read_safety_io(ConfigMap m, DriverSettings& d) {
   s.estop_pressed_level = m.string("estop_pressed_level", s.estop_pressed_level ? "high" : "low", {"low", "high"}) == "high";
   s.motor_enable_line = m.string("motor_enable_line", s.motor_enable_line);
   s.enable_line = m.string("enable_line", s.enable_line);
+  s.reset_line = m.string("reset_line", s.reset_line);
   s.led_line = m.string("led_line", s.led_line);
   s.debounce_ms = m.number("debounce_ms", s.debounce_ms, 0, 1000);
   m.finish();

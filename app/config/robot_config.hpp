@@ -34,6 +34,7 @@ struct SimSettings {
   double physics_rate_hz = 1000;
   sim::SimBaseParams base;  // model and drive behaviour; geometry copied from BaseSettings
   std::vector<sim::EStopEvent> estop_events;
+  std::vector<sim::ResetEvent> reset_events;  // the operator's reset button
 };
 
 struct RobotConfig {

@@ -22,9 +22,12 @@ namespace robot::app {
 namespace {
 const char* kUsage =
     "usage: robot hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
+    "                       [--fault-at S --fault-node N [--fault-code 0x2310] [--fault-hold S]]\n"
     "  CiA 402 drive twins on a CAN bus served at PATH (UNIX seqpacket, struct can_frame records);\n"
     "  robotd connects with `canopen.interface: unix:PATH`. --log writes t_ns,node,velocity,statusword,\n"
-    "  nmt_state,communication_losses every 2 ms (monotonic clock). Runs until SIGINT/SIGTERM or S seconds.\n";
+    "  nmt_state,communication_losses every 2 ms (monotonic clock). Runs until SIGINT/SIGTERM or S seconds.\n"
+    "  --fault-at: node N faults (EMCY code, error register 1) S seconds after the first master connected;\n"
+    "  its cause persists for --fault-hold seconds (default 0: a fault reset clears it at once).\n";
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
@@ -64,6 +67,9 @@ int hil_twins_command(int argc, char** argv) {
   std::string socket_path, log_path;
   std::vector<std::uint8_t> nodes;
   double seconds = 0;
+  double fault_at = -1, fault_hold = 0;
+  int fault_node = 0;
+  unsigned long fault_code = 0x2310;  // over-current
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -90,6 +96,18 @@ int hil_twins_command(int argc, char** argv) {
         std::fprintf(stderr, "robot hil-twins: --seconds: '%s' is not a positive number\n", v.c_str());
         return 2;
       }
+    } else if (a == "--fault-at" || a == "--fault-hold" || a == "--fault-node" || a == "--fault-code") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double d = a == "--fault-code" ? static_cast<double>(std::strtoul(v.c_str(), &end, 0)) : std::strtod(v.c_str(), &end);
+      if (*end || !(d >= 0) || (a == "--fault-node" && (d < 1 || d > 127)) || (a == "--fault-code" && d > 0xFFFF)) {
+        std::fprintf(stderr, "robot hil-twins: %s: '%s' is out of range\n", a.c_str(), v.c_str());
+        return 2;
+      }
+      if (a == "--fault-at") fault_at = d;
+      if (a == "--fault-hold") fault_hold = d;
+      if (a == "--fault-node") fault_node = static_cast<int>(d);
+      if (a == "--fault-code") fault_code = static_cast<unsigned long>(d);
     } else if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
@@ -103,6 +121,10 @@ int hil_twins_command(int argc, char** argv) {
     return 2;
   }
   if (nodes.empty()) nodes = {1, 2};
+  if ((fault_at >= 0) != (fault_node != 0)) {
+    std::fprintf(stderr, "robot hil-twins: --fault-at and --fault-node go together\n");
+    return 2;
+  }
   std::FILE* log = nullptr;
   if (!log_path.empty() && !(log = std::fopen(log_path.c_str(), "w"))) {
     std::fprintf(stderr, "robot hil-twins: cannot write %s: %s\n", log_path.c_str(), std::strerror(errno));
@@ -129,14 +151,30 @@ int hil_twins_command(int argc, char** argv) {
   const hal::timestamp_ns end = seconds > 0 ? start + hal::from_seconds(seconds) : INT64_MAX;
   hal::timestamp_ns next = start, next_log = start;
   int connections = 0;
+  hal::timestamp_ns first_connection = -1;
+  enum class Fault { Pending, Held, Done } fault = fault_at >= 0 ? Fault::Pending : Fault::Done;
   while (!g_stop.load() && next < end) {
     // A new master (robotd started or restarted) takes over the bus; the drives keep their state.
     const int fd = ::accept4(listener, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd >= 0) {
       twins.attach(fd);
       ++connections;
+      if (first_connection < 0) first_connection = clock.now();
     }
     const hal::timestamp_ns now = clock.now();
+    if (fault != Fault::Done && first_connection >= 0) {
+      const double t = hal::to_seconds(now - first_connection);
+      const auto node = static_cast<std::uint8_t>(fault_node);
+      if (fault == Fault::Pending && t >= fault_at) {
+        twins.inject_fault(node, static_cast<std::uint16_t>(fault_code), /*held=*/true);
+        std::fprintf(stderr, "robot hil-twins: node %d faulted (EMCY 0x%04lx) at %.2f s\n", fault_node, fault_code, t);
+        fault = Fault::Held;
+      }
+      if (fault == Fault::Held && t >= fault_at + fault_hold) {
+        twins.release_fault(node);
+        fault = Fault::Done;
+      }
+    }
     twins.step(now);
     if (log && now >= next_log) {
       for (std::uint8_t n : nodes)

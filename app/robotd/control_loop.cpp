@@ -7,7 +7,7 @@ namespace robot::app {
 
 ControlLoop::ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& wheels_in,
                          hal::Mailbox<hal::BaseCommand>& commands_out, hal::Mailbox<ControlSnapshot>& snapshot_out,
-                         hal::DigitalInputDevice* inputs)
+                         hal::DigitalInputDevice* inputs, const std::atomic<std::uint32_t>* external_resets)
     : period_s_(1.0 / cfg.control_loop.rate_hz),
       // Five base I/O periods without a reading: the feedback is stale and the robot must stop.
       wheel_timeout_ns_(5 * hal::period_from_rate_hz(cfg.base_io_loop.rate_hz)),
@@ -15,6 +15,7 @@ ControlLoop::ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& 
       commands_out_(commands_out),
       snapshot_out_(snapshot_out),
       inputs_(inputs),
+      external_resets_(external_resets),
       kinematics_(cfg.base.wheel_radius_m, cfg.base.wheel_separation_m, cfg.base.max_wheel_rate_radps) {
   odometry_.configure(cfg.odometry);
   const auto& start = cfg.sim.base.start;
@@ -38,11 +39,23 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   if (stale && !wheel_stale_ && last_wheel_ns_ >= 0) ++wheel_timeouts_;
   wheel_stale_ = stale;
 
+  bool line_request = false;
   if (inputs_) {
     hal::DigitalInputs di;
-    // A failed read is treated as a pressed e-stop: the input's silence is not permission to drive.
-    estop_ = inputs_->read(di) == hal::Status::Ok ? di.estop_pressed : true;
+    // A failed read is treated as a pressed e-stop and a switched-off enable: the input's silence
+    // is not permission to drive. Nor is it a reset: edges count only between two good readings.
+    if (inputs_->read(di) == hal::Status::Ok) {
+      estop_ = di.estop_pressed;
+      enable_switch_ = di.enable_switch;
+      line_request = (di.reset_button && !last_reset_button_) || (di.enable_switch && !last_enable_switch_);
+      last_reset_button_ = di.reset_button;
+      last_enable_switch_ = di.enable_switch;
+    } else {
+      estop_ = true;
+      enable_switch_ = false;
+    }
   }
+  handle_resets(now, line_request);
 
   // 2. Decide.
   const control::OdometryEstimate& od = odometry_.estimate();
@@ -58,7 +71,11 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   // 3. Guard and actuate.
   safety_.on_command(cmd, now);
   control::SafetyOutput out = safety_.step(now, estop_, wheel_fault_);
-  if (stale) {  // no feedback: hold still, but do not latch; it resumes when readings return
+  const bool latched = out.state == control::SafetyState::EStopLatched || out.state == control::SafetyState::DriveFaultLatched;
+  drive_motor_enable(latched);
+  if (stale || !enable_switch_ || !motor_enable_) {
+    // No feedback, the enable switch off, or no motor power: hold still, without latching; it
+    // resumes when the feedback, the switch or the power returns.
     out.enable = false;
     out.command = {};
   }
@@ -72,6 +89,7 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   bc.wheel_rate_radps[hal::kLeft] = out.enable ? wheels.left_radps : 0.0;
   bc.wheel_rate_radps[hal::kRight] = out.enable ? wheels.right_radps : 0.0;
   bc.enable = out.enable;
+  bc.fault_reset = fault_reset_seq_;
   commands_out_.publish(bc);
 
   ControlSnapshot snap;
@@ -94,8 +112,68 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   snap.mission_done_ns = mission_done_ns_;
   snap.wheel_feedback_timeouts = wheel_timeouts_;
   snap.odometry_rejected_steps = odometry_.rejected_steps();
+  snap.resets_requested = resets_requested_;
+  snap.resets_accepted = resets_accepted_;
+  snap.resets_refused = resets_refused_;
+  snap.last_reset_refusal = last_refusal_;
+  snap.external_resets_done = external_done_;
+  snap.motor_enable = motor_enable_;
+  snap.motor_enable_drops = motor_enable_drops_;
+  snap.enable_switch = enable_switch_;
   snapshot_out_.publish(snap);
   if (feed_) feed_->try_push(snap);
+}
+
+void ControlLoop::handle_resets(hal::timestamp_ns now, bool line_request) noexcept {
+  // A request is an edge, never a level: holding the button (or a stuck line) asks once.
+  bool requested = line_request;
+  if (external_resets_) {
+    const std::uint32_t n = external_resets_->load(std::memory_order_acquire);
+    if (n != external_seen_) {
+      external_seen_ = n;
+      external_pending_ = n;
+      requested = true;
+    }
+  }
+  if (requested) {
+    ++resets_requested_;
+    ++fault_reset_seq_;  // the drives clear their latch if its cause has gone
+    reset_pending_ = true;
+    reset_deadline_ = now + hal::kNsPerS;
+  }
+  if (!reset_pending_) return;
+  // The drives' answer takes a base I/O cycle or two to come back in the wheel state: keep asking
+  // the supervisor until both agree or the second is over.
+  if (safety_.request_reset(estop_, wheel_fault_)) {
+    ++resets_accepted_;
+    last_refusal_ = "";
+  } else if (now >= reset_deadline_) {
+    ++resets_refused_;
+    last_refusal_ = estop_ ? "estop_pressed" : "drive_fault";
+  } else {
+    return;
+  }
+  reset_pending_ = false;
+  external_done_ = external_pending_;
+}
+
+void ControlLoop::drive_motor_enable(bool latched) noexcept {
+  const bool want = !estop_ && !latched && enable_switch_;
+  if (motor_enable_known_ && want == motor_enable_) return;
+  if (!inputs_) {
+    motor_enable_ = want;
+    motor_enable_known_ = true;
+    return;
+  }
+  // Written on a change only (a line write is a system call); retried next cycle if it failed.
+  if (inputs_->set_motor_enable(want) != hal::Status::Ok) {
+    motor_enable_known_ = false;
+    if (!want) motor_enable_ = false;  // count the drop as done: the loop holds the base still anyway
+    return;
+  }
+  if (motor_enable_ && !want) ++motor_enable_drops_;
+  motor_enable_ = want;
+  motor_enable_known_ = true;
 }
 
 }  // namespace robot::app

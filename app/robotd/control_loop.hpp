@@ -1,6 +1,12 @@
 #pragma once
 // The control loop body: wheel odometry -> waypoint mission -> unicycle controller -> safety
 // supervisor -> diff-drive kinematics -> base command. Everything is allocated in the constructor.
+// It owns the operator reset: a rising edge of the reset button or of the enable switch, or an
+// external request (`robot reset`, SIGUSR1) asks the drives to clear their latched faults and the
+// supervisor to clear its latch, each only if its cause has gone (tried for a second, then refused).
+// The motor-enable output is off while the e-stop is pressed, a latch holds or the enable switch
+// is off, and comes back only after the reset.
+#include <atomic>
 #include <cstdint>
 
 #include "app/config/robot_config.hpp"
@@ -23,7 +29,7 @@ class ControlLoop final : public runtime::LoopBody {
  public:
   ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& wheels_in,
               hal::Mailbox<hal::BaseCommand>& commands_out, hal::Mailbox<ControlSnapshot>& snapshot_out,
-              hal::DigitalInputDevice* inputs);
+              hal::DigitalInputDevice* inputs, const std::atomic<std::uint32_t>* external_resets = nullptr);
   void step(hal::timestamp_ns now) noexcept override;
 
   const control::WheelOdometry& odometry() const { return odometry_; }
@@ -32,12 +38,15 @@ class ControlLoop final : public runtime::LoopBody {
   void set_recording_feed(hal::SpscQueue<ControlSnapshot, 512>* q) { feed_ = q; }
 
  private:
+  void handle_resets(hal::timestamp_ns now, bool line_request) noexcept;
+  void drive_motor_enable(bool latched) noexcept;
   double period_s_;
   hal::duration_ns wheel_timeout_ns_;
   hal::Mailbox<hal::WheelState>& wheels_in_;
   hal::Mailbox<hal::BaseCommand>& commands_out_;
   hal::Mailbox<ControlSnapshot>& snapshot_out_;
   hal::DigitalInputDevice* inputs_;
+  const std::atomic<std::uint32_t>* external_resets_;
 
   control::DiffDriveKinematics kinematics_;
   control::WheelOdometry odometry_;
@@ -49,6 +58,15 @@ class ControlLoop final : public runtime::LoopBody {
   hal::timestamp_ns last_wheel_ns_ = -1;
   bool wheel_fault_ = false;
   bool estop_ = false;
+  bool enable_switch_ = true, last_enable_switch_ = true, last_reset_button_ = false;
+  std::uint32_t external_seen_ = 0, external_done_ = 0, external_pending_ = 0;
+  std::uint32_t fault_reset_seq_ = 0;
+  bool reset_pending_ = false;
+  hal::timestamp_ns reset_deadline_ = 0;
+  std::uint64_t resets_requested_ = 0, resets_accepted_ = 0, resets_refused_ = 0;
+  const char* last_refusal_ = "";
+  bool motor_enable_ = false, motor_enable_known_ = false;
+  std::uint64_t motor_enable_drops_ = 0;
   std::uint32_t seq_ = 0;
   std::uint64_t cycle_ = 0;
   std::uint64_t wheel_timeouts_ = 0;

@@ -22,6 +22,7 @@ void HousekeepingLoop::step(hal::timestamp_ns now) noexcept {
     next_watchdog_ns_ = now + hal::from_seconds(opt_.watchdog_check_s);
   }
   snapshots_.read(snap_);
+  if (reset_server_) reset_server_->poll(now, snap_, *reset_requests_);
   if (truth_in_ && truth_in_->read(truth_)) has_truth_ = true;
 
   TrajectorySample s;

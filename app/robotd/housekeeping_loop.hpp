@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/robotd/loop_messages.hpp"
+#include "app/robotd/operator_reset_server.hpp"
 #include "app/robotd/sd_notify.hpp"
 #include "app/robotd/trajectory_log.hpp"
 #include "app/runtime/loop_body.hpp"
@@ -26,6 +27,11 @@ class HousekeepingLoop final : public runtime::LoopBody {
   HousekeepingLoop(const HousekeepingOptions& opt, hal::Mailbox<ControlSnapshot>& snapshots,
                    hal::Mailbox<sim::GroundTruth>* truth, TrajectoryLog& log, SdNotifier& notifier);
   void watch(runtime::LoopRunner& r) { watched_.push_back({&r, 0}); }  // start-up only
+  // Serve `robot reset` on this socket, counting requests into `requests` (start-up only).
+  void serve_resets(OperatorResetServer* server, std::atomic<std::uint32_t>* requests) {
+    reset_server_ = server;
+    reset_requests_ = requests;
+  }
   void step(hal::timestamp_ns now) noexcept override;
   // Prints the final status line (and a newline on a TTY).
   void finish_status() noexcept;
@@ -60,6 +66,8 @@ class HousekeepingLoop final : public runtime::LoopBody {
   double rss_mb_sample_ = -1.0;
   double rss_mb_latest_ = -1.0;
   std::uint64_t stalls_ = 0;
+  OperatorResetServer* reset_server_ = nullptr;
+  std::atomic<std::uint32_t>* reset_requests_ = nullptr;
 };
 
 }  // namespace robot::app

@@ -28,6 +28,13 @@ struct ControlSnapshot {
   hal::timestamp_ns mission_done_ns = 0;
   std::uint64_t wheel_feedback_timeouts = 0;
   std::uint64_t odometry_rejected_steps = 0;
+  // Operator resets (reset input, `robot reset`, SIGUSR1) and the motor-enable output.
+  std::uint64_t resets_requested = 0, resets_accepted = 0, resets_refused = 0;
+  const char* last_reset_refusal = "";  // why the last refused reset was refused (a literal)
+  std::uint32_t external_resets_done = 0;  // the external request count the loop has finished with
+  bool motor_enable = false;
+  std::uint64_t motor_enable_drops = 0;
+  bool enable_switch = true;
 };
 
 }  // namespace robot::app

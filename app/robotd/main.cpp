@@ -33,6 +33,9 @@ const char* kUsage =
     "  --report DIR      write DIR/report.json and DIR/trajectory.png\n"
     "  --realtime        run the simulation on the wall clock with real threads\n"
     "  --quiet           no live status line\n"
+    "  --control-socket PATH  where `robot reset` reaches this robotd (default with --config:\n"
+    "                    $RUNTIME_DIRECTORY/control.sock, $XDG_RUNTIME_DIR/robotd.sock or /tmp/robotd-UID.sock)\n"
+    "  SIGUSR1           operator reset request, as `robot reset`\n"
     "exit: 0 ok, 1 runtime fault, 2 configuration error\n";
 
 struct Args {
@@ -47,6 +50,7 @@ struct Args {
   std::string replay_file;
   bool realtime = false;
   bool quiet = false;
+  std::string control_socket;
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
@@ -95,6 +99,8 @@ Args parse_args(int argc, char** argv) {
       a.realtime = true;
     } else if (arg == "--quiet") {
       a.quiet = true;
+    } else if (arg == "--control-socket") {
+      a.control_socket = next("--control-socket");
     } else {
       usage_error("unknown argument '" + arg + "'");
     }
@@ -184,6 +190,13 @@ int main(int argc, char** argv) {
     if (!dev_err.empty()) {
       std::fprintf(stderr, "robotd: device start-up failed: %s\n", dev_err.c_str());
       return kExitRuntime;
+    }
+    // The reset channel: on a robot (or HIL) by default; in a simulation only when asked for.
+    const std::string control_socket =
+        !args.control_socket.empty() ? args.control_socket : (args.sim ? std::string() : robot::app::default_control_socket_path());
+    if (!control_socket.empty()) {
+      const std::string err = sys.open_control_socket(control_socket);
+      if (!err.empty()) std::fprintf(stderr, "robotd: warning: %s; `robot reset` cannot reach this robotd (SIGUSR1 still resets)\n", err.c_str());
     }
     std::fprintf(stderr, "robotd: %s '%s' scenario '%s' seed %llu, %s\n", args.sim ? "simulating" : "running",
                  cfg.robot_name.c_str(), cfg.scenario.c_str(), static_cast<unsigned long long>(cfg.sim.seed),

@@ -32,6 +32,7 @@ sim::HilTwinParams hil_params(const RobotConfig& cfg) {
   p.estop_pressed_level = d.safety_io.estop_pressed_level;
   p.motor_enable_line = d.safety_io.motor_enable_line;
   p.enable_line = d.safety_io.enable_line;
+  p.reset_line = d.safety_io.reset_line;
   p.led_line = d.safety_io.led_line;
   return p;
 }
@@ -97,7 +98,6 @@ std::string RobotDevices::start() {
     if (s == hal::Status::Ok) s = dev->activate();
     if (s != hal::Status::Ok) return std::string(dev->name()) + ": " + hal::to_string(s);
   }
-  if (safety_io_) safety_io_->set_motor_enable(true);  // refused by the driver while the e-stop is pressed
   return {};
 }
 

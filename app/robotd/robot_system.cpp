@@ -11,6 +11,7 @@
 #include "app/report/process_memory.hpp"
 #include "app/runtime/lockstep_executor.hpp"
 #include "app/runtime/realtime_executor.hpp"
+#include "app/robotd/stop_signals.hpp"
 #include "app/runtime/thread_setup.hpp"
 
 namespace robot::app {
@@ -43,6 +44,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
     : cfg_(cfg), opt_(opt), trajectory_(trajectory_capacity(cfg, opt)) {
   world_ = std::make_unique<sim::SimWorld>(cfg_.sim.base);
   world_->set_estop_events(cfg_.sim.estop_events);
+  world_->set_reset_events(cfg_.sim.reset_events);
   sensors_ = std::make_unique<SimSensorSuite>(cfg_, *world_);
 
   // Drivers read time through a Clock: the simulated one in lockstep, the monotonic one otherwise.
@@ -51,7 +53,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
 
   physics_ = std::make_unique<SimPhysicsLoop>(*world_);
   base_io_ = std::make_unique<BaseIoLoop>(devices_->base(), wheels_, commands_, cfg_.safety.command_timeout_s);
-  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, &devices_->inputs());
+  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, &devices_->inputs(), &operator_reset_requests());
   HousekeepingOptions hk;
   hk.print_status = opt_.print_status;
   hk.status_is_tty = isatty(STDOUT_FILENO) != 0;
@@ -151,6 +153,12 @@ std::string RobotSystem::start_devices() {
   rc.realtime_critical = false;
   recorder_runner_ = std::make_unique<runtime::LoopRunner>(*recorder_, rc);
   return {};
+}
+
+std::string RobotSystem::open_control_socket(const std::string& path) {
+  const std::string err = reset_server_.open(path);
+  if (err.empty()) housekeeping_->serve_resets(&reset_server_, &operator_reset_requests());
+  return err;
 }
 
 std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {

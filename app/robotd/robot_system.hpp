@@ -59,6 +59,9 @@ class RobotSystem {
 
   // Brings the devices up (and opens the recording); returns an empty string or what failed.
   std::string start_devices();
+  // Serves `robot reset` at path; empty string or why not (the robot runs without it then).
+  std::string open_control_socket(const std::string& path);
+  const std::string& control_socket() const { return reset_server_.path(); }
   // Runs until the duration ends, the mission ends (lockstep without duration) or `signal_stop`.
   RunOutcome run(const std::atomic<bool>& signal_stop);
   // Lockstep only, for tools that look at the robot between steps: advances sim time by `seconds`.
@@ -110,6 +113,7 @@ class RobotSystem {
   hal::Mailbox<hal::ImuSample> imu_samples_;
   TrajectoryLog trajectory_;
   SdNotifier notifier_;
+  OperatorResetServer reset_server_;
   std::unique_ptr<SimPhysicsLoop> physics_;
   std::unique_ptr<BaseIoLoop> base_io_;
   std::unique_ptr<ControlLoop> control_;

@@ -155,6 +155,13 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   j.value("drive_faults", snap.safety.drive_faults);
   j.value("clamped_commands", snap.safety.clamped);
   j.value("wheel_feedback_timeouts", snap.wheel_feedback_timeouts);
+  j.value("resets_requested", snap.resets_requested);
+  j.value("resets_accepted", snap.resets_accepted);
+  j.value("resets_refused", snap.resets_refused);
+  j.value("last_reset_refusal", snap.last_reset_refusal);
+  j.value("motor_enable", snap.motor_enable);
+  j.value("motor_enable_drops", snap.motor_enable_drops);
+  j.value("enable_switch", snap.enable_switch);
   j.end_object();
 
   j.begin_object("base_io");

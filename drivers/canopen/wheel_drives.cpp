@@ -325,7 +325,9 @@ hal::Status WheelDrives::read(hal::WheelState& out) noexcept {
     out.position_rad[i] = static_cast<double>(drives_[i].unwrapped) * rad_per_count * drives_[i].sign;
     out.velocity_radps[i] = static_cast<double>(drives_[i].velocity) * rad_per_count * drives_[i].sign;
   }
-  out.fault = fault_;
+  // A drive still in Fault while its reset is under way is a fault too: nothing above may enable
+  // the base until both drives are out of it.
+  out.fault = fault_ || drives_[0].in_fault || drives_[1].in_fault;
   return hal::Status::Ok;
 }
 

@@ -5,6 +5,7 @@ namespace robot::drivers::gpio {
 hal::Status SafetyIo::configure() noexcept {
   hal::Status s = lines_.request_input(p_.estop_line.c_str(), estop_);
   if (s == hal::Status::Ok && !p_.enable_line.empty()) s = lines_.request_input(p_.enable_line.c_str(), enable_);
+  if (s == hal::Status::Ok && !p_.reset_line.empty()) s = lines_.request_input(p_.reset_line.c_str(), reset_);
   if (s == hal::Status::Ok) s = lines_.request_output(p_.motor_enable_line.c_str(), false, motor_);  // motors off
   if (s == hal::Status::Ok && !p_.led_line.empty()) s = lines_.request_output(p_.led_line.c_str(), false, led_);
   if (s != hal::Status::Ok) {
@@ -21,6 +22,7 @@ hal::Status SafetyIo::configure() noexcept {
 
 void SafetyIo::on_deactivate() noexcept {
   if (motor_ >= 0) lines_.set(motor_, false);
+  motor_on_ = false;
 }
 
 hal::Status SafetyIo::read(hal::DigitalInputs& out) noexcept {
@@ -51,12 +53,18 @@ hal::Status SafetyIo::read(hal::DigitalInputs& out) noexcept {
   bool en = true;
   if (enable_ >= 0 && lines_.get(enable_, en) != hal::Status::Ok) en = false;
   out.enable_switch = en;
+  bool reset = false;
+  if (reset_ >= 0 && lines_.get(reset_, reset) != hal::Status::Ok) reset = false;  // unreadable: no request
+  out.reset_button = reset;
   return hal::Status::Ok;
 }
 
 hal::Status SafetyIo::set_motor_enable(bool on) noexcept {
   if (!active()) return hal::Status::NotConfigured;
-  return lines_.set(motor_, on && !pressed_);  // never enable the motors while the e-stop is pressed
+  const bool want = on && !pressed_;  // never enable the motors while the e-stop is pressed
+  const hal::Status s = lines_.set(motor_, want);
+  if (s == hal::Status::Ok) motor_on_ = want;
+  return s;
 }
 
 hal::Status SafetyIo::set_led(bool on) noexcept {

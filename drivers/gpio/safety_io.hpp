@@ -18,7 +18,8 @@ namespace robot::drivers::gpio {
 struct SafetyIoParams {
   std::string estop_line = "ESTOP";
   bool estop_pressed_level = false;  // normally-closed e-stop chain: pressed (or cut wire) reads low
-  std::string enable_line;           // optional
+  std::string enable_line;           // optional maintained enable switch; its rising edge is a reset request
+  std::string reset_line;            // optional momentary reset button (active high)
   std::string motor_enable_line = "MOTOR_EN";
   std::string led_line;              // optional
   double debounce_ms = 20;
@@ -33,7 +34,8 @@ class SafetyIo final : public hal::DeviceBase<hal::DigitalInputDevice> {
   std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
   hal::Status read(hal::DigitalInputs& out) noexcept override;
 
-  hal::Status set_motor_enable(bool on) noexcept;
+  hal::Status set_motor_enable(bool on) noexcept override;
+  bool motor_enabled() const { return motor_on_; }
   hal::Status set_led(bool on) noexcept;
 
  private:
@@ -41,7 +43,8 @@ class SafetyIo final : public hal::DeviceBase<hal::DigitalInputDevice> {
   SafetyIoParams p_;
   GpioLines& lines_;
   const hal::Clock& clock_;
-  int estop_ = -1, enable_ = -1, motor_ = -1, led_ = -1;
+  int estop_ = -1, enable_ = -1, reset_ = -1, motor_ = -1, led_ = -1;
+  bool motor_on_ = false;
   bool raw_pressed_ = true, pressed_ = true;  // until the line has been read: pressed
   hal::timestamp_ns released_since_ = 0;
   std::uint32_t seq_ = 0;

@@ -51,9 +51,12 @@ class ImuDevice : public Device {
   virtual Status read(ImuSample& out) noexcept = 0;
 };
 
+// The safety lines: debounced inputs in, the motor-enable (power) output out.
 class DigitalInputDevice : public Device {
  public:
   virtual Status read(DigitalInputs& out) noexcept = 0;
+  // Switches the motors' power (the enable of the drives' power stage, or a contactor).
+  virtual Status set_motor_enable(bool on) noexcept = 0;
 };
 
 }  // namespace robot::hal

@@ -11,7 +11,8 @@ struct DigitalInputs {
   std::uint32_t sequence = 0;
   std::uint16_t device_id = 0;
   bool estop_pressed = false;
-  bool enable_switch = true;
+  bool enable_switch = true;   // a maintained enable (key) switch; low: the robot may not drive
+  bool reset_button = false;   // a momentary operator reset button, as it is now
 };
 
 }  // namespace robot::hal

@@ -33,6 +33,7 @@ HilTwins::HilTwins(const HilTwinParams& p, SimWorld& world)
   lines_.add_line(p.estop_line, !p.estop_pressed_level);
   if (!p.motor_enable_line.empty()) lines_.add_line(p.motor_enable_line);
   if (!p.enable_line.empty()) lines_.add_line(p.enable_line, true);
+  if (!p.reset_line.empty()) lines_.add_line(p.reset_line);
   if (!p.led_line.empty()) lines_.add_line(p.led_line);
 }
 
@@ -71,9 +72,12 @@ void HilTwins::step(hal::timestamp_ns now) noexcept {
   if (drives_) step_drives(now);
   step_imu(now);
 
-  // The scenario's e-stop on its line (an edge only when it changes).
+  // The scenario's e-stop and reset button on their lines (an edge only when they change); the
+  // motor-enable output powers the simulated motors, as the contactor does on the robot.
   const bool pressed = world_.inputs().estop_pressed();
   lines_.set_input(p_.estop_line, pressed ? p_.estop_pressed_level : !p_.estop_pressed_level);
+  if (!p_.reset_line.empty()) lines_.set_input(p_.reset_line, world_.inputs().reset_pressed());
+  if (!p_.motor_enable_line.empty()) world_.inputs().set_motor_enable(lines_.output_level(p_.motor_enable_line));
 }
 
 void HilTwins::step_drives(hal::timestamp_ns now) noexcept {

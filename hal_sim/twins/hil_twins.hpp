@@ -29,7 +29,7 @@ struct HilTwinParams {
   std::string estop_line = "ESTOP";
   bool estop_pressed_level = false;
   std::string motor_enable_line = "MOTOR_EN";
-  std::string enable_line, led_line;  // optional
+  std::string enable_line, reset_line, led_line;  // optional
 };
 
 class HilTwins {

@@ -17,57 +17,21 @@
 #include <thread>
 #include <vector>
 
-#include "tests/support/run_process.hpp"
+#include "tests/support/twin_log.hpp"
 
-namespace {
-long long monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
+using namespace robot::test;
 
-struct Row {
-  long long t_ns;
-  int node;
-  double velocity;
-  int losses;
-};
-
-std::vector<Row> read_log(const std::string& path) {
-  std::vector<Row> rows;
-  std::istringstream in(robot::test::read_file(path));
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    Row r{};
-    int sw = 0, nmt = 0;
-    if (std::sscanf(line.c_str(), "%lld,%d,%lf,%d,%d,%d", &r.t_ns, &r.node, &r.velocity, &sw, &nmt, &r.losses) == 6) rows.push_back(r);
-  }
-  return rows;
-}
-
-bool exists(const std::string& p) {
-  struct stat st {};
-  return ::stat(p.c_str(), &st) == 0;
-}
-
-// Wheel 0.5 m/s on 0.1 m wheels: 5 rad/s x gear 20 x 4096 counts / 2 pi.
-constexpr double kHalfMetrePerSecond = 5.0 * 20.0 * 4096.0 / (2 * M_PI);
-}  // namespace
 
 TEST(RobotdFailSafe, DrivesStopByThemselvesWhenRobotdIsKilled) {
   const std::string dir = robot::test::make_temp_dir("failsafe");
   const std::string sock = dir + "/can.sock", log = dir + "/twins.csv";
-  std::string cfg = robot::test::read_file(ROBOT_SOURCE_DIR "/app/config/hil.yaml");
-  const std::string from = "interface: can0";
-  ASSERT_NE(cfg.find(from), std::string::npos);
-  cfg.replace(cfg.find(from), from.size(), "interface: unix:" + sock);
+  const std::string cfg = robot_file_with_external_drives(sock);
+  ASSERT_FALSE(cfg.empty());
   robot::test::write_file(dir + "/robot.yaml", cfg);
 
   const int twins = robot::test::spawn({ROBOT_BIN, "hil-twins", "--socket", sock, "--log", log, "--seconds", "60"}, dir + "/twins.err");
   ASSERT_GT(twins, 0);
-  for (int i = 0; i < 200 && !exists(sock); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_TRUE(exists(sock)) << robot::test::read_file(dir + "/twins.err");
+  ASSERT_TRUE(wait_for_file(sock, 2)) << robot::test::read_file(dir + "/twins.err");
   const int robotd = robot::test::spawn({ROBOTD_BIN, "--config", dir + "/robot.yaml", "--duration", "30", "--quiet"}, dir + "/robotd.err");
   ASSERT_GT(robotd, 0);
 
@@ -75,11 +39,11 @@ TEST(RobotdFailSafe, DrivesStopByThemselvesWhenRobotdIsKilled) {
   bool cruising = false;
   for (int i = 0; i < 1500 && !cruising; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    const std::vector<Row> rows = read_log(log);
+    const std::vector<TwinRow> rows = read_twin_log(log);
     double v[3] = {0, 0, 0};
     for (auto it = rows.rbegin(); it != rows.rend() && it - rows.rbegin() < 2; ++it)
       if (it->node >= 1 && it->node <= 2) v[it->node] = std::fabs(it->velocity);
-    cruising = v[1] >= kHalfMetrePerSecond && v[2] >= kHalfMetrePerSecond;
+    cruising = v[1] >= kHalfMetrePerSecondCounts && v[2] >= kHalfMetrePerSecondCounts;
   }
   if (!cruising) {
     ::kill(robotd, SIGKILL);
@@ -94,10 +58,10 @@ TEST(RobotdFailSafe, DrivesStopByThemselvesWhenRobotdIsKilled) {
   EXPECT_EQ(robot::test::wait_exit(twins, 5), 0) << robot::test::read_file(dir + "/twins.err");
 
   // The first log time after the kill at which both motors stand still, and stay still.
-  const std::vector<Row> rows = read_log(log);
+  const std::vector<TwinRow> rows = read_twin_log(log);
   long long still_since[3] = {-1, -1, -1};
   int losses[3] = {0, 0, 0};
-  for (const Row& r : rows) {
+  for (const TwinRow& r : rows) {
     if (r.node < 1 || r.node > 2 || r.t_ns < killed_ns) continue;
     if (r.velocity == 0) {
       if (still_since[r.node] < 0) still_since[r.node] = r.t_ns;
