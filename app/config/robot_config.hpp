@@ -59,8 +59,13 @@ struct RobotConfig {
   sim::WorldSpec world;      // from the scenario
 };
 
-// Loads and validates a robot file. Throws ConfigError naming file, line and key.
+// Loads and validates a robot file. Throws ConfigError naming file, line and key. A file with
+// real drives (base.driver cia402) must also name a real driver for every device it uses (the
+// safety lines among them) and may not enable a simulated sensor unless it is a HIL file.
 RobotConfig load_robot_config(const std::string& file);
+
+// A robot file for the real robot: real drives, not a HIL run. Nothing simulated runs then.
+inline bool runs_on_hardware(const RobotConfig& cfg) { return cfg.base.driver != "sim" && !cfg.drivers.hil; }
 
 // Applies a scenario file (mission and sim sections) over a loaded config.
 void apply_scenario(RobotConfig& cfg, const std::string& scenario_file);

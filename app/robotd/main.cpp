@@ -153,6 +153,13 @@ int main(int argc, char** argv) {
       cfg = robot::app::load_sim_config(args.scenario);
     } else {
       cfg = robot::app::load_robot_file(args.config_file);
+      if (cfg.base.driver == "sim" && !cfg.drivers.hil) {
+        std::fprintf(stderr,
+                     "robotd: configuration error: %s: base.driver: 'sim' is the simulated base; --config runs a real robot "
+                     "(every device with a real driver, or hil.enabled). Run a simulated robot with `robotd --sim`.\n",
+                     args.config_file.c_str());
+        return kExitConfig;
+      }
     }
     if (args.have_seed) {
       cfg.sim.seed = args.seed;

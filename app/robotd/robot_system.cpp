@@ -58,10 +58,12 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   hk.print_status = opt_.print_status;
   hk.status_is_tty = isatty(STDOUT_FILENO) != 0;
   hk.watchdog_check_s = cfg_.watchdog_check_s;
-  housekeeping_ = std::make_unique<HousekeepingLoop>(hk, snapshots_, &world_->ground_truth(), trajectory_, notifier_);
+  // On the real robot the simulator does not run: no physics loop, no ground truth.
+  const bool simulated = !runs_on_hardware(cfg_);
+  housekeeping_ = std::make_unique<HousekeepingLoop>(hk, snapshots_, simulated ? &world_->ground_truth() : nullptr, trajectory_, notifier_);
 
   LoopSettings physics_settings{cfg_.sim.physics_rate_hz, cfg_.base_io_loop.priority, -1};
-  physics_runner_ = std::make_unique<runtime::LoopRunner>(*physics_, loop_config("sim_physics", physics_settings, false));
+  if (simulated) physics_runner_ = std::make_unique<runtime::LoopRunner>(*physics_, loop_config("sim_physics", physics_settings, false));
   base_io_runner_ = std::make_unique<runtime::LoopRunner>(*base_io_, loop_config("base_io", cfg_.base_io_loop, true));
   control_runner_ = std::make_unique<runtime::LoopRunner>(*control_, loop_config("control", cfg_.control_loop, true));
   housekeeping_runner_ =
@@ -155,6 +157,12 @@ std::string RobotSystem::start_devices() {
   return {};
 }
 
+std::vector<const runtime::LoopRunner*> RobotSystem::loops() const {
+  std::vector<const runtime::LoopRunner*> r;
+  for (runtime::LoopRunner* l : const_cast<RobotSystem*>(this)->all_runners()) r.push_back(l);
+  return r;
+}
+
 std::string RobotSystem::open_control_socket(const std::string& path) {
   const std::string err = reset_server_.open(path);
   if (err.empty()) housekeeping_->serve_resets(&reset_server_, &operator_reset_requests());
@@ -163,7 +171,8 @@ std::string RobotSystem::open_control_socket(const std::string& path) {
 
 std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
   // Order = order at equal timestamps in lockstep: the world moves, sensors see it, the robot reacts.
-  std::vector<runtime::LoopRunner*> r = {physics_runner_.get()};
+  std::vector<runtime::LoopRunner*> r;
+  if (physics_runner_) r.push_back(physics_runner_.get());
   if (hil_runner_) r.push_back(hil_runner_.get());
   for (runtime::LoopRunner* s : sensors_->runners()) r.push_back(s);
   if (imu_runner_) r.push_back(imu_runner_.get());

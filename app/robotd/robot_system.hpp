@@ -74,7 +74,9 @@ class RobotSystem {
   const RunOptions& options() const { return opt_; }
   const runtime::LoopRunner& control_runner() const { return *control_runner_; }
   const runtime::LoopRunner& base_io_runner() const { return *base_io_runner_; }
-  const runtime::LoopRunner& physics_runner() const { return *physics_runner_; }
+  const runtime::LoopRunner* physics_runner() const { return physics_runner_.get(); }  // null on the robot
+  // Every loop that runs, in lockstep order (what report.json lists).
+  std::vector<const runtime::LoopRunner*> loops() const;
   const runtime::LoopRunner& housekeeping_runner() const { return *housekeeping_runner_; }
   const HousekeepingLoop& housekeeping() const { return *housekeeping_; }
   const BaseIoLoop& base_io() const { return *base_io_; }

@@ -104,6 +104,13 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   j.value("sim_time_s", round_to(outcome.sim_time_s, 6));
   j.value("stopped_by_signal", outcome.stopped_by_signal);
 
+  j.value("hardware", runs_on_hardware(cfg));
+  // Every figure with "truth" in it needs the simulator; on the robot they are null and the
+  // odometry's own figures stand in (distance_travelled_m, final_goal_error_odom_m).
+  j.value("ground_truth", hk.has_truth());
+  j.begin_array("loops");
+  for (const runtime::LoopRunner* l : sys.loops()) j.value(static_cast<const char*>(nullptr), l->config().name);
+  j.end_array();
   const control::Waypoint final_wp = cfg.waypoints.empty() ? control::Waypoint{} : cfg.waypoints.back();
   if (hk.has_truth()) {
     const sim::GroundTruth& gt = hk.truth();
@@ -130,7 +137,8 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
 
   loop_section(j, "control_loop", sys.control_runner(), sys.options().mode);
   loop_section(j, "base_io_loop", sys.base_io_runner(), sys.options().mode);
-  loop_section(j, "sim_physics_loop", sys.physics_runner(), sys.options().mode);
+  if (sys.physics_runner()) loop_section(j, "sim_physics_loop", *sys.physics_runner(), sys.options().mode);
+  else j.null("sim_physics_loop");
   loop_section(j, "housekeeping_loop", sys.housekeeping_runner(), sys.options().mode);
   if (sys.imu_runner()) loop_section(j, "imu_loop", *sys.imu_runner(), sys.options().mode); else j.null("imu_loop");
   if (sys.hil_runner()) loop_section(j, "hil_twin_loop", *sys.hil_runner(), sys.options().mode); else j.null("hil_twin_loop");
