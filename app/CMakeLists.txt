@@ -11,7 +11,7 @@ robot_library(robotd_core
           robotd/run_report.cpp robotd/trajectory_plot.cpp robotd/sd_notify.cpp robotd/data_paths.cpp
           robotd/stop_signals.cpp robotd/sim_sensor_suite.cpp robotd/sim_config.cpp robotd/recorder_loop.cpp
           robotd/robot_devices.cpp robotd/tof_pipeline_loop.cpp robotd/odometry_fusion_loop.cpp
-          robotd/operator_reset_server.cpp
+          robotd/operator_reset_server.cpp robotd/status_writer.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
        robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -81,8 +81,13 @@ void HousekeepingLoop::print_status(hal::timestamp_ns now) noexcept {
       snap_.waypoint_index, snap_.waypoints_total, late_us, control::to_string(snap_.safety_state),
       opt_.status_is_tty ? "   " : "\n");
   if (n > 0) {
-    const ssize_t ignored = ::write(STDOUT_FILENO, line, static_cast<std::size_t>(std::min(n, static_cast<int>(sizeof line) - 1)));
-    (void)ignored;
+    const auto len = static_cast<std::size_t>(std::min(n, static_cast<int>(sizeof line) - 1));
+    if (opt_.writer) {
+      opt_.writer->post(line, len);  // the watchdog path never waits for the journal
+    } else {
+      const ssize_t ignored = ::write(STDOUT_FILENO, line, len);
+      (void)ignored;
+    }
   }
 }
 

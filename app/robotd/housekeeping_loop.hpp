@@ -6,6 +6,7 @@
 
 #include "app/robotd/loop_messages.hpp"
 #include "app/robotd/operator_reset_server.hpp"
+#include "app/robotd/status_writer.hpp"
 #include "app/robotd/sd_notify.hpp"
 #include "app/robotd/trajectory_log.hpp"
 #include "app/runtime/loop_body.hpp"
@@ -20,6 +21,7 @@ struct HousekeepingOptions {
   bool status_is_tty = false;          // overwrite one line with \r instead of printing lines
   double watchdog_check_s = 0.5;
   double rss_sample_at_s = 10.0;
+  StatusWriter* writer = nullptr;      // real time: lines go through its thread; lockstep: written here
 };
 
 class HousekeepingLoop final : public runtime::LoopBody {

@@ -58,6 +58,10 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   hk.print_status = opt_.print_status;
   hk.status_is_tty = isatty(STDOUT_FILENO) != 0;
   hk.watchdog_check_s = cfg_.watchdog_check_s;
+  if (opt_.mode == ExecutionMode::Realtime && opt_.print_status) {
+    status_writer_ = std::make_unique<StatusWriter>(STDOUT_FILENO);
+    hk.writer = status_writer_.get();
+  }
   // On the real robot the simulator does not run: no physics loop, no ground truth.
   const bool simulated = !runs_on_hardware(cfg_);
   housekeeping_ = std::make_unique<HousekeepingLoop>(hk, snapshots_, simulated ? &world_->ground_truth() : nullptr, trajectory_, notifier_);

@@ -16,6 +16,7 @@
 #include "app/robotd/recorder_loop.hpp"
 #include "app/robotd/robot_devices.hpp"
 #include "app/robotd/sd_notify.hpp"
+#include "app/robotd/status_writer.hpp"
 #include "app/robotd/sim_physics_loop.hpp"
 #include "app/robotd/sim_sensor_suite.hpp"
 #include "app/runtime/lockstep_executor.hpp"
@@ -116,6 +117,7 @@ class RobotSystem {
   TrajectoryLog trajectory_;
   SdNotifier notifier_;
   OperatorResetServer reset_server_;
+  std::unique_ptr<StatusWriter> status_writer_;  // before the loops that post to it: destroyed after them
   std::unique_ptr<SimPhysicsLoop> physics_;
   std::unique_ptr<BaseIoLoop> base_io_;
   std::unique_ptr<ControlLoop> control_;
