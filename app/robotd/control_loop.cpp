@@ -34,6 +34,11 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
     odometry_.update(ws.position_rad[hal::kLeft], ws.position_rad[hal::kRight], dt);
     wheel_fault_ = ws.fault;
     last_wheel_ns_ = ws.timestamp_ns;
+    // How long the base took to stop after the e-stop, as its encoders saw it.
+    if (estop_press_ns_ >= 0 && std::abs(ws.velocity_radps[hal::kLeft]) < 0.05 && std::abs(ws.velocity_radps[hal::kRight]) < 0.05) {
+      estop_to_standstill_s_ = hal::to_seconds(ws.timestamp_ns - estop_press_ns_);
+      estop_press_ns_ = -1;
+    }
   }
   const bool stale = last_wheel_ns_ < 0 || now - last_wheel_ns_ > wheel_timeout_ns_;
   if (stale && !wheel_stale_ && last_wheel_ns_ >= 0) ++wheel_timeouts_;
@@ -45,6 +50,10 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
     // A failed read is treated as a pressed e-stop and a switched-off enable: the input's silence
     // is not permission to drive. Nor is it a reset: edges count only between two good readings.
     if (inputs_->read(di) == hal::Status::Ok) {
+      if (di.estop_pressed && !estop_) {
+        estop_press_ns_ = now;
+        estop_speed_mps_ = odometry_.estimate().velocity.linear_mps;
+      }
       estop_ = di.estop_pressed;
       enable_switch_ = di.enable_switch;
       line_request = (di.reset_button && !last_reset_button_) || (di.enable_switch && !last_enable_switch_);
@@ -120,6 +129,8 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   snap.motor_enable = motor_enable_;
   snap.motor_enable_drops = motor_enable_drops_;
   snap.enable_switch = enable_switch_;
+  snap.estop_to_standstill_s = estop_to_standstill_s_;
+  snap.estop_speed_mps = estop_speed_mps_;
   snapshot_out_.publish(snap);
   if (feed_) feed_->try_push(snap);
 }

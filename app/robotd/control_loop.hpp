@@ -67,6 +67,8 @@ class ControlLoop final : public runtime::LoopBody {
   const char* last_refusal_ = "";
   bool motor_enable_ = false, motor_enable_known_ = false;
   std::uint64_t motor_enable_drops_ = 0;
+  hal::timestamp_ns estop_press_ns_ = -1;
+  double estop_to_standstill_s_ = -1, estop_speed_mps_ = 0;
   std::uint32_t seq_ = 0;
   std::uint64_t cycle_ = 0;
   std::uint64_t wheel_timeouts_ = 0;

@@ -35,6 +35,8 @@ struct ControlSnapshot {
   bool motor_enable = false;
   std::uint64_t motor_enable_drops = 0;
   bool enable_switch = true;
+  double estop_to_standstill_s = -1;  // the last e-stop press to both wheels still (encoders); -1: none
+  double estop_speed_mps = 0;         // the odometry's speed at that press
 };
 
 }  // namespace robot::app

@@ -1,5 +1,6 @@
 #include "app/robotd/operator_reset_server.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -48,6 +49,7 @@ std::string OperatorResetServer::open(const std::string& path) {
     close();
     return err;
   }
+  ::chmod(path.c_str(), 0660);  // the robotd group may reset; others may not
   path_ = path;
   return {};
 }

@@ -170,6 +170,9 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   j.value("motor_enable", snap.motor_enable);
   j.value("motor_enable_drops", snap.motor_enable_drops);
   j.value("enable_switch", snap.enable_switch);
+  if (snap.estop_to_standstill_s >= 0) j.value("estop_to_standstill_s", round_to(snap.estop_to_standstill_s, 4));
+  else j.null("estop_to_standstill_s");
+  j.value("estop_speed_mps", round_to(snap.estop_speed_mps, 3));
   j.end_object();
 
   j.begin_object("base_io");

@@ -54,6 +54,15 @@ TEST(RobotdHil, ScenarioEStopOnTheGpioLineLatchesTheStop) {
   EXPECT_EQ(j.at("safety.state").str, "estop_latched");
   EXPECT_FALSE(j.at("mission.complete").b);
   EXPECT_LT(j["distance_travelled_m"].num, 3.3);  // pressed at 5 s at up to 0.6 m/s, then it stayed
+  // From the press (as the control loop saw the line) to both wheels still: the drives ramp to zero
+  // and the motor-enable output cuts the power at once; the base brakes within its 20 rad/s^2.
+  const double stop_s = j.at("safety.estop_to_standstill_s").num;
+  std::printf("[ hil estop ] press to standstill %.3f s at %.2f m/s\n", stop_s, j.at("safety.estop_speed_mps").num);
+  EXPECT_GT(j.at("safety.estop_speed_mps").num, 0.3);  // it was driving
+  EXPECT_GT(stop_s, 0.0);
+  EXPECT_LE(stop_s, 0.5);
+  EXPECT_FALSE(j.at("safety.motor_enable").b);
+  EXPECT_EQ(j.at("safety.motor_enable_drops").num, 1.0);
 }
 
 // The same robot file without `hil.enabled` opens the real CAN interface: on a machine without it
