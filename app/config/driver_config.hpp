@@ -22,6 +22,9 @@ struct DriverSettings {
   drivers::gpio::SafetyIoParams safety_io;
 };
 
+// `unix:PATH`: the CAN bus of drives in another process (`robot hil-twins`), over a UNIX socket.
+inline bool bus_is_unix_socket(const std::string& interface) { return interface.rfind("unix:", 0) == 0; }
+
 // Reads the `canopen`, `imu`, `safety_io` and `hil` sections (each optional).
 void read_driver_sections(ConfigMap& root, const std::string& base_driver, DriverSettings& out);
 

@@ -11,9 +11,6 @@
 namespace robot::app {
 
 namespace {
-// `unix:PATH`: the CAN bus of drives in another process (`robot hil-twins`), over a UNIX socket.
-bool bus_is_unix_socket(const std::string& interface) { return interface.rfind("unix:", 0) == 0; }
-
 sim::HilTwinParams hil_params(const RobotConfig& cfg) {
   const DriverSettings& d = cfg.drivers;
   sim::HilTwinParams p;

@@ -62,9 +62,11 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
     status_writer_ = std::make_unique<StatusWriter>(STDOUT_FILENO);
     hk.writer = status_writer_.get();
   }
-  // On the real robot the simulator does not run: no physics loop, no ground truth.
+  // On the real robot the simulator does not run: no physics loop, no ground truth. Nor is there
+  // a truth when the drives run in another process (they move a base of their own).
   const bool simulated = !runs_on_hardware(cfg_);
-  housekeeping_ = std::make_unique<HousekeepingLoop>(hk, snapshots_, simulated ? &world_->ground_truth() : nullptr, trajectory_, notifier_);
+  const bool has_truth = simulated && !(cfg_.drivers.hil && cfg_.base.driver == "cia402" && bus_is_unix_socket(cfg_.drivers.can_interface));
+  housekeeping_ = std::make_unique<HousekeepingLoop>(hk, snapshots_, has_truth ? &world_->ground_truth() : nullptr, trajectory_, notifier_);
 
   LoopSettings physics_settings{cfg_.sim.physics_rate_hz, cfg_.base_io_loop.priority, -1};
   if (simulated) physics_runner_ = std::make_unique<runtime::LoopRunner>(*physics_, loop_config("sim_physics", physics_settings, false));
