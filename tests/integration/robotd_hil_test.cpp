@@ -76,9 +76,7 @@ TEST(RobotdHil, WithoutHilAMissingCanInterfaceIsAClearRuntimeFault) {
   const std::string iface = "interface: can0";
   ASSERT_NE(cfg.find(iface), std::string::npos);
   cfg.replace(cfg.find(iface), iface.size(), "interface: robotdtest9");  // no such interface anywhere
-  const std::string gpio = "driver: gpio";  // (the GPIO chip is not what this test is about)
-  ASSERT_NE(cfg.find(gpio), std::string::npos);
-  cfg.replace(cfg.find(gpio), gpio.size(), "driver: sim");
+  // (The GPIO chip is opened after the bus, so the bus is what fails here.)
   robot::test::write_file(dir + "/robot.yaml", cfg);
   const auto proc = robot::test::run_args({ROBOTD_BIN, "--config", dir + "/robot.yaml", "--duration", "2", "--quiet"});
   EXPECT_EQ(proc.exit_code, 1);
