@@ -1,7 +1,7 @@
 #include "hal_sim/world/world_builder.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include "hal_sim/world/photo_loader.hpp"
+
 
 #include <cmath>
 #include <cstdlib>
@@ -23,15 +23,13 @@ int texture_index(const WorldSpec& spec, const std::string& name) {
 namespace {
 render::Texture load_photo(const std::string& dir, const std::string& file) {
   const std::string path = file.find('/') == std::string::npos ? dir + "/" + file : file;
-  cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (img.empty()) throw WorldError("texture image '" + path + "' is missing or unreadable");
+  GreyImage grey;
+  const std::string err = load_grey_image(path, grey);
+  if (!err.empty()) throw WorldError("texture image '" + path + "': " + err);
   // Keep textures to a sensible size; the mip chain handles distance.
-  const int longest = std::max(img.cols, img.rows);
-  if (longest > 1024) cv::resize(img, img, cv::Size(), 1024.0 / longest, 1024.0 / longest, cv::INTER_AREA);
-  std::vector<std::uint8_t> px(static_cast<std::size_t>(img.cols) * static_cast<std::size_t>(img.rows));
-  for (int y = 0; y < img.rows; ++y)
-    for (int x = 0; x < img.cols; ++x) px[static_cast<std::size_t>(y * img.cols + x)] = img.at<std::uint8_t>(y, x);
-  return render::Texture(img.cols, img.rows, std::move(px), /*repeat=*/false);
+  const int longest = std::max(grey.width, grey.height);
+  if (longest > 1024) grey = shrink_by_area(grey, 1024.0 / longest);
+  return render::Texture(grey.width, grey.height, std::move(grey.pixels), /*repeat=*/false);
 }
 
 double texels_per_m(const WorldSpec& spec, const std::string& name) {
