@@ -15,14 +15,12 @@ robot_library(robotd_core
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
        robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  ROBOT_WITH_SYSTEMD=$<BOOL:${ROBOT_WITH_SYSTEMD}> ROBOT_WITH_GPIOD=$<BOOL:${ROBOT_WITH_GPIOD}>)
-if(ROBOT_WITH_SYSTEMD)
-  target_link_libraries(robot_robotd_core PRIVATE PkgConfig::ROBOT_WITH_SYSTEMD_PC)
-endif()
+  ROBOT_WITH_GPIOD=$<BOOL:${ROBOT_WITH_GPIOD}>)
 
 add_executable(robotd robotd/main.cpp $<TARGET_OBJECTS:robot_alloc_hooks>)
 robot_set_warnings(robotd)
 target_link_libraries(robotd PRIVATE robot::robotd_core robot::replay)
+robot_static_runtime(robotd)
 
 add_subdirectory(replay)
 add_subdirectory(robot)

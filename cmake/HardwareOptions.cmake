@@ -25,7 +25,6 @@ robot_hardware_option(ROBOT_WITH_V4L2      libv4l2       "USB cameras through V4
 robot_hardware_option(ROBOT_WITH_DC1394    libdc1394-2   "FireWire IIDC cameras through libdc1394")
 robot_hardware_option(ROBOT_WITH_LIBUSB    libusb-1.0    "Mesa SR3000 ToF camera over USB")
 robot_hardware_option(ROBOT_WITH_GPIOD     libgpiod      "E-stop and enable lines through libgpiod")
-robot_hardware_option(ROBOT_WITH_SYSTEMD   libsystemd    "sd_notify through libsystemd (a built-in notifier is used otherwise)")
 
 function(robot_print_hardware_summary)
   foreach(opt ${ROBOT_HARDWARE_LIBS})

@@ -4,12 +4,10 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 
-#if ROBOT_WITH_SYSTEMD
-#include <systemd/sd-daemon.h>
-#endif
 
 namespace robot::app {
 
@@ -21,9 +19,6 @@ SdNotifier::SdNotifier() {
 
 bool SdNotifier::notify(const char* state) noexcept {
   if (!enabled_) return false;
-#if ROBOT_WITH_SYSTEMD
-  const bool ok = sd_notify(0, state) > 0;
-#else
   const char* path = std::getenv("NOTIFY_SOCKET");
   sockaddr_un addr{};
   addr.sun_family = AF_UNIX;
@@ -36,7 +31,6 @@ bool SdNotifier::notify(const char* state) noexcept {
   const auto addr_len = static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + len);
   const bool ok = ::sendto(fd, state, std::strlen(state), MSG_NOSIGNAL, reinterpret_cast<const sockaddr*>(&addr), addr_len) >= 0;
   ::close(fd);
-#endif
   if (ok) ++sent_;
   return ok;
 }

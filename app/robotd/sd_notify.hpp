@@ -1,7 +1,8 @@
 #pragma once
 // systemd service notifications (READY=1, WATCHDOG=1, STOPPING=1, STATUS=...). A no-op when robotd
-// was not started by systemd (no NOTIFY_SOCKET). Uses libsystemd when built with it, otherwise
-// speaks the documented datagram protocol itself.
+// was not started by systemd (no NOTIFY_SOCKET). Speaks the documented datagram protocol itself
+// rather than linking libsystemd: that library and its six dependencies made robotd's start-up
+// (the window before it can take signals) several milliseconds longer.
 #include <cstdint>
 
 namespace robot::app {
