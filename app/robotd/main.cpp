@@ -16,6 +16,11 @@
 #include "app/robotd/stop_signals.hpp"
 #include "hal_sim/world/world_builder.hpp"
 
+// Runs before every library constructor and before main: from here on a SIGTERM waits for the
+// signal thread instead of killing robotd half-started.
+extern "C" void robotd_block_signals() { robot::app::block_signals_early(); }
+__attribute__((section(".preinit_array"), used)) static void (*const kBlockSignalsEarly)() = robotd_block_signals;
+
 namespace {
 
 constexpr int kExitOk = 0;

@@ -1,12 +1,19 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
+#include <mutex>
 
 namespace robot::app {
 
-// SIGINT and SIGTERM set the returned flag (async-signal-safe); the loops see it and stop.
-// SIGUSR1 is an operator reset request (`systemctl kill -s USR1 robotd`), counted in
-// operator_reset_requests() as `robot reset` requests are.
+// Blocks SIGTERM, SIGINT, SIGHUP, SIGQUIT and SIGUSR1 in the calling thread and ignores SIGPIPE.
+// robotd calls it from its executable's pre-init array, before any library constructor runs, so
+// that a signal during start-up waits for the signal thread instead of killing the process.
+void block_signals_early() noexcept;
+
+// Takes those signals on one thread (sigwait): SIGTERM, SIGINT, SIGHUP and SIGQUIT set the returned
+// flag, and the loops stop with a zero command, a complete recording and report (SIGHUP is a stop:
+// robotd has no reload). SIGUSR1 is an operator reset request (`systemctl kill -s USR1 robotd`),
+// counted in operator_reset_requests() as `robot reset` requests are.
 const std::atomic<bool>& install_stop_signals();
 
 // Operator reset requests so far (SIGUSR1 and the control socket); the control loop acts on changes.

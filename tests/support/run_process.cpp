@@ -1,5 +1,6 @@
 #include "tests/support/run_process.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -63,8 +64,13 @@ int wait_exit(int pid, double timeout_s) {
 ProcessResult run_process(const RunSpec& spec) {
   const std::string dir = make_temp_dir("proc");
   const std::string out_path = dir + "/out", err_path = dir + "/err";
+  // Closed by the child's exec (CLOEXEC): the parent's clock starts when the program does, not
+  // when fork returned (on a loaded machine the child may wait tens of ms before its exec).
+  int exec_pipe[2] = {-1, -1};
+  if (pipe2(exec_pipe, O_CLOEXEC) != 0) exec_pipe[0] = exec_pipe[1] = -1;
   const pid_t pid = fork();
   if (pid == 0) {
+    if (exec_pipe[0] >= 0) close(exec_pipe[0]);
     FILE* o = std::freopen(out_path.c_str(), "w", stdout);
     FILE* e = std::freopen(err_path.c_str(), "w", stderr);
     (void)o;
@@ -78,6 +84,13 @@ ProcessResult run_process(const RunSpec& spec) {
     _exit(127);
   }
   ProcessResult r;
+  if (exec_pipe[1] >= 0) {
+    close(exec_pipe[1]);
+    char c;
+    while (read(exec_pipe[0], &c, 1) > 0) {
+    }
+    close(exec_pipe[0]);
+  }
   const auto start = std::chrono::steady_clock::now();
   auto armed_at = start;
   bool armed = spec.signal_when_stderr_has.empty() && spec.signal_when_file.empty();
