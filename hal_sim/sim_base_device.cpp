@@ -1,5 +1,6 @@
 #include "hal_sim/sim_base_device.hpp"
 
+#include <cmath>
 #include <numbers>
 
 namespace robot::sim {
@@ -7,7 +8,13 @@ namespace robot::sim {
 SimBaseDevice::SimBaseDevice(const SimBaseParams& p) : params_(p), noise_(p.seed ^ 0x5EEDBA5EULL) {}
 
 hal::Status SimBaseDevice::configure() noexcept {
+  const DiffDriveErrors& e = params_.model.errors;
   if (params_.model.wheel_radius_m <= 0 || params_.model.wheel_separation_m <= 0) return hal::Status::InvalidArgument;
+  // Errors a real base could not have (a wheel of zero radius, a track of zero width).
+  if (e.enabled && (std::abs(e.wheel_radius_error) + 3 * e.wheel_radius_error_std >= 0.5 ||
+                    std::abs(e.track_width_error) + 3 * e.track_width_error_std >= 0.5 || e.turn_slip_per_radps < 0 ||
+                    e.max_turn_slip < 0 || e.max_turn_slip >= 1))
+    return hal::Status::InvalidArgument;
   model_.configure(params_.model, params_.seed, params_.start);
   return configured();
 }

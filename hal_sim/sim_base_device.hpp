@@ -38,7 +38,8 @@ class SimBaseDevice final : public hal::DeviceBase<hal::BaseDevice> {
   // Physics side (the simulator's loop): advances the model to `now`.
   void physics_step(hal::timestamp_ns now, double dt_s) noexcept;
   const DiffDriveTruth& truth() const { return model_.truth(); }
-  const DiffDriveModelParams& params_model() const { return params_.model; }
+  const DiffDriveModelParams& params_model() const { return params_.model; }  // nominal geometry
+  const DiffDriveGeometry& true_geometry() const { return model_.true_geometry(); }  // after configure()
 
  private:
   void on_deactivate() noexcept override;  // a stop command: the drives halt
