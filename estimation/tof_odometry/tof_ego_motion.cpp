@@ -12,6 +12,9 @@ PlanarMotion summarize(const TofMotion& m) {
   p.has_previous = m.has_previous;
   p.valid = m.valid();
   p.planar = m.planar;
+  p.keyframe_ns = m.keyframe_ns;
+  p.keyframe_delta = m.keyframe_delta;
+  p.becomes_keyframe = m.becomes_keyframe;
   p.rms_m = m.registration.rms_m;
   p.spread_m = m.registration.spread_m;
   p.inliers = m.registration.inliers;
@@ -121,6 +124,8 @@ TofMotion TofEgoMotion::step(const hal::TofFrame& frame) noexcept {
     kf_reference_inliers_ = 0;
     have_kf_ = true;
     prev_ns_ = frame.timestamp_ns;
+    kf_ns_ = frame.timestamp_ns;
+    m.becomes_keyframe = true;
   };
   const bool gap_ok = have_kf_ && frame.timestamp_ns > prev_ns_ &&
                       static_cast<double>(frame.timestamp_ns - prev_ns_) * 1e-9 <= p_.max_frame_gap_s;
@@ -130,6 +135,7 @@ TofMotion TofEgoMotion::step(const hal::TofFrame& frame) noexcept {
   }
   m.has_previous = true;
   m.previous_ns = prev_ns_;
+  m.keyframe_ns = kf_ns_;
   const auto matches = matcher_.match(features_[cur], features_[kf_]);
   m.matches = static_cast<int>(matches.size());
   std::size_t n = 0;
@@ -154,6 +160,10 @@ TofMotion TofEgoMotion::step(const hal::TofFrame& frame) noexcept {
   m.planar.dx_m = m.base_delta.translation().x();
   m.planar.dy_m = m.base_delta.translation().y();
   m.planar.dyaw_rad = std::atan2(m.base_delta.linear()(1, 0), m.base_delta.linear()(0, 0));
+  const Eigen::Isometry3d kf_base = base_to_optical_ * kf_from_cur * base_to_optical_.inverse();
+  m.keyframe_delta.dx_m = kf_base.translation().x();
+  m.keyframe_delta.dy_m = kf_base.translation().y();
+  m.keyframe_delta.dyaw_rad = std::atan2(kf_base.linear()(1, 0), kf_base.linear()(0, 0));
   if (kf_reference_inliers_ == 0) kf_reference_inliers_ = m.registration.inliers;
   const double moved = kf_from_cur.translation().norm();
   const double turned = Eigen::AngleAxisd(kf_from_cur.linear()).angle();

@@ -62,6 +62,14 @@ struct TofMotion {
   vision::RigidRegistration registration;   // camera: maps this frame's points into the previous frame
   Eigen::Isometry3d base_delta = Eigen::Isometry3d::Identity();  // base_link(prev) <- base_link(now)
   PlanarDelta planar;
+  // What was registered: this frame against the keyframe taken at keyframe_ns (the registration's
+  // rms and inliers are this one's). Consecutive frames' motions are differences of these, so their
+  // errors do not add up within a keyframe; a fusion that wants the camera's full weight observes
+  // keyframe_delta against its pose at keyframe_ns. becomes_keyframe: the next frames are
+  // registered against this one.
+  std::int64_t keyframe_ns = 0;
+  PlanarDelta keyframe_delta;  // base_link(keyframe) <- base_link(now), valid with the registration
+  bool becomes_keyframe = false;
   int features = 0, matches = 0, pairs_3d = 0;
   bool valid() const { return has_previous && registration.valid(); }
   double dt_s() const { return static_cast<double>(timestamp_ns - previous_ns) * 1e-9; }
@@ -72,6 +80,9 @@ struct PlanarMotion {
   std::int64_t timestamp_ns = 0, previous_ns = 0;
   bool has_previous = false, valid = false;
   PlanarDelta planar;
+  std::int64_t keyframe_ns = 0;
+  PlanarDelta keyframe_delta;
+  bool becomes_keyframe = false;
   double rms_m = 0, spread_m = 0;
   int inliers = 0;
   double translation[3] = {0, 0, 0};         // base_delta, for the 6-DOF track
@@ -114,6 +125,7 @@ class TofEgoMotion {
   int kf_reference_inliers_ = 0;
   Eigen::Isometry3d kf_from_prev_ = Eigen::Isometry3d::Identity();  // camera: previous frame -> keyframe
   std::int64_t prev_ns_ = 0;
+  std::int64_t kf_ns_ = 0;
   std::uint64_t frames_ = 0;
 };
 

@@ -19,6 +19,8 @@ void TofOdometry::reset(const PlanarPose& start, std::int64_t t_ns) {
   camera_3d_.translation() = Eigen::Vector3d(start.x_m, start.y_m, 0);
   camera_3d_.linear() = Eigen::AngleAxisd(start.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   have_rate_ = have_imu_ = have_wheels_ = false;
+  clone_ns_ = -1;
+  keyframe_observed_ns_ = t_ns;
   last_imu_ns_ = -1;
   counters_ = {};
   last_ = {};
@@ -62,7 +64,9 @@ void TofOdometry::on_wheels(const hal::WheelState& w) noexcept {
     const double om = p_.wheel_radius_m * (dr - dl) / (p_.wheel_separation_m * dt);
     if (std::isfinite(v) && std::isfinite(om) && dt < 0.5) {
       bring_filter_to(w.timestamp_ns);
-      if (ekf_.observe_wheels(v, om, p_.wheel_sigma_mps, p_.wheel_sigma_radps) >= 0) ++counters_.wheel_updates;
+      const double sv = std::hypot(p_.wheel_sigma_mps, p_.wheel_speed_sigma_fraction * v);
+      const double sw = std::hypot(p_.wheel_sigma_radps, p_.wheel_yaw_rate_sigma_fraction * om);
+      if (ekf_.observe_wheels(v, om, sv, sw) >= 0) ++counters_.wheel_updates;
     }
   }
   last_wheels_ = w;
@@ -88,6 +92,7 @@ void TofOdometry::on_motion(const PlanarMotion& motion) noexcept {
   const PlanarMotion& m = last_planar_;
   if (!m.has_previous) {
     if (counters_.frames > 1) ++counters_.gaps;
+    if (m.becomes_keyframe) start_keyframe(m.timestamp_ns);
     return;
   }
   ++counters_.registrations;
@@ -110,11 +115,35 @@ void TofOdometry::on_motion(const PlanarMotion& motion) noexcept {
       if (!p_.use_wheels) ekf_.observe_lateral(p_.nonholonomic_sigma_mps);
       const double nis = ekf_.observe_velocity(z, R);
       if (nis >= 0) ++counters_.fused; else ++counters_.gated;
+      observe_keyframe_motion(m);
     }
+    if (m.becomes_keyframe) start_keyframe(m.timestamp_ns);
   } else {
+    if (m.becomes_keyframe) start_keyframe(m.timestamp_ns);  // registration failed: the ego-motion starts over here
     ++counters_.invalid_registrations;
     if (have_rate_) integrate_camera({last_valid_rate_.dx_m * dt, last_valid_rate_.dy_m * dt, last_valid_rate_.dyaw_rad * dt});
   }
+}
+
+void TofOdometry::observe_keyframe_motion(const PlanarMotion& m) noexcept {
+  if (!p_.keyframe_fusion || m.keyframe_ns != clone_ns_) return;  // no clone of that keyframe (reset, gap)
+  const bool due = m.becomes_keyframe || static_cast<double>(m.timestamp_ns - keyframe_observed_ns_) * 1e-9 >= p_.keyframe_reobserve_s;
+  if (!due) return;
+  keyframe_observed_ns_ = m.timestamp_ns;
+  const double e = m.rms_m / std::sqrt(std::max(1, m.inliers));
+  const double st = std::max(p_.camera_sigma_floor_m, e * p_.keyframe_sigma_gain);
+  const double sy = e * p_.keyframe_yaw_sigma_gain / std::max(m.spread_m, 0.1);
+  const Eigen::Vector3d z(m.keyframe_delta.dx_m, m.keyframe_delta.dy_m, m.keyframe_delta.dyaw_rad);
+  const Eigen::Matrix3d R = Eigen::Vector3d(st * st, st * st, sy * sy).asDiagonal();
+  if (ekf_.observe_relative_pose(z, R) >= 0) ++counters_.keyframe_updates; else ++counters_.keyframe_gated;
+}
+
+void TofOdometry::start_keyframe(std::int64_t t_ns) noexcept {
+  if (!p_.use_camera || !p_.keyframe_fusion) return;
+  bring_filter_to(t_ns);
+  ekf_.clone_pose();
+  clone_ns_ = t_ns;
+  keyframe_observed_ns_ = t_ns;
 }
 
 PlanarPose TofOdometry::fused_pose() const {

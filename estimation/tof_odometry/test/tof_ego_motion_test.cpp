@@ -143,3 +143,32 @@ TEST(TofEgoMotion, NaNDepthEverywhereGivesNoRegistration) {
   EXPECT_FALSE(m.valid());
   EXPECT_EQ(m.pairs_3d, 0);
 }
+
+TEST(TofEgoMotion, ReportsTheKeyframeItRegisteredAgainstAndTheMotionSinceIt) {
+  Rig rig;
+  const Frame a = render_frame(rig.renderer, rig.scene, base_pose(0, 0, 0), 0);
+  const tof::TofMotion m0 = rig.ego.step(a.f);
+  EXPECT_TRUE(m0.becomes_keyframe);  // the first frame is the first keyframe
+  // 4 cm a frame: the second frame stays within the keyframe's limits (0.15 m, 4 deg), the
+  // fifth (16 cm from the keyframe) ends the span and becomes the next keyframe.
+  tof::TofMotion m;
+  double dx_sum = 0;
+  for (int i = 1; i <= 4; ++i) {
+    const Frame f = render_frame(rig.renderer, rig.scene, base_pose(0.04 * i, 0, 0), 40'000'000LL * i);
+    m = rig.ego.step(f.f);
+    ASSERT_TRUE(m.valid()) << i;
+    EXPECT_EQ(m.keyframe_ns, 0) << i;
+    EXPECT_EQ(m.becomes_keyframe, i == 4) << i;
+    dx_sum += m.planar.dx_m;
+    EXPECT_NEAR(m.keyframe_delta.dx_m, 0.04 * i, 0.004) << i;
+    EXPECT_NEAR(m.keyframe_delta.dx_m, dx_sum, 2e-5) << i;  // the frame motions compose to it
+  }
+  const Frame f = render_frame(rig.renderer, rig.scene, base_pose(0.2, 0, 0), 200'000'000);
+  m = rig.ego.step(f.f);
+  ASSERT_TRUE(m.valid());
+  EXPECT_EQ(m.keyframe_ns, 160'000'000);
+  EXPECT_NEAR(m.keyframe_delta.dx_m, 0.04, 0.004);
+  const tof::PlanarMotion p = tof::summarize(m);
+  EXPECT_EQ(p.keyframe_ns, m.keyframe_ns);
+  EXPECT_EQ(p.keyframe_delta.dx_m, m.keyframe_delta.dx_m);
+}
