@@ -1,7 +1,15 @@
 #include "app/config/config_map.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
 #include <sstream>
 
 namespace robot::app {
@@ -12,17 +20,158 @@ std::string range_text(double min, double max) {
   os << "[" << min << ", " << max << "]";
   return os.str();
 }
+
+int line_of(const YAML::Node& n) { return n.IsDefined() && !n.Mark().is_null() ? n.Mark().line + 1 : 0; }
+int column_of(const YAML::Node& n) { return n.IsDefined() && !n.Mark().is_null() ? n.Mark().column + 1 : 0; }
+
+// The checks yaml-cpp does not make, on the whole tree before any key is read: it keeps only the first of two
+// equal keys and turns `key:` with nothing into null, which every read would take as "use the default".
+class TreeCheck {
+ public:
+  explicit TreeCheck(const std::string& file) : file_(file) {}
+
+  void walk(const YAML::Node& n, const std::string& path, int depth) {
+    // Aliases share nodes, so a small file can name a huge tree; real robot files are small and flat.
+    if (++visited_ > kMaxNodes) fail(n, path, "more than " + std::to_string(kMaxNodes) + " values (aliases expanding?)");
+    if (depth > kMaxDepth) fail(n, path, "nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    if (n.IsScalar()) {
+      if (n.Scalar().find('\0') != std::string::npos) fail(n, path, "contains a NUL character");
+    } else if (n.IsSequence()) {
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const YAML::Node e = n[i];
+        const std::string p = path + "[" + std::to_string(i) + "]";
+        if (e.IsNull()) fail(e.Mark().is_null() ? n : e, p, "empty list entry");
+        walk(e, p, depth + 1);
+      }
+    } else if (n.IsMap()) {
+      std::map<std::string, int> seen;  // key -> its line
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        const YAML::Node& k = it->first;
+        if (!k.IsScalar()) fail(k, path, "keys must be plain names");
+        const std::string key = k.Scalar();
+        const std::string p = path.empty() ? key : path + "." + key;
+        const auto [at, fresh] = seen.emplace(key, line_of(k));
+        if (!fresh)
+          fail(k, p, "duplicate key (first given at line " + std::to_string(at->second) +
+                         "; YAML would silently keep only one of them)");
+        if (it->second.IsNull())
+          fail(k, p, "has no value (remove the key to take its default, or give a value)");
+        walk(it->second, p, depth + 1);
+      }
+    }
+  }
+
+ private:
+  static constexpr long kMaxNodes = 1000000;
+  static constexpr int kMaxDepth = 32;
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    throw ConfigError(file_, line_of(n), column_of(n), key, what);
+  }
+  const std::string& file_;
+  long visited_ = 0;
+};
+
+// The line of the second document's `---` (an empty second document has no node to carry a mark).
+int second_document_line(const std::string& text) {
+  bool content = false;
+  int line = 0;
+  for (std::size_t at = 0; at < text.size();) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string l = text.substr(at, end - at);
+    ++line;
+    const bool marker = l.rfind("---", 0) == 0 && (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    if (marker && content) return line;
+    const std::size_t first = l.find_first_not_of(" \t\r");
+    if (!marker && first != std::string::npos && l[first] != '#' && l[0] != '%') content = true;
+    at = end + 1;
+  }
+  return 0;
+}
+
+// Reads at most limit + 1 bytes of a regular file, refusing anything else before a byte is read.
+std::string read_limited(const std::string& file) {
+  const std::size_t limit = config_file_limit_bytes();
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused just below).
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) throw ConfigError(file, 0, 0, "", std::string("cannot open the file: ") + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw ConfigError(file, 0, 0, "", std::string("cannot stat the file: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw ConfigError(file, 0, 0, "", "is a directory, not a YAML file");
+  if (!S_ISREG(st.st_mode))
+    throw ConfigError(file, 0, 0, "", "is not a regular file (a device, FIFO or socket): configuration is read from files only");
+  if (static_cast<std::uint64_t>(st.st_size) > limit)
+    throw ConfigError(file, 0, 0, "", "is " + std::to_string(st.st_size) + " bytes, more than the " + std::to_string(limit) +
+                                          "-byte limit for a configuration file (" + kConfigLimitEnv + " raises it)");
+  std::string text(static_cast<std::size_t>(st.st_size) + 1, '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw ConfigError(file, 0, 0, "", std::string("cannot read the file: ") + std::strerror(errno));
+    if (n == 0) break;
+    got += static_cast<std::size_t>(n);
+  }
+  if (got > limit)  // it grew since fstat
+    throw ConfigError(file, 0, 0, "", "is more than the " + std::to_string(limit) + "-byte limit for a configuration file");
+  text.resize(got);
+  return text;
+}
 }  // namespace
 
+std::size_t config_file_limit_bytes() {
+  const char* env = std::getenv(kConfigLimitEnv);
+  if (!env || !*env) return kConfigFileMaxBytes;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(env, &end, 10);
+  if (errno != 0 || *end != '\0' || v < 1024 || v > (1ULL << 30) || env[0] == '-')
+    throw ConfigError(kConfigLimitEnv, 0, 0, "", std::string("'") + env + "' is not a byte count in [1024, 1073741824]");
+  return static_cast<std::size_t>(v);
+}
+
+std::string printable(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string scenario_name_problem(const std::string& name) {
+  if (name.empty()) return "a scenario name must not be empty";
+  if (name.size() > 64) return "a scenario name is at most 64 characters";
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+    if (!ok)
+      return "'" + printable(name) + "' is not a scenario name: only letters, digits, '_' and '-' (a name of the scenario folder, never a path)";
+  }
+  return {};
+}
+
 YAML::Node load_yaml_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file, 0, 0, "", "cannot open the file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  if (buf.str().empty()) throw ConfigError(file, 0, 0, "", "the file is empty");
+  const std::string text = read_limited(file);
+  if (text.empty()) throw ConfigError(file, 0, 0, "", "the file is empty");
   try {
-    YAML::Node root = YAML::Load(buf.str());
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.empty()) throw ConfigError(file, 0, 0, "", "the file holds no YAML document");
+    if (docs.size() > 1)
+      throw ConfigError(file, second_document_line(text), 1, "",
+                        "a second YAML document ('---'): a robot or scenario file is exactly one document");
+    const YAML::Node& root = docs[0];
     if (!root.IsMap()) throw ConfigError(file, 1, 1, "", "the top level must be a mapping of sections");
+    TreeCheck(file).walk(root, "", 0);
     return root;
   } catch (const YAML::Exception& e) {
     throw ConfigError(file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg);
@@ -35,6 +184,10 @@ ConfigMap::ConfigMap(YAML::Node node, std::string file, std::string path)
 }
 
 void ConfigMap::fail(const std::string& key, const std::string& what) const {
+  // At the key's own line when the file gives it, else at the mapping's.
+  if (node_.IsMap() && !key.empty())
+    for (auto it = node_.begin(); it != node_.end(); ++it)
+      if (it->first.IsScalar() && it->first.Scalar() == key) fail_at(it->first, key, what);
   fail_at(node_, key, what);
 }
 

@@ -60,7 +60,23 @@ class ConfigMap {
   std::set<std::string> used_;
 };
 
-// Parses a YAML file; syntax errors and unreadable files become ConfigError.
+// A robot or scenario file larger than this is refused before a byte of it is read (real ones are a
+// few kilobytes; the limit keeps /dev/zero or a mistaken 3 GB log from filling memory).
+inline constexpr std::size_t kConfigFileMaxBytes = 1 << 20;
+// The environment variable that overrides the limit (bytes, 1024 to 1 GiB).
+inline constexpr const char* kConfigLimitEnv = "ROBOT_CONFIG_MAX_BYTES";
+std::size_t config_file_limit_bytes();
+
+// Parses a YAML file: a regular file within the size limit holding exactly one document, a mapping,
+// with no key twice in any mapping and no key without a value. Every failure is a ConfigError
+// naming the file (and line and key where there is one).
 YAML::Node load_yaml_file(const std::string& file);
+
+// `s` with every control character spelled \xNN (for messages that quote what a file says).
+std::string printable(const std::string& s);
+
+// Why `name` cannot name a scenario (empty if it can): a scenario is a file of the scenario folder,
+// so its name is 1 to 64 of [A-Za-z0-9_-], never a path (no `/`, no `..`).
+std::string scenario_name_problem(const std::string& name);
 
 }  // namespace robot::app

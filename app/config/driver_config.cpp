@@ -11,7 +11,8 @@ void read_canopen(ConfigMap m, DriverSettings& d) {
   w.left_node = static_cast<std::uint8_t>(m.integer("left_node", w.left_node, 1, 127));
   w.right_node = static_cast<std::uint8_t>(m.integer("right_node", w.right_node, 1, 127));
   if (w.left_node == w.right_node) m.fail("right_node", "must differ from left_node");
-  w.counts_per_motor_rev = m.number("counts_per_motor_rev", w.counts_per_motor_rev, 1, 1e9);
+  w.counts_per_motor_rev =
+      static_cast<double>(m.integer("counts_per_motor_rev", static_cast<std::int64_t>(w.counts_per_motor_rev), 1, 1000000000));
   w.gear_ratio = m.number("gear_ratio", w.gear_ratio, 0.01, 1e4);
   w.left_sign = m.integer("left_sign", w.left_sign, -1, 1) < 0 ? -1 : 1;
   w.right_sign = m.integer("right_sign", w.right_sign, -1, 1) < 0 ? -1 : 1;

@@ -1,9 +1,13 @@
 #include "app/config/robot_config.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <limits>
+#include <sstream>
 
 #include "app/config/config_map.hpp"
+#include "app/config/sim_error_config.hpp"
 #include "app/config/world_config.hpp"
 
 namespace robot::app {
@@ -16,9 +20,134 @@ LoopSettings read_loop(ConfigMap& parent, const std::string& key, const LoopSett
   LoopSettings s;
   s.rate_hz = m.number("rate_hz", def.rate_hz, 0.1, max_rate_hz);
   s.priority = static_cast<int>(m.integer("priority", def.priority, 0, 99));
+  // SCHED_FIFO 99 belongs to the kernel's own per-CPU threads (migration, watchdog): a loop there
+  // can starve them, and nothing of ours can preempt it.
+  if (s.priority == 99) m.fail("priority", "99 is the kernel's own real-time priority (migration and watchdog threads): use at most 98");
   s.cpu = static_cast<int>(m.integer("cpu", def.cpu, -1, 1023));
+  const long cpus = ::sysconf(_SC_NPROCESSORS_CONF);
+  if (s.cpu >= 0 && cpus > 0 && s.cpu >= cpus)
+    m.fail("cpu", "CPU " + std::to_string(s.cpu) + " does not exist on this machine (it has " + std::to_string(cpus) +
+                      ": 0 to " + std::to_string(cpus - 1) + "; -1 lets the kernel choose)");
   m.finish();
   return s;
+}
+
+// The robot's name goes into logs, the status line and report.json: printable, one line.
+void check_robot_name(ConfigMap& m, const std::string& name) {
+  if (name.empty()) m.fail("name", "must not be empty");
+  if (name.size() > 64) m.fail("name", "is " + std::to_string(name.size()) + " characters, at most 64 allowed");
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c < 0x20 || c == 0x7f)
+      m.fail("name", "'" + printable(name) + "' holds a control character at position " + std::to_string(i) +
+                         ": the name must be printable, on one line");
+  }
+}
+
+// Dotted paths from the top of a file ("limits.command_timeout_s").
+std::vector<std::string> split_path(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::size_t at = 0;
+  for (std::size_t dot; (dot = dotted.find('.', at)) != std::string::npos; at = dot + 1) parts.push_back(dotted.substr(at, dot - at));
+  parts.push_back(dotted.substr(at));
+  return parts;
+}
+
+// The section holding parts[0 .. n-1] (never assigned: YAML::Node's operator= writes into the tree).
+ConfigMap section(ConfigMap& cur, const std::vector<std::string>& parts, std::size_t i, std::size_t n) {
+  if (i == n) return cur;
+  ConfigMap next = cur.map(parts[i]);
+  return section(next, parts, i + 1, n);
+}
+
+bool file_gives(ConfigMap& root, const std::string& dotted) {
+  const auto parts = split_path(dotted);
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i)
+    if (!section(root, parts, 0, i).has(parts[i])) return false;
+  return section(root, parts, 0, parts.size() - 1).has(parts.back());
+}
+
+// Fails at the first of `keys` the file gives, so that a cross-field message points at a line the
+// user wrote (when every one is a default, at the innermost section there is).
+[[noreturn]] void fail_at_first(ConfigMap& root, const std::vector<std::string>& keys, const std::string& what) {
+  std::string chosen = keys.front();
+  for (const std::string& k : keys)
+    if (file_gives(root, k)) {
+      chosen = k;
+      break;
+    }
+  const auto parts = split_path(chosen);
+  section(root, parts, 0, parts.size() - 1).fail(parts.back(), what);
+}
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// The checks between fields: each value may be in range on its own and the robot still unable to
+// work. In a scenario file (`scenario`), only the relations it touches are checked, at its keys.
+void check_consistency(ConfigMap& root, const RobotConfig& cfg, bool scenario) {
+  auto check = [&](bool ok, const std::vector<std::string>& keys, const std::string& what) {
+    if (ok) return;
+    if (scenario) {
+      bool touched = false;
+      for (const std::string& k : keys) touched = touched || file_gives(root, k);
+      if (!touched) return;
+    }
+    fail_at_first(root, keys, what);
+  };
+  const double tc = 1.0 / cfg.control_loop.rate_hz;
+  const double tb = 1.0 / cfg.base_io_loop.rate_hz;
+  // A command is replaced every control period and looked at every base I/O period: its age there
+  // reaches a control period plus a base I/O period in normal running, so the timeout needs margin.
+  const double min_timeout = 2 * tc + tb;
+  check(cfg.safety.command_timeout_s >= min_timeout, {"limits.command_timeout_s", "loops.control.rate_hz", "loops.base_io.rate_hz"},
+        "limits.command_timeout_s " + num(cfg.safety.command_timeout_s) + " s can never be met with a control loop at " + num(cfg.control_loop.rate_hz) +
+            " Hz and base I/O at " + num(cfg.base_io_loop.rate_hz) +
+            " Hz: every command would time out before the next arrives; it must be at least two control periods plus one base "
+            "I/O period (" + num(min_timeout) + " s)");
+  const double fastest = std::max(cfg.control_loop.rate_hz, cfg.base_io_loop.rate_hz);
+  check(cfg.sim.physics_rate_hz >= fastest, {"sim.physics_rate_hz", "loops.control.rate_hz", "loops.base_io.rate_hz"},
+        "sim.physics_rate_hz " + num(cfg.sim.physics_rate_hz) + " is below the control and base I/O loops' " + num(fastest) +
+            " Hz: the simulated base would move less often than it is commanded and read; physics runs at least at the loop rates");
+  const double wheel_mps = cfg.base.max_wheel_rate_radps * cfg.base.wheel_radius_m;
+  check(cfg.limits.max_speed_mps <= wheel_mps, {"limits.max_speed_mps", "base.max_wheel_rate_radps", "base.wheel_radius_m"},
+        "limits.max_speed_mps " + num(cfg.limits.max_speed_mps) + " is more than the wheels can reach: base.max_wheel_rate_radps " +
+            num(cfg.base.max_wheel_rate_radps) + " x base.wheel_radius_m " + num(cfg.base.wheel_radius_m) + " = " + num(wheel_mps) +
+            " m/s");
+  check(cfg.limits.max_reverse_speed_mps <= cfg.limits.max_speed_mps, {"limits.max_reverse_speed_mps", "limits.max_speed_mps"},
+        "limits.max_reverse_speed_mps " + num(cfg.limits.max_reverse_speed_mps) + " is more than the forward limit max_speed_mps " +
+            num(cfg.limits.max_speed_mps) + " (reverse is the slower, blind direction)");
+  // Turning on the spot, the wheels run at +-wheel_mps: yaw rate 2 wheel_mps / separation.
+  const double wheel_yaw = 2.0 * wheel_mps / cfg.base.wheel_separation_m;
+  check(cfg.limits.max_yaw_rate_radps <= wheel_yaw, {"limits.max_yaw_rate_radps", "base.max_wheel_rate_radps", "base.wheel_separation_m"},
+        "limits.max_yaw_rate_radps " + num(cfg.limits.max_yaw_rate_radps) +
+            " is more than the wheels can turn the base: 2 x max_wheel_rate_radps x wheel_radius_m / wheel_separation_m = " +
+            num(wheel_yaw) + " rad/s (on the spot)");
+  check(cfg.safety.max_speed_mps >= cfg.limits.max_speed_mps, {"limits.safety_max_speed_mps", "limits.max_speed_mps"},
+        "limits.safety_max_speed_mps " + num(cfg.safety.max_speed_mps) + " is below max_speed_mps " + num(cfg.limits.max_speed_mps) +
+            ": the supervisor would stop the robot in normal motion");
+  check(cfg.safety.max_yaw_rate_radps >= cfg.limits.max_yaw_rate_radps, {"limits.safety_max_yaw_rate_radps", "limits.max_yaw_rate_radps"},
+        "limits.safety_max_yaw_rate_radps " + num(cfg.safety.max_yaw_rate_radps) + " is below max_yaw_rate_radps " +
+            num(cfg.limits.max_yaw_rate_radps) + ": the supervisor would stop the robot in normal motion");
+  if (scenario) return;
+  // Priorities: control and base I/O above every pipeline, pipelines above housekeeping. The
+  // pipelines' priorities are derived from base I/O's (robot_system.cpp): IMU max(1, base_io - 4),
+  // odometry fusion max(1, base_io - 6), ToF max(1, base_io - 10).
+  const int b = cfg.base_io_loop.priority;
+  const int top_pipeline = std::max(1, b - 4);
+  const int low_pipeline = std::max(1, b - 10);
+  const std::string pipelines = "the pipelines run at max(1, loops.base_io.priority - 4 / - 6 / - 10) = " + std::to_string(top_pipeline) +
+                                " to " + std::to_string(low_pipeline);
+  check(b > top_pipeline, {"loops.base_io.priority"},
+        "loops.base_io.priority " + std::to_string(b) + " is not above the pipelines (" + pipelines + "): base I/O must preempt them; use at least 5");
+  check(cfg.control_loop.priority > top_pipeline, {"loops.control.priority", "loops.base_io.priority"},
+        "loops.control.priority " + std::to_string(cfg.control_loop.priority) + " is not above the pipelines (" + pipelines + "): the control loop must preempt them");
+  check(cfg.housekeeping_loop.priority < low_pipeline, {"loops.housekeeping.priority", "loops.base_io.priority"},
+        "loops.housekeeping.priority " + std::to_string(cfg.housekeeping_loop.priority) + " is not below the pipelines (" + pipelines +
+            "): housekeeping runs under every pipeline (0, the default, is the normal scheduler)");
 }
 
 void read_mission(ConfigMap m, RobotConfig& cfg, bool required) {
@@ -41,7 +170,9 @@ void read_sim(ConfigMap m, RobotConfig& cfg) {
   mp.motor_time_constant_s = m.number("motor_time_constant_s", mp.motor_time_constant_s, 0, 2);
   mp.max_wheel_accel_radps2 = m.number("max_wheel_accel_radps2", mp.max_wheel_accel_radps2, 0.1, 1e4);
   mp.wheel_slip_std = m.number("wheel_slip_std", mp.wheel_slip_std, 0, 0.5);
-  mp.encoder_counts_per_rev = m.number("encoder_counts_per_rev", mp.encoder_counts_per_rev, 16, 1e9);
+  read_sim_errors(m, mp.errors);  // wheel radius / track width errors, turn slip (sim_error_config.cpp)
+  mp.encoder_counts_per_rev = static_cast<double>(
+      m.integer("encoder_counts_per_rev", static_cast<std::int64_t>(mp.encoder_counts_per_rev), 16, 1000000000));
   s.base.drive_timeout_s = m.number("drive_timeout_s", s.base.drive_timeout_s, 0.01, 10);
   s.base.velocity_noise_radps = m.number("velocity_noise_radps", s.base.velocity_noise_radps, 0, 10);
   const auto start = m.numbers("start_pose", 3, {s.base.start.x_m, s.base.start.y_m, s.base.start.yaw_rad}, -kBig, kBig);
@@ -55,7 +186,38 @@ void read_sim(ConfigMap m, RobotConfig& cfg) {
     e.finish();
     s.estop_events.push_back(ev);
   }
+  std::vector<ConfigMap> resets = m.maps("reset_events", 100);
+  if (!resets.empty()) s.reset_events.clear();
+  for (ConfigMap& e : resets) {
+    sim::ResetEvent ev;
+    ev.at_s = e.required_number("at_s", 0, kBig);
+    e.finish();
+    s.reset_events.push_back(ev);
+  }
   m.finish();
+}
+// On a robot with real drives nothing may silently come from the simulator: its e-stop is never
+// pressed and its IMU and cameras see a world that is not there.
+void check_real_devices(ConfigMap& root, const RobotConfig& cfg) {
+  if (cfg.base.driver == "sim") return;
+  if (!root.has("safety_io"))
+    root.fail("safety_io", "required with base.driver " + cfg.base.driver +
+                               ": the robot's e-stop and motor-enable lines (driver: gpio); without it the e-stop would be the "
+                               "simulator's, which is never pressed");
+  if (cfg.drivers.safety_driver != "gpio")
+    root.map("safety_io").fail("driver", "must be gpio with base.driver " + cfg.base.driver + " (the simulated e-stop is never pressed)");
+  if (cfg.drivers.hil) return;  // a HIL run's sensors are simulated by design
+  const struct {
+    const char* key;
+    bool enabled;
+  } sensors[] = {{"mono_camera", cfg.sensors.mono.enabled},     {"forward_camera", cfg.sensors.forward.enabled},
+                 {"stereo", cfg.sensors.stereo.enabled},        {"tof", cfg.sensors.tof.enabled},
+                 {"imu", cfg.sensors.imu.enabled}};
+  for (const auto& s : sensors)
+    if (s.enabled)
+      root.map("sensors").map(s.key).fail("enabled", std::string("a simulated ") + s.key +
+                                                          " on a robot with real drives: name its driver (imu: driver xsens) or "
+                                                          "set enabled: false (camera drivers: not yet available)");
 }
 }  // namespace
 
@@ -67,7 +229,9 @@ RobotConfig load_robot_config(const std::string& file) {
   {
     ConfigMap m = root.map("robot", true);
     cfg.robot_name = m.required_string("name");
+    check_robot_name(m, cfg.robot_name);
     cfg.scenario = m.string("scenario", cfg.scenario);
+    if (const std::string why = scenario_name_problem(cfg.scenario); !why.empty()) m.fail("scenario", why);
     m.finish();
   }
   {
@@ -122,12 +286,14 @@ RobotConfig load_robot_config(const std::string& file) {
   read_sim(root.map("sim"), cfg);
   read_sensors(root.map("sensors"), cfg.sensors);
   read_driver_sections(root, cfg.base.driver, cfg.drivers);
+  check_real_devices(root, cfg);
   {
     ConfigMap m = root.map("estimators");
     cfg.tof_odometry = m.boolean("tof_odometry", cfg.tof_odometry);
     m.finish();
   }
   root.finish();
+  check_consistency(root, cfg, /*scenario=*/false);
 
   auto& mp = cfg.sim.base.model;
   mp.wheel_radius_m = cfg.base.wheel_radius_m;
@@ -148,6 +314,7 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
   const std::string base = root.string("extends", "");
   if (!base.empty()) {
     if (depth >= 4) root.fail("extends", "scenarios extend each other too deeply (a cycle?)");
+    if (const std::string why = scenario_name_problem(base); !why.empty()) root.fail("extends", why);
     const std::string dir = scenario_file.substr(0, scenario_file.find_last_of('/') + 1);
     apply_scenario_file(cfg, dir + base + ".yaml", depth + 1);
   }
@@ -171,6 +338,7 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
   }
   if (root.has("lighting")) read_lighting(root, cfg.world.lighting);  // replaces the base world's lighting
   root.finish();
+  check_consistency(root, cfg, /*scenario=*/true);
   cfg.sim.base.seed = cfg.sim.seed;
 }
 }  // namespace

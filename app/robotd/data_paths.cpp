@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 
+#include "app/config/config_map.hpp"
+
 namespace robot::app {
 
 namespace {
@@ -35,8 +37,8 @@ std::string find_data_file(const std::string& kind, const std::string& name) {
 }
 
 std::string resolve_scenario(const std::string& arg) {
-  if (arg.find('/') != std::string::npos || (arg.size() > 5 && arg.substr(arg.size() - 5) == ".yaml"))
-    return is_file(arg) ? arg : std::string{};
+  // Only a plain name: `../../etc/passwd` or an absolute path must not reach the file system.
+  if (const std::string why = scenario_name_problem(arg); !why.empty()) throw ConfigError(printable(arg), 0, 0, "", why);
   return find_data_file("scenarios", arg + ".yaml");
 }
 

@@ -1,9 +1,15 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
+#include "app/robotd/sim_config.hpp"
 #include "hal_sim/world/actors.hpp"
 #include "hal_sim/world/world_builder.hpp"
 #include "tests/support/run_process.hpp"
@@ -142,4 +148,213 @@ TEST(RobotConfig, MissingFileIsAConfigError) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.yaml: cannot open"), std::string::npos);
   }
+}
+
+// ---- Input limits (issue 10): refused before a byte is read, the file named. ----
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string load_error(const std::string& path) {
+  try {
+    load_robot_config(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return {};
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+bool has(const std::string& msg, const std::string& part) { return msg.find(part) != std::string::npos; }
+}  // namespace
+
+TEST(RobotConfigLimits, DevZeroIsRefusedAtOnce) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string msg = load_error("/dev/zero");
+  EXPECT_LT(seconds_since(t0), 1.0);
+  EXPECT_TRUE(has(msg, "/dev/zero: is not a regular file")) << msg;
+}
+
+TEST(RobotConfigLimits, SparseThreeGigabyteFileIsRefusedBeforeReading) {
+  const std::string path = robot::test::make_temp_dir("big") + "/huge.yaml";
+  { std::ofstream(path) << "robot:\n"; }
+  ASSERT_EQ(::truncate(path.c_str(), 3LL << 30), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string msg = load_error(path);
+  EXPECT_LT(seconds_since(t0), 1.0);
+  EXPECT_TRUE(has(msg, path + ": is 3221225472 bytes, more than the 1048576-byte limit")) << msg;
+  ::unlink(path.c_str());
+}
+
+TEST(RobotConfigLimits, LimitComesFromTheEnvironment) {
+  const std::string path = write_config(std::string(kMinimal) + "# " + std::string(3000, 'x') + "\n");
+  ::setenv("ROBOT_CONFIG_MAX_BYTES", "2048", 1);
+  const std::string msg = load_error(path);
+  ::setenv("ROBOT_CONFIG_MAX_BYTES", "many", 1);
+  const std::string bad = load_error(path);
+  ::unsetenv("ROBOT_CONFIG_MAX_BYTES");
+  EXPECT_TRUE(has(msg, "more than the 2048-byte limit")) << msg;
+  EXPECT_TRUE(has(bad, "ROBOT_CONFIG_MAX_BYTES: 'many' is not a byte count")) << bad;
+  EXPECT_NO_THROW(load_robot_config(path));
+}
+
+TEST(RobotConfigLimits, DirectoryAndFifoAreRefused) {
+  const std::string dir = robot::test::make_temp_dir("cfgdir");
+  EXPECT_TRUE(has(load_error(dir), dir + ": is a directory")) << load_error(dir);
+  const std::string fifo = dir + "/robot.fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string msg = load_error(fifo);  // never waits for a writer
+  EXPECT_LT(seconds_since(t0), 1.0);
+  EXPECT_TRUE(has(msg, fifo + ": is not a regular file")) << msg;
+}
+
+TEST(RobotConfigLimits, LongWaypointListIsBounded) {
+  std::string pts;
+  for (int i = 0; i < 1001; ++i) pts += (i ? ", [" : "[") + std::to_string(i) + ", 0]";
+  const std::string msg = config_error(std::string(kMinimal) + "mission:\n  waypoints_m: [" + pts + "]\n");
+  EXPECT_TRUE(has(msg, ":11:16: mission.waypoints_m: has 1001 points, at most 1000 allowed")) << msg;
+}
+
+// ---- What yaml-cpp lets through: duplicates, empty values, a second document. ----
+
+TEST(RobotConfigSemantics, DuplicateKeyIsAnError) {
+  const std::string msg = config_error(replaced(kMinimal, "  wheel_radius_m: 0.1\n", "  wheel_radius_m: 0.1\n  wheel_radius_m: -5\n"));
+  EXPECT_TRUE(has(msg, ":6:3: base.wheel_radius_m: duplicate key (first given at line 5")) << msg;
+}
+
+TEST(RobotConfigSemantics, DuplicateSectionIsAnError) {
+  const std::string msg = config_error(std::string(kMinimal) + "base:\n  driver: sim\n");
+  EXPECT_TRUE(has(msg, ":10:1: base: duplicate key (first given at line 3")) << msg;
+}
+
+TEST(RobotConfigSemantics, EmptyValueIsAnError) {
+  const std::string msg = config_error(replaced(kMinimal, "max_speed_mps: 0.5", "max_speed_mps:"));
+  EXPECT_TRUE(has(msg, ":8:3: limits.max_speed_mps: has no value")) << msg;
+  const std::string section = config_error(std::string(kMinimal) + "controller:\n");
+  EXPECT_TRUE(has(section, ":10:1: controller: has no value")) << section;
+}
+
+TEST(RobotConfigSemantics, SecondDocumentIsAnError) {
+  const std::string msg = config_error(std::string(kMinimal) + "---\nrobot:\n  name: other\n");
+  EXPECT_TRUE(has(msg, ":10:1: a second YAML document")) << msg;
+  EXPECT_TRUE(has(config_error(std::string(kMinimal) + "---\n"), ":10:1: a second YAML document"));
+  EXPECT_NO_THROW(load_robot_config(write_config(std::string("---\n") + kMinimal)));  // one document, marked
+}
+
+// ---- Cross-field checks: each value in range, the robot still unable to work. ----
+
+TEST(RobotConfigSemantics, CommandTimeoutShorterThanTheLoopsCanMeet) {
+  const std::string slow = config_error(std::string(kMinimal) + "  command_timeout_s: 0.25\nloops:\n  control: {rate_hz: 0.1}\n");
+  EXPECT_TRUE(has(slow, ":10:3: limits.command_timeout_s: limits.command_timeout_s 0.25 s can never be met with a control loop at 0.1 Hz")) << slow;
+  const std::string short_timeout = config_error(std::string(kMinimal) + "  command_timeout_s: 0.005\n");
+  EXPECT_TRUE(has(short_timeout, "limits.command_timeout_s: limits.command_timeout_s 0.005 s can never be met")) << short_timeout;
+  // Given only the rate, the message points at the rate.
+  const std::string rate = config_error(std::string(kMinimal) + "loops:\n  control: {rate_hz: 1}\n");
+  EXPECT_TRUE(has(rate, ":11:13: loops.control.rate_hz: limits.command_timeout_s 0.3 s can never be met")) << rate;
+}
+
+TEST(RobotConfigSemantics, PhysicsSlowerThanControlIsAnError) {
+  const std::string msg = config_error(std::string(kMinimal) +
+                                       "loops:\n  control: {rate_hz: 1000}\n  base_io: {rate_hz: 1000}\nsim:\n  physics_rate_hz: 10\n");
+  EXPECT_TRUE(has(msg, ":14:3: sim.physics_rate_hz: sim.physics_rate_hz 10 is below the control and base I/O loops' 1000 Hz")) << msg;
+}
+
+TEST(RobotConfigSemantics, SpeedLimitsBeyondTheWheelsAreErrors) {
+  std::string slow_wheels = replaced(kMinimal, "  wheel_radius_m: 0.1\n", "  wheel_radius_m: 0.01\n  max_wheel_rate_radps: 0.1\n");
+  slow_wheels = replaced(slow_wheels, "max_speed_mps: 0.5", "max_speed_mps: 10");
+  const std::string msg = config_error(slow_wheels);
+  EXPECT_TRUE(has(msg, ":9:3: limits.max_speed_mps: limits.max_speed_mps 10 is more than the wheels can reach")) << msg;
+  EXPECT_TRUE(has(msg, "= 0.001 m/s")) << msg;
+  const std::string yaw = config_error(replaced(kMinimal, "max_yaw_rate_radps: 1.0", "max_yaw_rate_radps: 20"));
+  EXPECT_TRUE(has(yaw, ":9:3: limits.max_yaw_rate_radps:")) << yaw;
+  EXPECT_TRUE(has(yaw, "= 6 rad/s")) << yaw;  // 2 x 12 x 0.1 / 0.4
+  const std::string safety = config_error(std::string(kMinimal) + "  safety_max_speed_mps: 0.3\n");
+  EXPECT_TRUE(has(safety, "limits.safety_max_speed_mps: limits.safety_max_speed_mps 0.3 is below max_speed_mps 0.5")) << safety;
+}
+
+TEST(RobotConfigSemantics, ReverseFasterThanForwardIsAnError) {
+  const std::string msg = config_error(std::string(kMinimal) + "  max_reverse_speed_mps: 10\n");
+  EXPECT_TRUE(has(msg, ":10:3: limits.max_reverse_speed_mps: limits.max_reverse_speed_mps 10 is more than the forward limit")) << msg;
+}
+
+TEST(RobotConfigSemantics, LoopPrioritiesMustBeOrdered) {
+  const std::string top = config_error(std::string(kMinimal) + "loops:\n  control: {priority: 99}\n  base_io: {priority: 99}\n");
+  EXPECT_TRUE(has(top, ":11:13: loops.control.priority: 99 is the kernel's own")) << top;
+  const std::string control = config_error(std::string(kMinimal) + "loops:\n  control: {priority: 70}\n");
+  EXPECT_TRUE(has(control, ":11:13: loops.control.priority: loops.control.priority 70 is not above the pipelines")) << control;
+  const std::string hk = config_error(std::string(kMinimal) + "loops:\n  housekeeping: {priority: 75}\n");
+  EXPECT_TRUE(has(hk, ":11:18: loops.housekeeping.priority: loops.housekeeping.priority 75 is not below the pipelines")) << hk;
+  const std::string base = config_error(std::string(kMinimal) + "loops:\n  control: {priority: 0}\n  base_io: {priority: 0}\n");
+  EXPECT_TRUE(has(base, ":12:13: loops.base_io.priority: loops.base_io.priority 0 is not above the pipelines")) << base;
+  // Equal control and base I/O priorities are fine.
+  EXPECT_NO_THROW(load_robot_config(write_config(std::string(kMinimal) + "loops:\n  control: {priority: 90}\n  base_io: {priority: 90}\n")));
+}
+
+TEST(RobotConfigSemantics, CpuThatDoesNotExistIsAnError) {
+  const std::string msg = config_error(std::string(kMinimal) + "loops:\n  control: {cpu: 1023}\n");
+  EXPECT_TRUE(has(msg, ":11:13: loops.control.cpu: CPU 1023 does not exist on this machine")) << msg;
+  const long cpus = ::sysconf(_SC_NPROCESSORS_CONF);
+  EXPECT_NO_THROW(load_robot_config(write_config(std::string(kMinimal) + "loops:\n  control: {cpu: " + std::to_string(cpus - 1) + "}\n")));
+}
+
+TEST(RobotConfigSemantics, FractionalCountsAreErrors) {
+  const std::string enc = config_error(std::string(kMinimal) + "sim:\n  encoder_counts_per_rev: 1000.5\n");
+  EXPECT_TRUE(has(enc, "sim.encoder_counts_per_rev: '1000.5' is not an integer")) << enc;
+  const std::string can = config_error(std::string(kMinimal) + "canopen:\n  counts_per_motor_rev: 4096.5\n");
+  EXPECT_TRUE(has(can, "canopen.counts_per_motor_rev: '4096.5' is not an integer")) << can;
+}
+
+TEST(RobotConfigSemantics, ScenarioNamesStayInTheScenarioFolder) {
+  const std::string msg = config_error(replaced(kMinimal, "  name: test-bot\n", "  name: test-bot\n  scenario: ../../../../etc/passwd\n"));
+  EXPECT_TRUE(has(msg, ":3:3: robot.scenario: '../../../../etc/passwd' is not a scenario name")) << msg;
+  for (const char* bad : {"../../../../etc/passwd", "/etc/passwd", "square.yaml", "a b", ".."}) {
+    try {
+      robot::app::load_sim_config(bad);
+      ADD_FAILURE() << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_TRUE(has(e.what(), "is not a scenario name")) << e.what();
+    }
+  }
+  try {
+    robot::app::load_sim_config("no_such_scenario");
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(has(e.what(), "unknown scenario 'no_such_scenario'")) << e.what();
+  }
+}
+
+TEST(RobotConfigSemantics, ControlCharactersInTheNameAreErrors) {
+  const std::string nl = config_error(replaced(kMinimal, "name: test-bot", "name: \"test\\nbot\""));
+  EXPECT_TRUE(has(nl, ":2:3: robot.name: 'test\\x0abot' holds a control character at position 4")) << nl;
+  const std::string nul = config_error(replaced(kMinimal, "name: test-bot", "name: \"test\\0bot\""));
+  EXPECT_TRUE(has(nul, ":2:9: robot.name: contains a NUL character")) << nul;
+}
+
+TEST(RobotConfigSemantics, ScenarioSpeedBeyondTheWheelsIsNamedInTheScenario) {
+  const std::string path = robot::test::make_temp_dir("scn") + "/fast.yaml";
+  robot::test::write_file(path, "name: fast\nmission:\n  waypoints_m: [[1, 0]]\nlimits:\n  max_speed_mps: 5\n");
+  auto cfg = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+  try {
+    robot::app::apply_scenario(cfg, path);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(has(e.what(), path + ":5:3: limits.max_speed_mps: limits.max_speed_mps 5 is more than the wheels")) << e.what();
+  }
+}
+
+TEST(RobotConfigSemantics, EveryShippedFileLoads) {
+  EXPECT_NO_THROW(load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/hil.yaml"));
+  for (const char* name : {"arm", "corridor", "estop", "follow", "patrol", "square", "teach_repeat", "teach_repeat_repeat", "tof_square",
+                           "tof_square_blackout", "tof_square_clean"})
+    EXPECT_NO_THROW(robot::app::load_sim_config(name)) << name;
 }
