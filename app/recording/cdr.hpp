@@ -3,6 +3,7 @@
 // to their own size relative to the end of that header.
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -67,7 +68,8 @@ class CdrReader {
   }
   bool str(std::string& s) {
     std::uint32_t len = 0;
-    if (!get(len) || len == 0 || n_ - pos_ < len) return ok_ = false;
+    // The length counts the terminating NUL, which must be there: a corrupt length rarely lands on one.
+    if (!get(len) || len == 0 || n_ - pos_ < len || p_[pos_ + len - 1] != 0) return ok_ = false;
     s.assign(reinterpret_cast<const char*>(p_ + pos_), len - 1);
     pos_ += len;
     return true;
@@ -76,6 +78,7 @@ class CdrReader {
     std::int32_t sec = 0;
     std::uint32_t nsec = 0;
     if (!get(sec) || !get(nsec)) return false;
+    if (nsec >= 1'000'000'000u) return ok_ = false;  // builtin_interfaces/Time keeps nanosec below one second
     ns = static_cast<std::int64_t>(sec) * 1'000'000'000 + nsec;
     return true;
   }
@@ -90,12 +93,16 @@ class CdrReader {
     return b;
   }
   bool ok() const { return ok_; }
+  std::size_t left() const { return ok_ ? n_ - pos_ : 0; }
 
  private:
   void align(std::size_t a) {
     const std::size_t off = pos_ - 4;
     pos_ += (a - off % a) % a;
-    if (pos_ > n_) ok_ = false;
+    if (pos_ > n_) {
+      pos_ = n_;
+      ok_ = false;
+    }
   }
   const std::uint8_t* p_;
   std::size_t n_;

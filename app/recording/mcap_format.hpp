@@ -15,7 +15,11 @@ enum class Op : std::uint8_t {
   Chunk = 0x06,
   MessageIndex = 0x07,
   ChunkIndex = 0x08,
+  Attachment = 0x09,
+  AttachmentIndex = 0x0A,
   Statistics = 0x0B,
+  Metadata = 0x0C,
+  MetadataIndex = 0x0D,
   SummaryOffset = 0x0E,
   DataEnd = 0x0F,
 };

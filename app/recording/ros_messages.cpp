@@ -247,7 +247,7 @@ bool decode_image(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_n
   if (!r.stamp(stamp_ns) || !r.str(frame) || !r.get(height) || !r.get(width) || !r.str(encoding) || !r.get(be) || !r.get(step))
     return false;
   pixels = r.bytes(len);
-  return pixels != nullptr && len == step * height && be == 0;
+  return pixels != nullptr && len == static_cast<std::uint64_t>(step) * height && be == 0;
 }
 
 bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width,
@@ -258,7 +258,7 @@ bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& 
   std::uint32_t step = 0, len = 0;
   if (!r.stamp(stamp_ns) || !r.str(frame) || !r.get(height) || !r.get(width) || !r.str(encoding) || !r.get(be) || !r.get(step))
     return false;
-  return r.bytes(len) != nullptr && len == step * height;
+  return r.bytes(len) != nullptr && len == static_cast<std::uint64_t>(step) * height;
 }
 
 }  // namespace robot::recording

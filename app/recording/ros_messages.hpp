@@ -63,6 +63,15 @@ bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& 
 bool decode_image(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width, std::uint32_t& height,
                   std::string& encoding, std::uint32_t& step, const std::uint8_t*& pixels);
 
+bool decode_base_command(const std::uint8_t* data, std::size_t n, hal::BaseCommand& c);
+
 Pose3 planar_pose(double x, double y, double yaw);
+
+// Whether a message of a schema robotd records decodes (CDR encoding): what `robot info` counts as
+// undecodable. Unknown for other schemas or encodings, which nothing here can judge. A decoded
+// message's header stamp goes to *stamp_ns if given.
+enum class MessageCheck : std::uint8_t { Decoded, Undecodable, Unknown };
+MessageCheck check_message(const std::string& schema_name, const std::string& message_encoding, const std::uint8_t* data,
+                           std::size_t n, std::int64_t* stamp_ns = nullptr);
 
 }  // namespace robot::recording

@@ -1,0 +1,1 @@
+robot_test(recording_test SOURCES mcap_reader_test.cpp DEPS robot::recording)
