@@ -52,7 +52,7 @@ void SimBaseDevice::physics_step(hal::timestamp_ns now, double dt_s) noexcept {
     timed_out_ = true;  // the drive's own watchdog: no command, no motion
     counters_.increment(Counter::DriveTimeouts);
   }
-  const bool drive = active_cmd_.enable && !timed_out_ && active();
+  const bool drive = active_cmd_.enable && !timed_out_ && active() && powered_.load(std::memory_order_relaxed);
   model_.step(dt_s, drive ? active_cmd_.wheel_rate_radps[0] : 0.0, drive ? active_cmd_.wheel_rate_radps[1] : 0.0);
 
   const DiffDriveTruth& t = model_.truth();

@@ -3,6 +3,7 @@
 // loop while the physics runs in its own loop, so commands and encoder readings cross threads
 // through mailboxes exactly as they would cross the CAN bus. Like a real drive it stops on its own
 // when commands stop arriving (drive_timeout_s) and reports position in quantised counts.
+#include <atomic>
 #include <cstdint>
 #include <span>
 
@@ -40,6 +41,8 @@ class SimBaseDevice final : public hal::DeviceBase<hal::BaseDevice> {
   const DiffDriveTruth& truth() const { return model_.truth(); }
   const DiffDriveModelParams& params_model() const { return params_.model; }  // nominal geometry
   const DiffDriveGeometry& true_geometry() const { return model_.true_geometry(); }  // after configure()
+  // The motors' power (motor-enable output): without it the wheels brake to a stop.
+  void set_motor_power(bool on) noexcept { powered_.store(on, std::memory_order_relaxed); }
 
  private:
   void on_deactivate() noexcept override;  // a stop command: the drives halt
@@ -51,6 +54,7 @@ class SimBaseDevice final : public hal::DeviceBase<hal::BaseDevice> {
   hal::BaseCommand active_cmd_{};
   hal::timestamp_ns last_cmd_rx_ns_ = 0;
   bool timed_out_ = true;
+  std::atomic<bool> powered_{true};
   std::uint32_t reading_seq_ = 0;
   std::uint32_t last_read_seq_ = 0;
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
