@@ -2,12 +2,16 @@
 
 #include "app/config/config_map.hpp"
 
+#include <iterator>
+#include <utility>
+
 namespace robot::app {
 
 namespace {
 void read_canopen(ConfigMap m, DriverSettings& d) {
   auto& w = d.wheels;
   d.can_interface = m.string("interface", d.can_interface);
+  if (d.can_interface.empty() || d.can_interface == "unix:") m.fail("interface", "names no CAN interface (can0, or unix:PATH for robot hil-twins)");
   w.left_node = static_cast<std::uint8_t>(m.integer("left_node", w.left_node, 1, 127));
   w.right_node = static_cast<std::uint8_t>(m.integer("right_node", w.right_node, 1, 127));
   if (w.left_node == w.right_node) m.fail("right_node", "must differ from left_node");
@@ -65,6 +69,16 @@ void read_safety_io(ConfigMap m, DriverSettings& d) {
   s.reset_line = m.string("reset_line", s.reset_line);
   s.led_line = m.string("led_line", s.led_line);
   s.debounce_ms = m.number("debounce_ms", s.debounce_ms, 0, 1000);
+  // One line, one role: an e-stop that is also the motor-enable output, say, would never work.
+  const std::pair<const char*, const std::string*> lines[] = {{"estop_line", &s.estop_line}, {"motor_enable_line", &s.motor_enable_line},
+                                                              {"enable_line", &s.enable_line}, {"reset_line", &s.reset_line},
+                                                              {"led_line", &s.led_line}};
+  if (s.estop_line.empty()) m.fail("estop_line", "is empty: the e-stop needs its line");
+  if (s.motor_enable_line.empty()) m.fail("motor_enable_line", "is empty: the motor enable needs its line");
+  for (std::size_t i = 0; i < std::size(lines); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (!lines[i].second->empty() && *lines[i].second == *lines[j].second)
+        m.fail(lines[i].first, "'" + *lines[i].second + "' is already " + lines[j].first + ": each safety line has one role");
   m.finish();
 }
 }  // namespace

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -198,6 +199,12 @@ void read_sim(ConfigMap m, RobotConfig& cfg) {
 }
 // On a robot with real drives nothing may silently come from the simulator: its e-stop is never
 // pressed and its IMU and cameras see a world that is not there.
+std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
 void check_real_devices(ConfigMap& root, const RobotConfig& cfg) {
   if (cfg.base.driver == "sim") return;
   if (!root.has("safety_io"))
@@ -206,6 +213,16 @@ void check_real_devices(ConfigMap& root, const RobotConfig& cfg) {
                                "simulator's, which is never pressed");
   if (cfg.drivers.safety_driver != "gpio")
     root.map("safety_io").fail("driver", "must be gpio with base.driver " + cfg.base.driver + " (the simulated e-stop is never pressed)");
+  // The drives' supervision of robotd must allow for the base I/O loop that feeds it.
+  const double base_period_s = 1.0 / cfg.base_io_loop.rate_hz;
+  const auto& w = cfg.drivers.wheels;
+  if (w.rpdo_timeout_s < 3 * base_period_s)
+    root.map("canopen").fail("rpdo_timeout_s", "must be at least three base I/O periods (" + short_number(3 * base_period_s) + " s at " +
+                                                   short_number(cfg.base_io_loop.rate_hz) +
+                                                   " Hz): RPDOs come once a cycle, and one late cycle must not stop the drives");
+  if (w.master_heartbeat_period_s < base_period_s)
+    root.map("canopen").fail("master_heartbeat_period_s", "is shorter than the base I/O period (" + short_number(base_period_s) +
+                                                              " s), which sends it");
   if (cfg.drivers.hil) return;  // a HIL run's sensors are simulated by design
   const struct {
     const char* key;

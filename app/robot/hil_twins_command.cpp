@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -47,16 +49,35 @@ bool parse_nodes(const std::string& s, std::vector<std::uint8_t>& out) {
   return !out.empty();
 }
 
-int listen_at(const std::string& path) {
+// Listens at path; -1 and `why` if it cannot. Only a stale socket (nobody listening) is replaced:
+// never a user's file, never another hil-twins' live bus.
+int listen_at(const std::string& path, std::string& why) {
   sockaddr_un addr{};
-  if (path.size() >= sizeof addr.sun_path) return -1;
-  const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (fd < 0) return -1;
+  if (path.size() >= sizeof addr.sun_path) {
+    why = "the path is longer than " + std::to_string(sizeof addr.sun_path - 1) + " characters";
+    return -1;
+  }
   addr.sun_family = AF_UNIX;
   std::strcpy(addr.sun_path, path.c_str());
-  ::unlink(path.c_str());
-  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 2) != 0) {
-    ::close(fd);
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0) {
+    if (!S_ISSOCK(st.st_mode)) {
+      why = "it exists and is not a socket (left alone)";
+      return -1;
+    }
+    const int probe = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+    const bool live = probe >= 0 && ::connect(probe, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0;
+    if (probe >= 0) ::close(probe);
+    if (live) {
+      why = "another process serves a bus there";
+      return -1;
+    }
+    ::unlink(path.c_str());  // stale: its server died
+  }
+  const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  if (fd < 0 || ::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 2) != 0) {
+    why = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
     return -1;
   }
   return fd;
@@ -121,6 +142,16 @@ int hil_twins_command(int argc, char** argv) {
     return 2;
   }
   if (nodes.empty()) nodes = {1, 2};
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (nodes[i] == nodes[j]) {
+        std::fprintf(stderr, "robot hil-twins: --nodes: node %u given twice (one bus, one node per ID)\n", nodes[i]);
+        return 2;
+      }
+  if (fault_node != 0 && std::find(nodes.begin(), nodes.end(), static_cast<std::uint8_t>(fault_node)) == nodes.end()) {
+    std::fprintf(stderr, "robot hil-twins: --fault-node %d is not one of --nodes\n", fault_node);
+    return 2;
+  }
   if ((fault_at >= 0) != (fault_node != 0)) {
     std::fprintf(stderr, "robot hil-twins: --fault-at and --fault-node go together\n");
     return 2;
@@ -130,11 +161,14 @@ int hil_twins_command(int argc, char** argv) {
     std::fprintf(stderr, "robot hil-twins: cannot write %s: %s\n", log_path.c_str(), std::strerror(errno));
     return 2;
   }
-  const int listener = listen_at(socket_path);
+  std::string why;
+  const int listener = listen_at(socket_path, why);
   if (listener < 0) {
-    std::fprintf(stderr, "robot hil-twins: cannot listen at %s: %s\n", socket_path.c_str(), std::strerror(errno));
+    std::fprintf(stderr, "robot hil-twins: cannot serve a bus at %s: %s\n", socket_path.c_str(), why.c_str());
     return 2;
   }
+  struct stat own {};
+  ::stat(socket_path.c_str(), &own);
   struct sigaction sa {};
   sa.sa_handler = on_signal;
   sigaction(SIGINT, &sa, nullptr);
@@ -189,7 +223,9 @@ int hil_twins_command(int argc, char** argv) {
     }
   }
   ::close(listener);
-  ::unlink(socket_path.c_str());
+  struct stat now_there {};
+  if (::stat(socket_path.c_str(), &now_there) == 0 && now_there.st_ino == own.st_ino && now_there.st_dev == own.st_dev)
+    ::unlink(socket_path.c_str());  // ours, still: remove it (never another's that replaced it)
   if (log) std::fclose(log);
   std::fprintf(stderr, "robot hil-twins: stopped after %d connection(s)\n", connections);
   return 0;

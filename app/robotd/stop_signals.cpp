@@ -16,7 +16,8 @@ static_assert(std::atomic<std::uint32_t>::is_always_lock_free);
 sigset_t taken_signals() {
   sigset_t s;
   sigemptyset(&s);
-  for (int sig : {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGUSR1}) sigaddset(&s, sig);
+  // Every signal that would otherwise end the process without a zero command (SIGUSR1 aside).
+  for (int sig : {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM, SIGVTALRM, SIGXCPU, SIGIO}) sigaddset(&s, sig);
   return s;
 }
 }  // namespace

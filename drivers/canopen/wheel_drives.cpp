@@ -1,5 +1,7 @@
 #include "drivers/canopen/wheel_drives.hpp"
 
+#include <time.h>
+
 #include <cmath>
 #include <cstring>
 
@@ -98,6 +100,7 @@ void WheelDrives::begin_setup(hal::timestamp_ns now) noexcept {
     d.last_heartbeat = now;
     d.missed = 0;
     d.psm = PowerStateMachine{};
+    d.first_status = true;
   }
   phase_ = Phase::Configuring;
   config_step_ = 0;
@@ -110,7 +113,25 @@ void WheelDrives::begin_setup(hal::timestamp_ns now) noexcept {
 }
 
 void WheelDrives::on_deactivate() noexcept {
-  for (const Drive& d : drives_) send_rpdo(d, controlword::kQuickStop, 0);
+  // A controlled stop: quick stop (the drives brake), and once both stand still (or after half a
+  // second), disable voltage. The drives are then left switched off, never in quick stop: a drive
+  // that robotd finds in quick stop or fault at its next start stopped by itself (robotd died) and
+  // waits for the operator. Not real time: this runs once, after the loops have stopped.
+  for (int i = 0; i < 50; ++i) {
+    for (const Drive& d : drives_) send_rpdo(d, controlword::kQuickStop, 0);
+    socketcan::CanFrame sync;
+    sync.id = 0x080;
+    bus_.write(sync);
+    send_heartbeat(clock_.now());
+    const timespec ts{0, 10'000'000};
+    nanosleep(&ts, nullptr);
+    socketcan::CanFrame f;
+    while (bus_.read(f) == hal::Status::Ok)
+      for (Drive& d : drives_)
+        if (f.id == 0x280u + d.node && f.dlc >= 4) std::memcpy(&d.velocity, f.data, 4);
+    if (i >= 2 && drives_[0].velocity == 0 && drives_[1].velocity == 0) break;
+  }
+  for (const Drive& d : drives_) send_rpdo(d, controlword::kDisableVoltage, 0);
   send_nmt(kNmtStop);
 }
 
@@ -224,6 +245,9 @@ hal::Status WheelDrives::write(const hal::BaseCommand& cmd) noexcept {
   for (int i = 0; i < 2; ++i) {
     Drive& d = drives_[i];
     const DriveState s = decode_statusword(d.statusword);
+    // Nothing is commanded until the drive has told us its state: any command would move a drive
+    // out of the quick stop robotd's death left it in, and a restart must see that.
+    if (d.first_status) continue;
     if (fault_) {
       send_rpdo(d, controlword::kQuickStop, 0);
       continue;
@@ -273,7 +297,10 @@ void WheelDrives::on_emcy(const socketcan::CanFrame& f) noexcept {
   // without it is a warning (temperature high, say) that leaves the drive running.
   if (emcy_register_ & 0x01) {
     counters_.increment(Counter::Emcy);
-    latch(Counter::Emcy);
+    // During the set-up the drives are not enabled; what state a fault left them in shows in
+    // their statusword once they run (Fault or quick stop latch then), so an EMCY from before
+    // (the communication loss robotd's own death caused, say) does not block the start.
+    if (phase_ == Phase::Running) latch(Counter::Emcy);
   } else {
     counters_.increment(Counter::EmcyWarnings);
   }
@@ -300,9 +327,17 @@ hal::Status WheelDrives::read(hal::WheelState& out) noexcept {
         d.missed = 0;
         fresh = true;
         // A new fault latches at once; one that outlasts a recovery's fault reset latches again.
-        const bool in_fault = decode_statusword(d.statusword) == DriveState::Fault;
+        const DriveState state = decode_statusword(d.statusword);
+        const bool in_fault = state == DriveState::Fault;
         if (in_fault && (!d.in_fault || now >= fault_grace_until_)) latch(Counter::Faults);
         d.in_fault = in_fault;
+        // Found in quick stop at start-up: it stopped itself when its master fell silent (robotd
+        // crashed or was killed). A restarted robotd must not drive off again by itself.
+        if (d.first_status && phase_ == Phase::Running && state == DriveState::QuickStopActive) {
+          counters_.increment(Counter::FoundStopped);
+          latch(Counter::FoundStopped);
+        }
+        if (phase_ == Phase::Running) d.first_status = false;
       } else if (f.id == 0x280u + d.node && f.dlc >= 4) {
         std::memcpy(&d.velocity, f.data, 4);
       } else if (f.id == 0x700u + d.node) {

@@ -46,7 +46,7 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
  public:
   enum class Counter : std::uint8_t {
     SyncSent, TpdoMissed, Faults, Emcy, HeartbeatTimeouts, BusOff, SdoErrors, Recoveries, EmcyWarnings, NodeReboots,
-    RecoveriesRefused, kCount
+    RecoveriesRefused, FoundStopped, kCount
   };
 
   WheelDrives(const WheelDriveParams& p, socketcan::CanSocket& bus, const hal::Clock& clock);
@@ -83,6 +83,7 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
     int missed = 0;
     bool tpdo_seen = false;
     bool in_fault = false;
+    bool first_status = true;  // the first statusword after the set-up (what state robotd found it in)
     PowerStateMachine psm;
   };
   struct SdoWrite {
@@ -128,7 +129,7 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
   std::uint32_t seq_ = 0;
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
       {"sync_sent", "tpdo_missed", "faults", "emcy", "heartbeat_timeouts", "bus_off", "sdo_errors", "recoveries",
-       "emcy_warnings", "node_reboots", "recoveries_refused"}};
+       "emcy_warnings", "node_reboots", "recoveries_refused", "found_stopped"}};
 };
 
 }  // namespace robot::drivers::canopen

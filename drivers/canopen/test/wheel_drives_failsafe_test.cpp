@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include "drivers/canopen/test/drive_rig.hpp"
 
@@ -134,4 +136,46 @@ TEST(WheelDrivesFailSafe, ResetRequestIsRefusedWhileADriveIsLost) {
   r.cycles(5, 1.0, 1.0);
   EXPECT_TRUE(r.drives->fault_latched());
   EXPECT_EQ(r.count(C::RecoveriesRefused), 1u);
+}
+
+TEST(WheelDrivesFailSafe, ARestartedMasterFindsTheDrivesStoppedAndWaitsForTheOperator) {
+  Rig r;
+  r.start();
+  r.cycles(100, 5.0, 5.0);
+  ASSERT_GT(twins_alone_until_standstill(r, 1000), 0);  // robotd died; the drives stopped themselves
+  // robotd restarts (systemd's Restart=on-failure): a new master on the same bus.
+  r.drives = std::make_unique<drivers::canopen::WheelDrives>(drivers::canopen::WheelDriveParams{}, r.bus, r.clock);
+  ASSERT_EQ(r.drives->configure(), hal::Status::Ok);
+  ASSERT_EQ(r.drives->activate(), hal::Status::Ok);
+  r.cycles(200, 5.0, 5.0);
+  EXPECT_TRUE(r.drives->fault_latched());  // it does not drive off by itself
+  EXPECT_EQ(r.count(C::FoundStopped), 2u);  // both drives
+  EXPECT_EQ(r.twin->velocity(1), 0);
+  ++r.resets;
+  r.cycles(60, 5.0, 5.0);
+  EXPECT_FALSE(r.drives->fault_latched());
+  EXPECT_NEAR(r.twin->target_velocity(1), 5.0 * kCountsPerRad, 2.0);
+}
+
+TEST(WheelDrivesFailSafe, AfterACleanStopTheNextMasterDrivesWithoutAReset) {
+  Rig r;
+  r.start();
+  r.cycles(100, 5.0, 5.0);
+  // A clean stop: the twins keep running while robotd's deactivate brakes and switches them off.
+  std::thread twins([&] {
+    for (int i = 0; i < 80; ++i) {
+      r.clock.advance_to(r.clock.now() + 10 * hal::kNsPerMs);
+      r.twin->step(r.clock.now());
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  r.drives->deactivate();
+  twins.join();
+  EXPECT_EQ(r.twin->velocity(1), 0);
+  EXPECT_FALSE(r.twin->enabled(1));
+  r.drives = std::make_unique<drivers::canopen::WheelDrives>(drivers::canopen::WheelDriveParams{}, r.bus, r.clock);
+  r.start(1.0, 1.0);
+  EXPECT_TRUE(r.drives->enabled());
+  EXPECT_FALSE(r.drives->fault_latched());
+  EXPECT_EQ(r.count(C::FoundStopped), 0u);
 }
