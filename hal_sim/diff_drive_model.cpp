@@ -23,8 +23,10 @@ void DiffDriveModel::configure(const DiffDriveModelParams& p, std::uint64_t seed
     // Their own stream: the white slip noise is the same with the errors on or off.
     SimRng geometry_rng(seed ^ 0x6E0E7A1CULL);
     const DiffDriveErrors& e = p.errors;
-    for (double& r : geometry_.wheel_radius_m) r = p.wheel_radius_m * (1.0 + e.wheel_radius_error + draw(geometry_rng, e.wheel_radius_error_std));
-    geometry_.track_width_m = p.wheel_separation_m * (1.0 + e.track_width_error + draw(geometry_rng, e.track_width_error_std));
+    for (double& r : geometry_.wheel_radius_m)
+      r = p.wheel_radius_m * (1.0 + e.wheel_radius_error + draw(geometry_rng, e.wheel_radius_error_std));
+    geometry_.track_width_m =
+        p.wheel_separation_m * (1.0 + e.track_width_error + draw(geometry_rng, e.track_width_error_std));
     geometry_.turn_slip_per_radps = e.turn_slip_per_radps;
   }
 }

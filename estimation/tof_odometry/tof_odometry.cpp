@@ -127,7 +127,8 @@ void TofOdometry::on_motion(const PlanarMotion& motion) noexcept {
 
 void TofOdometry::observe_keyframe_motion(const PlanarMotion& m) noexcept {
   if (!p_.keyframe_fusion || m.keyframe_ns != clone_ns_) return;  // no clone of that keyframe (reset, gap)
-  const bool due = m.becomes_keyframe || static_cast<double>(m.timestamp_ns - keyframe_observed_ns_) * 1e-9 >= p_.keyframe_reobserve_s;
+  const bool due = m.becomes_keyframe ||
+                   static_cast<double>(m.timestamp_ns - keyframe_observed_ns_) * 1e-9 >= p_.keyframe_reobserve_s;
   if (!due) return;
   keyframe_observed_ns_ = m.timestamp_ns;
   const double e = m.rms_m / std::sqrt(std::max(1, m.inliers));

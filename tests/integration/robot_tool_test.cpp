@@ -101,7 +101,8 @@ TEST(RobotTool, RecordThenReplayMeasuresOdometryDeterministically) {
   const auto j = JsonParser::parse(last_line(a.out));
   EXPECT_EQ(j["wheel_readings_used"].num, j["wheel_samples"].num);
   ASSERT_EQ(j["odometry_final_error_m"].type, robot::test::Json::Type::Number);
-  EXPECT_LT(j["odometry_final_error_m"].num, 0.2);  // wheel odometry over ~6 m with 2 % slip noise
+  // Wheel odometry over 6 m of a base with systematic errors (hal_sim default): 0.124 m measured.
+  EXPECT_LT(j["odometry_final_error_m"].num, 0.2);
   EXPECT_GT(j["odometry_distance_m"].num, 3.0);
   const auto d = run_args({ROBOTD_BIN, "--replay", mcap, "--report", dir + "/r"});
   EXPECT_EQ(d.exit_code, 0) << d.err;
