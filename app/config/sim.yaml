@@ -40,6 +40,15 @@ sim:
   motor_time_constant_s: 0.05
   max_wheel_accel_radps2: 20.0
   wheel_slip_std: 0.02
+  # Systematic errors of the base, unknown to the robot's odometry (which uses base: above); all
+  # relative (0.01 = 1 %), the _std ones drawn once per seed. systematic_errors: false = exact kinematics.
+  systematic_errors: true
+  wheel_radius_error: -0.005      # both tyres roll 0.5 % small under load  [-0.1, 0.1]
+  wheel_radius_error_std: 0.004   # each wheel's own deviation, 1 sigma     [0, 0.05]
+  track_width_error: 0.02         # effective track 2 % wider than nominal  [-0.2, 0.2]
+  track_width_error_std: 0.005    #                                         [0, 0.05]
+  turn_slip_per_radps: 0.03       # yaw-rate loss 3 % at 1 rad/s (skid)     [0, 0.3]
+  max_turn_slip: 0.3              #                                         [0, 0.9]
   encoder_counts_per_rev: 16384
   drive_timeout_s: 0.5
   velocity_noise_radps: 0.01
