@@ -364,19 +364,19 @@ std::string McapReader::chunk(std::uint64_t pos, const std::uint8_t* body, std::
   }
   std::uint64_t p = 0;
   while (p < rlen && !stop_) {
-    const std::string at = " at chunk offset " + std::to_string(p);
-    if (rlen - p < kRecordHeader) return "partial record header" + at;
+    auto at = [&p] { return " at chunk offset " + std::to_string(p); };
+    if (rlen - p < kRecordHeader) return "partial record header" + at();
     const std::uint8_t op = recs[p];
     std::uint64_t l = 0;
     std::memcpy(&l, recs + p + 1, 8);
-    if (l > rlen - p - kRecordHeader) return std::string(op_name(op)) + " record of " + std::to_string(l) + " bytes overruns its chunk" + at;
+    if (l > rlen - p - kRecordHeader) return std::string(op_name(op)) + " record of " + std::to_string(l) + " bytes overruns its chunk" + at();
     if (op == static_cast<std::uint8_t>(Op::Schema) || op == static_cast<std::uint8_t>(Op::Channel) ||
         op == static_cast<std::uint8_t>(Op::Message)) {
       ctx.record_offset = p;
       const std::string e = record(op, pos, recs + p + kRecordHeader, l, visit, &ctx);
-      if (!e.empty()) return e + at;
+      if (!e.empty()) return e + at();
     } else if (known_op(op) || op == 0) {
-      return std::string(op == 0 ? "opcode 0x00" : op_name(op)) + " record inside a chunk" + at;
+      return std::string(op == 0 ? "opcode 0x00" : op_name(op)) + " record inside a chunk" + at();
     } else if (validating) {
       ++summary_.undecodable_records;
     }

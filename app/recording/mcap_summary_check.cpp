@@ -19,14 +19,14 @@ std::string McapReader::check_summary() {
   auto walk = [&](std::uint64_t from, std::uint64_t to, bool offsets) -> std::string {
     std::uint64_t pos = from;
     while (pos < to) {
-      const std::string at = " (record at byte " + std::to_string(pos) + ")";
-      if (to - pos < kRecordHeader) return path_ + ": partial record header in the summary" + at;
+      auto at = [&pos] { return " (record at byte " + std::to_string(pos) + ")"; };
+      if (to - pos < kRecordHeader) return path_ + ": partial record header in the summary" + at();
       const std::uint8_t op = data_[pos];
       std::uint64_t len = 0;
       std::memcpy(&len, data_ + pos + 1, 8);
       if (len > to - pos - kRecordHeader)
         return path_ + ": " + op_name(op) + " record of " + std::to_string(len) + " bytes overruns the summary" +
-               (offsets ? " offset section" : " section") + at;
+               (offsets ? " offset section" : " section") + at();
       std::string e;
       if (offsets) {
         if (op == static_cast<std::uint8_t>(Op::SummaryOffset)) {
@@ -45,7 +45,7 @@ std::string McapReader::check_summary() {
       } else {
         e = summary_record(op, pos, data_ + pos + kRecordHeader, len);
       }
-      if (!e.empty()) return path_ + ": " + e + at;
+      if (!e.empty()) return path_ + ": " + e + at();
       pos += kRecordHeader + len;
     }
     return {};
@@ -58,8 +58,8 @@ std::string McapReader::check_summary() {
 std::string McapReader::summary_record(std::uint8_t op, std::uint64_t, const std::uint8_t* body, std::uint64_t len) {
   ByteReader r(body, len);
   switch (static_cast<Op>(op)) {
-    case Op::Schema: {
-      const std::string e = schema(body, len, false);
+    case Op::Schema: {  // a schema only the summary names (no message used it) is still one channels may refer to
+      const std::string e = schema(body, len, true);
       return e.empty() ? e : "summary: " + e;
     }
     case Op::Channel: {

@@ -94,6 +94,25 @@ TEST(McapReader, AGoodFileIsValidWithItsCrcsTimesAndIndexesChecked) {
   EXPECT_EQ(o.summary.undecodable_records, 0u);
 }
 
+TEST(McapReader, ChannelsThatNeverPublishedAreOnlyInTheSummary) {
+  const std::string path = temp_path("unused");
+  McapWriter w;
+  ASSERT_EQ(w.open(path), "");
+  const auto js = w.add_channel(w.add_schema(kJointStateSchema.name, "ros2msg", kJointStateSchema.text), "/wheels/joint_states", "cdr");
+  w.add_channel(w.add_schema(kImageSchema.name, "ros2msg", kImageSchema.text), "/camera/image", "cdr");  // never written
+  std::vector<std::uint8_t> buf;
+  const double p[2] = {0, 0};
+  encode_joint_state(buf, 5, {"l", "r"}, p, p, 2);
+  w.write(js, 1, 5, 5, buf.data(), buf.size());
+  ASSERT_EQ(w.close(), "");
+  const std::string b = slurp(path);
+  std::remove(path.c_str());
+  const Opened o = open_bytes(b);
+  ASSERT_EQ(o.error, "");
+  EXPECT_EQ(o.summary.channels.size(), 1u);  // the channels that carry messages
+  EXPECT_TRUE(o.summary.statistics_checked);
+}
+
 TEST(McapReader, ZeroCrcsAreLegalButReportedAsNotPresent) {
   std::string b = recording();
   edit::zero_crcs(b);

@@ -1,0 +1,132 @@
+# Hardware in the loop: robotd's real drivers (CiA 402 wheel drives over SocketCAN, Xsens MTi over
+# serial, GPIO e-stop and motor enable) run against hal_sim's byte-level twins: a CAN socketpair
+# carrying struct can_frame, a pty, emulated GPIO lines. The twins move the simulated base of
+# sim.yaml, so the mission and the physics are the same as `robotd --sim square`.
+#   robotd --config app/config/hil.yaml --duration 30 --report DIR
+# On the robot, the same sections with `hil.enabled: false` name the real bus, port and lines.
+robot:
+  name: hil-diffbot
+  scenario: square          # hal_sim/scenarios/square.yaml
+
+hil:
+  enabled: true             # devices are twins; the interface, port and chip below are not opened
+
+base:
+  driver: cia402
+  wheel_radius_m: 0.1
+  wheel_separation_m: 0.45
+  max_wheel_rate_radps: 12.0
+
+canopen:
+  interface: can0           # SocketCAN interface on the robot
+  left_node: 1
+  right_node: 2
+  counts_per_motor_rev: 4096
+  gear_ratio: 20            # motor revolutions per wheel revolution
+  left_sign: 1
+  right_sign: -1            # mirrored mounting
+  heartbeat_timeout_s: 0.3  # the drives produce a heartbeat every 0.1 s
+  tpdo_missed_limit: 5      # SYNC cycles without TPDO before the drive counts as lost
+  # What the drives do by themselves when robotd dies (written to them at start-up): they consume
+  # robotd's heartbeat (node master_node) and expect an RPDO every cycle; on silence they quick-stop.
+  master_node: 127
+  master_heartbeat_period_s: 0.05
+  master_heartbeat_timeout_s: 0.15
+  rpdo_timeout_s: 0.08
+  quick_stop_decel_radps2: 50   # wheel; from 0.6 m/s (6 rad/s) to standstill in 0.12 s
+  profile_accel_radps2: 60
+
+imu:
+  driver: xsens
+  port: /dev/ttyUSB0        # FTDI adapter: set its latency_timer to 1 ms (see README.md, "Serial devices")
+  baud: 921600
+  rate_hz: 100
+  protocol: mtdata2         # legacy_mtdata for the MTi of the 2008 generation
+
+safety_io:
+  driver: gpio
+  chip: gpiochip0
+  estop_line: ESTOP
+  estop_pressed_level: low  # normally-closed chain: pressed or a cut wire reads low
+  motor_enable_line: MOTOR_EN
+  debounce_ms: 20
+
+limits:
+  max_speed_mps: 0.6
+  max_reverse_speed_mps: 0.0
+  max_accel_mps2: 0.5
+  max_decel_mps2: 0.8
+  max_yaw_rate_radps: 1.2
+  max_yaw_accel_radps2: 3.0
+  command_timeout_s: 0.25
+
+controller:
+  k_distance_per_s: 0.8     # k1: v = k1 * (d - d_desired)
+  k_heading_per_s: 2.5      # k2: omega = k2 * phi
+
+odometry:
+  slip_variance_per_m: 1.0e-4
+
+loops:
+  control: {rate_hz: 100, priority: 80, cpu: -1}
+  base_io: {rate_hz: 100, priority: 82, cpu: -1}
+  housekeeping: {rate_hz: 10}
+
+supervisor:
+  watchdog_check_s: 0.5
+
+sim:
+  seed: 1
+  physics_rate_hz: 1000
+  motor_time_constant_s: 0.05
+  max_wheel_accel_radps2: 20.0
+  wheel_slip_std: 0.02
+  encoder_counts_per_rev: 16384
+  drive_timeout_s: 0.5
+  velocity_noise_radps: 0.01
+
+# Simulated sensors and where they sit on the robot (base_link: x forward, y left, z up; pitch > 0
+# tilts down). Scenarios switch on the ones they exercise and may move them.
+sensors:
+  mono_camera:     # obstacle-detection camera, tilted towards the floor ahead
+    enabled: false
+    width_px: 640
+    height_px: 480
+    hfov_deg: 60
+    rate_hz: 15
+    noise_std: 1.5
+    distortion_k1_k2_p1_p2_k3: [-0.12, 0.03, 0.0004, -0.0003, 0.0]
+    position_m: [0.20, 0.0, 1.15]
+    rpy_deg: [0, 30, 0]
+  forward_camera:  # path-following camera
+    enabled: false
+    width_px: 320
+    height_px: 240
+    hfov_deg: 70
+    rate_hz: 15
+    position_m: [0.25, 0.0, 0.65]
+    rpy_deg: [0, 0, 0]
+  stereo:          # rectified pair for person localisation
+    enabled: false
+    width_px: 320
+    height_px: 240
+    hfov_deg: 62
+    rate_hz: 12.5
+    baseline_m: 0.12
+    position_m: [0.22, 0.06, 1.0]
+    rpy_deg: [0, 5, 0]
+  tof:             # Mesa SR3000
+    enabled: false
+    width_px: 176
+    height_px: 144
+    hfov_deg: 47.5
+    vfov_deg: 39.6
+    rate_hz: 25
+    modulation_hz: 20.0e6
+    position_m: [0.25, 0.0, 0.45]
+    rpy_deg: [0, 10, 0]
+  imu:             # Xsens MTi
+    enabled: false
+    rate_hz: 100
+    position_m: [0.0, 0.05, 0.30]
+    rpy_deg: [0, 0, 0]

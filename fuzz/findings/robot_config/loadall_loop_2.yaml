@@ -1,0 +1,1 @@
+!#llllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllllll,llllllllllllllŠ“llllll###
