@@ -46,7 +46,7 @@ class TreeCheck {
     } else if (n.IsMap()) {
       std::map<std::string, int> seen;  // key -> its line
       for (auto it = n.begin(); it != n.end(); ++it) {
-        const YAML::Node& k = it->first;
+        const YAML::Node k = it->first;  // a copy: the iterator's pair is a temporary
         if (!k.IsScalar()) fail(k, path, "keys must be plain names");
         const std::string key = k.Scalar();
         const std::string p = path.empty() ? key : path + "." + key;
