@@ -164,12 +164,12 @@ YAML::Node load_yaml_file(const std::string& file) {
   const std::string text = read_limited(file);
   if (text.empty()) throw ConfigError(file, 0, 0, "", "the file is empty");
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.empty()) throw ConfigError(file, 0, 0, "", "the file holds no YAML document");
-    if (docs.size() > 1)
-      throw ConfigError(file, second_document_line(text), 1, "",
-                        "a second YAML document ('---'): a robot or scenario file is exactly one document");
-    const YAML::Node& root = docs[0];
+    // The second document is found in the text, not with YAML::LoadAll: yaml-cpp 0.7's LoadAll
+    // never returns on some inputs (a file holding a single ',': its issue #1040; found by fuzzing).
+    if (const int second = second_document_line(text); second > 0)
+      throw ConfigError(file, second, 1, "", "a second YAML document ('---'): a robot or scenario file is exactly one document");
+    const YAML::Node root = YAML::Load(text);
+    if (!root.IsDefined() || root.IsNull()) throw ConfigError(file, 0, 0, "", "the file holds no YAML document");
     if (!root.IsMap()) throw ConfigError(file, 1, 1, "", "the top level must be a mapping of sections");
     TreeCheck(file).walk(root, "", 0);
     return root;
