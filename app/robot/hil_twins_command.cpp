@@ -175,8 +175,9 @@ int hil_twins_command(int argc, char** argv) {
   sigaction(SIGTERM, &sa, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
 
-  // The twins exist before any master connects, as powered drives do; their first bus is a
-  // closed placeholder until robotd connects.
+  // The twins exist before any master connects, as powered drives do. Until robotd connects they
+  // have no descriptor (-1): what they send then (boot-up, heartbeats) reaches nobody, as on a bus
+  // with no other node listening.
   sim::Cia402DriveTwin twins(-1, nodes);
   if (log) std::fprintf(log, "t_ns,node,velocity,statusword,nmt_state,communication_losses\n");
   std::fprintf(stderr, "robot hil-twins: drives %zu at %s\n", nodes.size(), socket_path.c_str());
