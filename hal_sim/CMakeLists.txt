@@ -7,6 +7,9 @@ robot_library(hal_sim
 # Byte-level twins of real devices, for the drivers' seams (pty, socketpair).
 robot_library(hal_sim_twins SOURCES twins/mti_twin.cpp twins/cia402_drive_twin.cpp twins/hil_twins.cpp
   DEPS robot::hal_sim robot::driver_xsens robot::driver_gpio)
+# The MTi twin's parts: generations' messages, settings, MTData2 and legacy output, device frames.
+target_sources(hal_sim_twins PRIVATE twins/mti_twin_messages.cpp twins/mti_settings.cpp twins/mti_output_configuration.cpp
+  twins/mti_legacy_output.cpp twins/mti_device_frames.cpp)
 
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)

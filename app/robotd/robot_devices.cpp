@@ -22,6 +22,8 @@ sim::HilTwinParams hil_params(const RobotConfig& cfg) {
   p.left_sign = d.wheels.left_sign;
   p.right_sign = d.wheels.right_sign;
   if (d.imu_driver == "xsens") p.mti_link = "/tmp/robotd-hil-" + std::to_string(::getpid()) + "-ttyMTi";
+  p.mti_generation = d.mti.protocol == drivers::xsens::MtiParams::Protocol::LegacyMtData ? sim::MtiGeneration::Legacy2008
+                                                                                       : sim::MtiGeneration::Mti300;
   p.imu = cfg.sensors.imu;
   p.imu.rate_hz = d.mti.rate_hz;
   p.seed = cfg.sim.seed;

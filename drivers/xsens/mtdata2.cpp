@@ -1,51 +1,13 @@
 #include "drivers/xsens/mtdata2.hpp"
 
-#include <cstring>
+#include "drivers/xsens/mtdata2_numbers.hpp"
 
 namespace robot::drivers::xsens {
 
 namespace {
-std::uint32_t be32(const std::uint8_t* p) {
-  return (static_cast<std::uint32_t>(p[0]) << 24) | (static_cast<std::uint32_t>(p[1]) << 16) |
-         (static_cast<std::uint32_t>(p[2]) << 8) | p[3];
-}
-std::uint64_t be64(const std::uint8_t* p) { return (static_cast<std::uint64_t>(be32(p)) << 32) | be32(p + 4); }
-
-std::size_t width(NumberFormat f) {
-  switch (f) {
-    case NumberFormat::Float32: return 4;
-    case NumberFormat::Fp1220: return 4;
-    case NumberFormat::Fp1632: return 6;
-    case NumberFormat::Float64: return 8;
-  }
-  return 4;
-}
-
-double number(const std::uint8_t* p, NumberFormat f) {
-  switch (f) {
-    case NumberFormat::Float32: {
-      const std::uint32_t u = be32(p);
-      float v;
-      std::memcpy(&v, &u, 4);
-      return v;
-    }
-    case NumberFormat::Fp1220:  // signed 32-bit, 20 fractional bits
-      return static_cast<double>(static_cast<std::int32_t>(be32(p))) / 1048576.0;
-    case NumberFormat::Fp1632: {  // 32-bit fraction first, then the signed 16-bit integer part
-      const std::uint32_t frac = be32(p);
-      const auto integer = static_cast<std::int16_t>((p[4] << 8) | p[5]);
-      const std::int64_t raw = (static_cast<std::int64_t>(integer) << 32) | frac;
-      return static_cast<double>(raw) / 4294967296.0;
-    }
-    case NumberFormat::Float64: {
-      const std::uint64_t u = be64(p);
-      double v;
-      std::memcpy(&v, &u, 8);
-      return v;
-    }
-  }
-  return 0;
-}
+std::uint32_t be32(const std::uint8_t* p) { return read_be32(p); }
+std::size_t width(NumberFormat f) { return number_width(f); }
+double number(const std::uint8_t* p, NumberFormat f) { return read_number(p, f); }
 
 bool vector_of(const std::uint8_t* p, std::size_t size, NumberFormat f, int n, double* out) {
   if (size != width(f) * static_cast<std::size_t>(n)) return false;
@@ -85,12 +47,12 @@ bool decode_mtdata2(const std::uint8_t* data, std::size_t length, MtData2& out) 
       case kXdiAcceleration:
         if (!vector_of(p, size, fmt, 3, out.acceleration_mps2)) return false;
         out.has_acceleration = true;
-        out.coordinates = cs;
+        out.vector_coordinates = cs;
         break;
       case kXdiRateOfTurn:
         if (!vector_of(p, size, fmt, 3, out.rate_of_turn_radps)) return false;
         out.has_rate_of_turn = true;
-        out.coordinates = cs;
+        out.vector_coordinates = cs;
         break;
       case kXdiStatusWord:
         if (size != 4) return false;
@@ -106,28 +68,40 @@ bool decode_mtdata2(const std::uint8_t* data, std::size_t length, MtData2& out) 
   return true;
 }
 
+namespace {
+void mul(const double* l, const double* r, double* o) {
+  o[0] = l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3];
+  o[1] = l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2];
+  o[2] = l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1];
+  o[3] = l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0];
+}
+}  // namespace
+
 void to_rep103(MtData2& m) noexcept {
-  if (m.coordinates != CoordinateSystem::Ned) return;  // ENU and NWU sensor frames are x fwd, y left, z up
-  // NED sensor frame is x forward, y right, z down: flip y and z of body vectors.
-  m.rate_of_turn_radps[1] = -m.rate_of_turn_radps[1];
-  m.rate_of_turn_radps[2] = -m.rate_of_turn_radps[2];
-  m.acceleration_mps2[1] = -m.acceleration_mps2[1];
-  m.acceleration_mps2[2] = -m.acceleration_mps2[2];
-  // Orientation: q_enu_body(flu) = q(NED->ENU) * q_ned_body(frd) * q(frd->flu).
-  // NED->ENU is a rotation of pi about (1, 1, 0)/sqrt(2); frd->flu is pi about x.
+  // Body vectors: NED output has the body x forward, y right, z down; ENU and NWU x forward,
+  // y left, z up, as REP-103.
+  if (m.vector_coordinates == CoordinateSystem::Ned) {
+    m.rate_of_turn_radps[1] = -m.rate_of_turn_radps[1];
+    m.rate_of_turn_radps[2] = -m.rate_of_turn_radps[2];
+    m.acceleration_mps2[1] = -m.acceleration_mps2[1];
+    m.acceleration_mps2[2] = -m.acceleration_mps2[2];
+  }
+  m.vector_coordinates = CoordinateSystem::Enu;
+  // Orientation: q_enu_flu = q(earth -> ENU) * q_device * q(FLU -> device body).
   const double s = 0.70710678118654752;
-  const double a[4] = {0, s, s, 0};  // w, x, y, z
-  const double* q = m.quaternion_wxyz;
-  auto mul = [](const double* l, const double* r, double* o) {
-    o[0] = l[0] * r[0] - l[1] * r[1] - l[2] * r[2] - l[3] * r[3];
-    o[1] = l[0] * r[1] + l[1] * r[0] + l[2] * r[3] - l[3] * r[2];
-    o[2] = l[0] * r[2] - l[1] * r[3] + l[2] * r[0] + l[3] * r[1];
-    o[3] = l[0] * r[3] + l[1] * r[2] - l[2] * r[1] + l[3] * r[0];
-  };
   double t[4], res[4];
-  const double flip[4] = {0, 1, 0, 0};
-  mul(a, q, t);
-  mul(t, flip, res);
+  const double* q = m.quaternion_wxyz;
+  if (m.coordinates == CoordinateSystem::Ned) {
+    const double ned_to_enu[4] = {0, s, s, 0};  // pi about (1, 1, 0)/sqrt(2)
+    const double flu_to_frd[4] = {0, 1, 0, 0};  // pi about x
+    mul(ned_to_enu, q, t);
+    mul(t, flu_to_frd, res);
+  } else if (m.coordinates == CoordinateSystem::Nwu) {
+    const double nwu_to_enu[4] = {s, 0, 0, s};  // +pi/2 about z: north becomes y
+    mul(nwu_to_enu, q, res);
+  } else {
+    return;
+  }
   for (int i = 0; i < 4; ++i) m.quaternion_wxyz[i] = res[i];
   m.coordinates = CoordinateSystem::Enu;
 }

@@ -32,14 +32,16 @@ struct MtData2 {
   double acceleration_mps2[3] = {0, 0, 0};
   bool has_status = false;
   std::uint32_t status = 0;
-  CoordinateSystem coordinates = CoordinateSystem::Enu;
+  CoordinateSystem coordinates = CoordinateSystem::Enu;         // of the orientation
+  CoordinateSystem vector_coordinates = CoordinateSystem::Enu;  // of rate of turn and acceleration
   std::uint32_t unknown_items = 0;  // identifiers we do not use (skipped, not an error)
 };
 
 // False if the payload is malformed (an item overruns it, or a known item has the wrong size).
 bool decode_mtdata2(const std::uint8_t* data, std::size_t length, MtData2& out) noexcept;
 
-// Converts body vectors and orientation to REP-103 (x forward, y left, z up; world ENU).
+// Converts body vectors and orientation to REP-103 (body x forward, y left, z up; world ENU)
+// from the ENU, NED (body forward-right-down) or NWU output of the device.
 void to_rep103(MtData2& m) noexcept;
 
 }  // namespace robot::drivers::xsens

@@ -20,6 +20,8 @@ enum Mid : std::uint8_t {
   kDeviceId = 0x01,
   kGoToMeasurement = 0x10,
   kGoToMeasurementAck = 0x11,
+  kReqConfiguration = 0x0C,
+  kConfiguration = 0x0D,
   kReqProductCode = 0x1C,
   kProductCode = 0x1D,
   kGoToConfig = 0x30,
@@ -36,6 +38,8 @@ enum Mid : std::uint8_t {
   kSetOutputModeAck = 0xD1,
   kSetOutputSettings = 0xD2,
   kSetOutputSettingsAck = 0xD3,
+  kSetOutputSkipFactor = 0xD4,
+  kSetOutputSkipFactorAck = 0xD5,
   kSetOutputConfiguration = 0xC0,
   kSetOutputConfigurationAck = 0xC1,
 };

@@ -1,7 +1,5 @@
 #include "drivers/xsens/xsens_mti.hpp"
 
-#include "drivers/xsens/mtdata_legacy.hpp"
-
 #include <algorithm>
 #include <cstring>
 
@@ -12,11 +10,20 @@ XsensMti::XsensMti(const MtiParams& p, const hal::Clock& clock)
     : p_(p), clock_(clock), time_(200.0, hal::from_seconds(p.data_timeout_s)) {}
 
 hal::Status XsensMti::configure() noexcept {
-  if (!serial::SerialPort::baud_supported(p_.baud) || p_.rate_hz <= 0 || p_.rate_hz > 2000 || !(p_.data_timeout_s > 0))
-    return hal::Status::InvalidArgument;
-  // SetPeriod is 16 bits of 1/115200 s: below kLegacyMinRateHz the period does not fit.
-  if (p_.protocol == MtiParams::Protocol::LegacyMtData && legacy_period_for_rate(p_.rate_hz) == 0)
-    return hal::Status::InvalidArgument;
+  if (!serial::SerialPort::baud_supported(p_.baud) || !(p_.data_timeout_s > 0)) return hal::Status::InvalidArgument;
+  if (p_.protocol == MtiParams::Protocol::LegacyMtData) {
+    // One rate for everything, in the frames and formats the 2008 MTi has.
+    if (p_.orientation_rate_hz != 0 && p_.orientation_rate_hz != p_.rate_hz) return hal::Status::InvalidArgument;
+    legacy_ = make_legacy_configuration(p_.rate_hz, p_.number_format, p_.coordinates);
+    if (legacy_.period == 0) return hal::Status::InvalidArgument;
+  } else {
+    // Rates the device would change (it outputs at divisors of 400 Hz) are refused here, not
+    // found out as a mismatching ack on the robot.
+    const int orientation = p_.orientation_rate_hz ? p_.orientation_rate_hz : p_.rate_hz;
+    if (!mtdata2_rate_supported(p_.rate_hz) || !mtdata2_rate_supported(orientation) || orientation > p_.rate_hz)
+      return hal::Status::InvalidArgument;
+    output_request_ = make_output_request(p_.rate_hz, orientation, p_.number_format, p_.coordinates);
+  }
   return configured();
 }
 
@@ -30,6 +37,11 @@ void XsensMti::on_deactivate() noexcept {
   if (port_.is_open()) send(kGoToConfig);  // leave the device quiet
   port_.close();
   enter(State::Closed);
+}
+
+void XsensMti::send16(std::uint8_t mid, std::uint16_t v) noexcept {
+  const std::uint8_t d[2] = {static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v & 0xFF)};
+  send(mid, d, 2);
 }
 
 void XsensMti::send(std::uint8_t mid, const std::uint8_t* data, std::uint16_t len) noexcept {
@@ -60,37 +72,18 @@ void XsensMti::request_for(State s) noexcept {
     case State::GoToConfig: send(kGoToConfig); break;
     case State::ReqDid: send(kReqDid); break;
     case State::ReqProductCode: send(kReqProductCode); break;
-    case State::SetOutput: {
-      // (XDI, rate) pairs, big-endian; 0xFFFF = with every packet.
-      const auto r = static_cast<std::uint16_t>(p_.rate_hz);
-      const std::uint16_t cfg[10] = {kXdiPacketCounter, 0xFFFF, kXdiSampleTimeFine, 0xFFFF, kXdiQuaternion, r,
-                                     kXdiRateOfTurn,    r,      kXdiAcceleration,   r};
-      std::uint8_t data[20];
-      for (int i = 0; i < 10; ++i) {
-        data[2 * i] = static_cast<std::uint8_t>(cfg[i] >> 8);
-        data[2 * i + 1] = static_cast<std::uint8_t>(cfg[i] & 0xFF);
-      }
-      send(kSetOutputConfiguration, data, sizeof data);
-      break;
-    }
-    case State::SetPeriod: {
-      const std::uint16_t period = legacy_period_for_rate(p_.rate_hz);
-      const std::uint8_t d[2] = {static_cast<std::uint8_t>(period >> 8), static_cast<std::uint8_t>(period & 0xFF)};
-      send(kSetPeriod, d, 2);
-      break;
-    }
-    case State::SetOutputMode: {
-      const std::uint8_t d[2] = {static_cast<std::uint8_t>(kLegacyOutputMode >> 8), static_cast<std::uint8_t>(kLegacyOutputMode & 0xFF)};
-      send(kSetOutputMode, d, 2);
-      break;
-    }
+    case State::SetOutput: send(kSetOutputConfiguration, output_request_.bytes, static_cast<std::uint16_t>(output_request_.size())); break;
+    case State::SetPeriod: send16(kSetPeriod, legacy_.period); break;
+    case State::SetSkipFactor: send16(kSetOutputSkipFactor, legacy_.skip); break;
+    case State::SetOutputMode: send16(kSetOutputMode, legacy_.layout.mode); break;
     case State::SetOutputSettings: {
-      const std::uint32_t v = kLegacyOutputSettings;
+      const std::uint32_t v = legacy_.layout.settings;
       const std::uint8_t d[4] = {static_cast<std::uint8_t>(v >> 24), static_cast<std::uint8_t>(v >> 16),
                                  static_cast<std::uint8_t>(v >> 8), static_cast<std::uint8_t>(v)};
       send(kSetOutputSettings, d, 4);
       break;
     }
+    case State::ReqConfiguration: send(kReqConfiguration); break;
     case State::GoToMeasurement: send(kGoToMeasurement); break;
     default: break;
   }
@@ -146,21 +139,37 @@ void XsensMti::poll() noexcept {
     }
   } else if (state_ != State::Closed && now - state_since_ > hal::from_seconds(p_.reply_timeout_s)) {
     counters_.increment(Counter::Timeouts);
-    if (attempts_ >= p_.retries) {
-      restart();
-    } else {
-      request_for(state_);
-    }
+    failed_attempt();
+  }
+}
+
+void XsensMti::failed_attempt() noexcept {
+  if (attempts_ >= p_.retries) {
+    restart();
+  } else {
+    request_for(state_);
   }
 }
 
 void XsensMti::handle(const XbusMessage& m) noexcept {
+  if (m.mid == kWakeUp) {
+    // The device has just booted (power-up or Reset). Acknowledged at once it stays in config
+    // instead of streaming whatever configuration it stored; its clock restarted.
+    send(kWakeUpAck);
+    counters_.increment(Counter::WakeUps);
+    enter(State::GoToConfig);
+    return;
+  }
   if (m.mid == kError) {
     counters_.increment(Counter::DeviceErrors);
+    // A refusal of a configuration request: try again (as after a timeout), then start over.
+    if (state_ != State::Measuring && state_ != State::Closed && state_ != State::GoToConfig) failed_attempt();
     return;
   }
   if (m.mid == kMtData2 || m.mid == kMtData) {
-    if (state_ == State::Measuring || state_ == State::GoToConfig) on_data(m);
+    // Only the configuration robotd made is decoded: before it measures, a device streams what
+    // it stored (another layout, maybe another protocol).
+    if (state_ == State::Measuring) on_data(m);
     return;
   }
   switch (state_) {
@@ -176,23 +185,44 @@ void XsensMti::handle(const XbusMessage& m) noexcept {
       break;
     case State::ReqProductCode:
       if (m.mid == kProductCode) {
-        const std::size_t n = std::min<std::size_t>(m.length, sizeof product_ - 1);
+        std::size_t n = std::min<std::size_t>(m.length, sizeof product_ - 1);
+        while (n > 0 && (m.data[n - 1] == ' ' || m.data[n - 1] == '\0')) --n;  // the 2008 MTi pads with spaces
         std::memcpy(product_, m.data, n);
         product_[n] = '\0';
         enter(p_.protocol == MtiParams::Protocol::MtData2 ? State::SetOutput : State::SetPeriod);
       }
       break;
     case State::SetOutput:
-      if (m.mid == kSetOutputConfigurationAck) enter(State::GoToMeasurement);
+      if (m.mid == kSetOutputConfigurationAck) {
+        if (output_ack_matches(output_request_, m.data, m.length)) {
+          enter(State::GoToMeasurement);
+        } else {
+          counters_.increment(Counter::ConfigMismatches);
+          restart();
+        }
+      }
       break;
     case State::SetPeriod:
-      if (m.mid == kSetPeriodAck) enter(State::SetOutputMode);
+      if (m.mid == kSetPeriodAck) enter(State::SetSkipFactor);
+      break;
+    case State::SetSkipFactor:
+      if (m.mid == kSetOutputSkipFactorAck) enter(State::SetOutputMode);
       break;
     case State::SetOutputMode:
       if (m.mid == kSetOutputModeAck) enter(State::SetOutputSettings);
       break;
     case State::SetOutputSettings:
-      if (m.mid == kSetOutputSettingsAck) enter(State::GoToMeasurement);
+      if (m.mid == kSetOutputSettingsAck) enter(State::ReqConfiguration);
+      break;
+    case State::ReqConfiguration:
+      if (m.mid == kConfiguration) {
+        if (legacy_configuration_matches(legacy_, m.data, m.length)) {
+          enter(State::GoToMeasurement);
+        } else {
+          counters_.increment(Counter::ConfigMismatches);
+          restart();
+        }
+      }
       break;
     case State::GoToMeasurement:
       if (m.mid == kGoToMeasurementAck) enter(State::Measuring);
@@ -203,12 +233,18 @@ void XsensMti::handle(const XbusMessage& m) noexcept {
 
 void XsensMti::on_data(const XbusMessage& m) noexcept {
   MtData2 d;
-  const bool ok = m.mid == kMtData2 ? decode_mtdata2(m.data, m.length, d) : decode_mtdata_legacy(m.data, m.length, d);
-  if (!ok || !d.has_rate_of_turn || !d.has_acceleration) {
+  const bool legacy = p_.protocol == MtiParams::Protocol::LegacyMtData;
+  if ((m.mid == kMtData) != legacy) return;  // the other protocol's data: not what robotd configured
+  const bool ok = legacy ? decode_mtdata_legacy(m.data, m.length, legacy_.layout, d) : decode_mtdata2(m.data, m.length, d);
+  if (!ok) {
     counters_.increment(Counter::DecodeErrors);
     return;
   }
-  if (state_ != State::Measuring) return;  // left over from before GoToConfig took effect
+  last_data_ = clock_.now();  // the device is alive even when a packet carries no sample
+  if (!d.has_rate_of_turn || !d.has_acceleration) {
+    counters_.increment(Counter::PartialPackets);
+    return;
+  }
   to_rep103(d);
   const hal::timestamp_ns now = clock_.now();
   last_data_ = now;

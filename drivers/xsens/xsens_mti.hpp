@@ -2,14 +2,20 @@
 // The Xsens MTi driver: a non-blocking state machine over a serial port.
 //   open -> GoToConfig (acked, retried) -> ReqDID -> ReqProductCode -> SetOutputConfiguration
 //   (MTData2: packet counter, sample time fine, quaternion, rate of turn, acceleration at the
-//   configured rate) -> GoToMeasurement -> stream
-// Silence in measurement, a closed port or too many failures fall back to reopening and
-// reconfiguring, counted; robotd keeps running meanwhile (read() just reports NoData).
-// Samples are converted to REP-103 in imu_link and stamped on the robot's monotonic clock, strictly
-// increasing; the SampleTimeFine conversion starts over on every (re)configuration and whenever the
-// device clock contradicts it (a reboot seen without a timeout), counted in time_resets. The
-// legacy protocol (MTData, 2008 generation) is configured with SetPeriod / SetOutputMode /
-// SetOutputSettings instead and has no SampleTimeFine: its samples are stamped on arrival.
+//   configured rates, number format and coordinate system; the ack must list exactly that) ->
+//   GoToMeasurement -> stream
+// The legacy protocol (MTData, 2008 generation) is configured with SetPeriod /
+// SetOutputSkipFactor / SetOutputMode / SetOutputSettings instead, read back with
+// ReqConfiguration, and has no SampleTimeFine: its samples are stamped on arrival.
+// A device found streaming at open is sent to config first (its packets are ignored until the
+// driver's own configuration is measuring); a WakeUp (the device powered up or reset) is
+// acknowledged at once, which keeps the device in config, and the set-up starts over. Silence in
+// measurement, a closed port, a refused configuration or too many failures fall back to
+// reopening and reconfiguring, counted; robotd keeps running meanwhile (read() reports NoData).
+// Samples are converted to REP-103 in imu_link whatever frame the device outputs (ENU, NED, NWU)
+// and stamped on the robot's monotonic clock, strictly increasing; the SampleTimeFine conversion
+// starts over on every (re)configuration and whenever the device clock contradicts it (a reboot
+// seen without a timeout or a WakeUp), counted in time_resets.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -19,7 +25,9 @@
 #include "drivers/hal/device_base.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "drivers/serial/serial_port.hpp"
+#include "drivers/xsens/legacy_configuration.hpp"
 #include "drivers/xsens/mtdata2.hpp"
+#include "drivers/xsens/output_configuration.hpp"
 #include "drivers/xsens/sample_time.hpp"
 #include "drivers/xsens/xbus.hpp"
 
@@ -30,7 +38,10 @@ struct MtiParams {
   Protocol protocol = Protocol::MtData2;  // LegacyMtData: MTi of the 2008 generation
   std::string port = "/dev/ttyUSB0";
   int baud = 921600;
-  int rate_hz = 100;
+  int rate_hz = 100;              // MTData2: a divisor of 400 Hz; legacy: 1..400 Hz
+  int orientation_rate_hz = 0;    // MTData2: 0 = rate_hz; lower: packets in between carry no quaternion
+  NumberFormat number_format = NumberFormat::Float32;    // legacy: not Float64
+  CoordinateSystem coordinates = CoordinateSystem::Enu;  // legacy: Nwu (its default) or Ned
   double reply_timeout_s = 0.5;   // per configuration request
   int retries = 3;                // per request, before the driver starts over
   double data_timeout_s = 0.2;    // silence in measurement mode that counts as a lost device
@@ -41,7 +52,8 @@ struct MtiParams {
 class XsensMti final : public hal::DeviceBase<hal::ImuDevice> {
  public:
   enum class State : std::uint8_t {
-    Closed, GoToConfig, ReqDid, ReqProductCode, SetOutput, SetPeriod, SetOutputMode, SetOutputSettings, GoToMeasurement, Measuring
+    Closed, GoToConfig, ReqDid, ReqProductCode, SetOutput, SetPeriod, SetSkipFactor, SetOutputMode, SetOutputSettings,
+    ReqConfiguration, GoToMeasurement, Measuring
   };
   enum class Counter : std::uint8_t {
     Samples, ChecksumErrors, DroppedPackets, Timeouts, Restarts, Disconnects, DecodeErrors, DeviceErrors,
@@ -49,6 +61,9 @@ class XsensMti final : public hal::DeviceBase<hal::ImuDevice> {
     TimeResets,     // the SampleTimeFine conversion lost its lock: (re)configuration, or a jump below
     TimeJumps,      // ... of which found in the data: device clock went back (reboot) or stamp too old
     TimeStepsBack,  // a stamp that would have gone back (offset corrected down), emitted 1 ns later instead
+    ConfigMismatches,  // the device acked or reported a configuration other than the one sent
+    WakeUps,           // WakeUp messages (device power-up or reset), each acknowledged
+    PartialPackets,    // data without rate of turn or acceleration (not a sample; not an error)
     kCount
   };
 
@@ -69,12 +84,14 @@ class XsensMti final : public hal::DeviceBase<hal::ImuDevice> {
   void on_activate() noexcept override;
   void on_deactivate() noexcept override;
   void send(std::uint8_t mid, const std::uint8_t* data = nullptr, std::uint16_t len = 0) noexcept;
+  void send16(std::uint8_t mid, std::uint16_t v) noexcept;
   void enter(State s) noexcept;
   void request_for(State s) noexcept;
   void handle(const XbusMessage& m) noexcept;
   void on_data(const XbusMessage& m) noexcept;
   void restart() noexcept;
   void restart_time() noexcept;
+  void failed_attempt() noexcept;
 
   MtiParams p_;
   const hal::Clock& clock_;
@@ -92,9 +109,12 @@ class XsensMti final : public hal::DeviceBase<hal::ImuDevice> {
   std::uint32_t device_serial_ = 0;
   char product_[24] = {};
   std::uint64_t checksum_seen_ = 0;
+  OutputRequest output_request_{};
+  LegacyConfiguration legacy_{};
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
       {"samples", "checksum_errors", "dropped_packets", "timeouts", "restarts", "disconnects", "decode_errors",
-       "device_errors", "queue_overflows", "time_resets", "time_jumps", "time_steps_back"}};
+       "device_errors", "queue_overflows", "time_resets", "time_jumps", "time_steps_back", "config_mismatches",
+       "wakeups", "partial_packets"}};
 };
 
 }  // namespace robot::drivers::xsens

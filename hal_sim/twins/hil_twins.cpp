@@ -25,7 +25,9 @@ HilTwins::HilTwins(const HilTwinParams& p, SimWorld& world)
     drives_ = std::make_unique<Cia402DriveTwin>(fds[1], std::vector<std::uint8_t>{p.left_node, p.right_node});
   }
   if (!p.mti_link.empty()) {
-    mti_ = std::make_unique<MtiTwin>(p.mti_link);
+    MtiTwinOptions o;
+    o.generation = p.mti_generation;
+    mti_ = std::make_unique<MtiTwin>(p.mti_link, o);
     if (!mti_->ok()) throw std::runtime_error("HIL IMU: cannot create the MTi pty at " + p.mti_link);
     imu_ = std::make_unique<SimImu>(p.imu, p.seed ^ 0x4d5469ULL);
   }

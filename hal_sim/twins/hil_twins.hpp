@@ -24,6 +24,7 @@ struct HilTwinParams {
   double gear_ratio = 20;
   int left_sign = 1, right_sign = -1;
   std::string mti_link;  // where the MTi's pty appears; empty: no IMU twin
+  MtiGeneration mti_generation = MtiGeneration::Mti300;  // the one the robot file's protocol names
   ImuSpec imu;
   std::uint64_t seed = 1;
   std::string estop_line = "ESTOP";

@@ -4,9 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstring>
 
-#include "drivers/xsens/mtdata2.hpp"
 #include "drivers/xsens/xbus.hpp"
 #include "hal_sim/sim_rng.hpp"
 
@@ -14,24 +12,9 @@ namespace robot::sim {
 
 namespace xs = robot::drivers::xsens;
 
-namespace {
-void put_be16(std::vector<std::uint8_t>& v, std::uint16_t x) {
-  v.push_back(static_cast<std::uint8_t>(x >> 8));
-  v.push_back(static_cast<std::uint8_t>(x));
-}
-void put_be32(std::vector<std::uint8_t>& v, std::uint32_t x) {
-  put_be16(v, static_cast<std::uint16_t>(x >> 16));
-  put_be16(v, static_cast<std::uint16_t>(x));
-}
-void put_f32(std::vector<std::uint8_t>& v, double d) {
-  const auto f = static_cast<float>(d);
-  std::uint32_t u;
-  std::memcpy(&u, &f, 4);
-  put_be32(v, u);
-}
-}  // namespace
-
-MtiTwin::MtiTwin(std::string link_path, std::uint32_t device_serial) : link_(std::move(link_path)), serial_(device_serial) {
+MtiTwin::MtiTwin(std::string link_path, MtiTwinOptions o)
+    : o_(o), link_(std::move(link_path)), settings_(o.generation) {
+  if (o_.device_id == 0) o_.device_id = legacy() ? 0x00300A5C : 0x037003F8;
   open_pty();
 }
 
@@ -46,7 +29,6 @@ bool MtiTwin::open_pty() {
   const char* slave = ptsname(master_);
   ::unlink(link_.c_str());
   if (!slave || ::symlink(slave, link_.c_str()) != 0) return false;
-  measuring_ = false;
   rx_.clear();
   return true;
 }
@@ -60,22 +42,30 @@ void MtiTwin::unplug() {
 void MtiTwin::replug() {
   if (master_ < 0) open_pty();
   power_up_pending_ = true;  // a USB-powered MTi was off while unplugged
-  booting_ = false;
+  o_.power_up_at_first_step = true;
 }
 
 void MtiTwin::power_cycle(hal::timestamp_ns now, double boot_s) {
-  powered_at_ = now;
   power_up_pending_ = false;
-  counter_ = 0;
-  measuring_ = false;
-  booting_ = true;
-  boot_done_ = now + hal::from_seconds(boot_s);
+  power_up(now, boot_s);
 }
 
-std::uint32_t MtiTwin::sample_time_fine(hal::timestamp_ns now) const {
-  const double uptime_ns = static_cast<double>(now - powered_at_) * (1.0 + clock_error_ppm_ * 1e-6);
-  if (uptime_ns <= 0) return 0;  // asked about a time before its power-up
-  return static_cast<std::uint32_t>(static_cast<std::uint64_t>(uptime_ns / 100'000.0) & 0xFFFFFFFFu);
+void MtiTwin::power_up(hal::timestamp_ns now, double boot_s) {
+  powered_at_ = now;
+  counter_ = 0;
+  state_ = State::Booting;
+  state_until_ = now + hal::from_seconds(boot_s);
+}
+
+std::uint64_t MtiTwin::ticks(hal::timestamp_ns now, int per_s) const {
+  const double device_s = static_cast<double>(now - powered_at_) * 1e-9 * (1.0 + clock_error_ppm_ * 1e-6);
+  return device_s <= 0 ? 0 : static_cast<std::uint64_t>(std::floor(device_s * per_s));
+}
+
+int MtiTwin::configured_rate_hz() const {
+  if (!legacy()) return output_.fastest_rate_hz();
+  const std::uint64_t p = legacy_.output_period_ticks();
+  return p ? static_cast<int>(std::lround(static_cast<double>(MtiLegacyOutput::kTicksPerS) / static_cast<double>(p))) : 0;
 }
 
 void MtiTwin::send(std::uint8_t mid, const std::vector<std::uint8_t>& data) {
@@ -89,6 +79,11 @@ void MtiTwin::send(std::uint8_t mid, const std::vector<std::uint8_t>& data) {
   if (n && ::write(master_, frame, n) == static_cast<ssize_t>(n)) ++frames_sent_;
 }
 
+void MtiTwin::reply(const MtiReply& r) {
+  if (r.mid == xs::kError) ++errors_;
+  send(r.mid, r.data);
+}
+
 void MtiTwin::inject_garbage(std::size_t bytes, std::uint64_t seed) {
   if (master_ < 0) return;
   SimRng rng(seed);
@@ -98,134 +93,98 @@ void MtiTwin::inject_garbage(std::size_t bytes, std::uint64_t seed) {
   (void)ignored;
 }
 
-void MtiTwin::handle(std::uint8_t mid, const std::uint8_t* data, std::size_t len) {
-  switch (mid) {
-    case xs::kGoToConfig:
-      measuring_ = false;
-      send(xs::kGoToConfigAck, {});
-      break;
-    case xs::kReqDid: {
-      std::vector<std::uint8_t> d;
-      put_be32(d, serial_);
-      send(xs::kDeviceId, d);
-      break;
-    }
-    case xs::kReqProductCode: {
-      const char* code = "MTi-300-2A8G4";
-      send(xs::kProductCode, std::vector<std::uint8_t>(code, code + std::strlen(code)));
-      break;
-    }
-    case xs::kSetOutputConfiguration:
-      legacy_ = false;
-      // Take the rate of the first item with an explicit rate (0xFFFF means "with every packet").
-      for (std::size_t i = 0; i + 3 < len; i += 4) {
-        const auto rate = static_cast<std::uint16_t>((data[i + 2] << 8) | data[i + 3]);
-        if (rate != 0xFFFF && rate > 0) {
-          rate_hz_ = rate;
-          break;
-        }
-      }
-      send(xs::kSetOutputConfigurationAck, std::vector<std::uint8_t>(data, data + len));
-      break;
-    case xs::kSetPeriod:
-      if (len == 2) {
-        const int period = (data[0] << 8) | data[1];
-        if (period > 0) rate_hz_ = 115200 / period;
-      }
-      send(xs::kSetPeriodAck, {});
-      break;
-    case xs::kSetOutputMode:
-      legacy_ = true;
-      send(xs::kSetOutputModeAck, {});
-      break;
-    case xs::kSetOutputSettings:
-      legacy_ = true;
-      send(xs::kSetOutputSettingsAck, {});
-      break;
-    case xs::kGoToMeasurement:
-      measuring_ = true;
-      next_sample_ = 0;
-      send(xs::kGoToMeasurementAck, {});
-      break;
-    default:
-      send(xs::kError, {0x04});  // "message not valid"
-      break;
+void MtiTwin::start_measurement(hal::timestamp_ns now) {
+  state_ = State::Measurement;
+  if (legacy()) {
+    const std::uint64_t p = legacy_.output_period_ticks();
+    next_tick_ = p ? (ticks(now, MtiLegacyOutput::kTicksPerS) / p + 1) * p : UINT64_MAX;
+  } else {
+    next_tick_ = output_.next_due(ticks(now, MtiOutputConfiguration::kTicksPerS));
   }
 }
 
-void MtiTwin::step(hal::timestamp_ns now, const hal::ImuSample& s) {
-  if (power_up_pending_) {
-    powered_at_ = now;
-    counter_ = 0;
-    power_up_pending_ = false;
+void MtiTwin::send_data(std::uint64_t tick, const hal::ImuSample& s, bool everything) {
+  if (legacy()) {
+    send(xs::kMtData, legacy_.packet(counter_++, s));
+  } else {
+    send(xs::kMtData2, output_.packet(tick, counter_++, s, everything));
   }
-  if (master_ < 0) return;
+  ++data_frames_;
+  if (record_) sent_.push_back(s);
+}
+
+void MtiTwin::stream(hal::timestamp_ns now, const hal::ImuSample& s) {
+  const int per_s = legacy() ? MtiLegacyOutput::kTicksPerS : MtiOutputConfiguration::kTicksPerS;
+  const std::uint64_t now_tick = ticks(now, per_s);
+  // Every sample the device took since the last step, each with the latest motion; a step
+  // longer than 64 samples (a stalled simulator) loses the oldest, as the device's buffer would.
+  for (int n = 0; next_tick_ <= now_tick; ++n) {
+    if (n < 64 && now >= paused_until_) send_data(next_tick_, s, false);
+    next_tick_ = legacy() ? next_tick_ + legacy_.output_period_ticks() : output_.next_due(next_tick_);
+  }
+}
+
+void MtiTwin::read_line() {
   std::uint8_t buf[256];
   for (;;) {
     const ssize_t n = ::read(master_, buf, sizeof buf);
     if (n <= 0) break;
-    if (!booting_) rx_.insert(rx_.end(), buf, buf + n);  // what arrives while it boots is lost
+    if (state_ != State::Booting) rx_.insert(rx_.end(), buf, buf + n);  // what arrives while it boots is lost
   }
-  if (booting_) {
-    if (now < boot_done_) return;
-    booting_ = false;
+}
+
+void MtiTwin::step(hal::timestamp_ns now, const hal::ImuSample& s) {
+  current_ = &s;
+  if (power_up_pending_) {
+    power_up_pending_ = false;
+    if (o_.power_up_at_first_step) {
+      power_up(now, o_.boot_s);
+    } else {  // powered long before anyone listened: measuring with its stored configuration
+      powered_at_ = now;
+      start_measurement(now);
+    }
+  }
+  if (master_ < 0) return;
+  read_line();
+  if (state_ == State::Booting) {
+    if (now < state_until_) return;
     rx_.clear();
     send(xs::kWakeUp, {});
-    measuring_ = true;  // nobody acknowledged the WakeUp: measurement with the stored configuration
-    next_sample_ = 0;
+    ++wakeups_;
+    state_ = State::WakeUpWindow;
+    state_until_ = now + hal::from_seconds(o_.wakeup_window_s);
   }
-  // Parse whole frames from what the driver sent (the master never sends extended lengths).
+  // Whole frames from the master (BID 0xFF; standard or extended length).
   std::size_t pos = 0;
   while (rx_.size() - pos >= 5) {
-    if (rx_[pos] != xs::kPreamble) {
+    if (rx_[pos] != xs::kPreamble || rx_[pos + 1] != xs::kMasterBid) {
       ++pos;
       continue;
     }
-    const std::size_t len = rx_[pos + 3];
-    if (rx_.size() - pos < len + 5) break;
+    std::size_t header = 4, len = rx_[pos + 3];
+    if (len == 0xFF) {
+      if (rx_.size() - pos < 7) break;
+      len = (static_cast<std::size_t>(rx_[pos + 4]) << 8) | rx_[pos + 5];
+      header = 6;
+    }
+    if (rx_.size() - pos < header + len + 1) break;
     std::uint8_t sum = 0;
-    for (std::size_t i = pos + 1; i < pos + len + 5; ++i) sum = static_cast<std::uint8_t>(sum + rx_[i]);
+    for (std::size_t i = pos + 1; i < pos + header + len + 1; ++i) sum = static_cast<std::uint8_t>(sum + rx_[i]);
     if (sum == 0) {
-      handle(rx_[pos + 2], rx_.data() + pos + 4, len);
-      pos += len + 5;
+      handle(rx_[pos + 2], rx_.data() + pos + header, len, now);
+      pos += header + len + 1;
+      if (state_ == State::Booting) {  // a Reset: the rest is lost
+        pos = rx_.size();
+        break;
+      }
     } else {
       ++pos;
     }
   }
   rx_.erase(rx_.begin(), rx_.begin() + static_cast<std::ptrdiff_t>(pos));
 
-  if (!measuring_ || now < paused_until_ || now < next_sample_) return;
-  next_sample_ = (next_sample_ == 0 ? now : next_sample_) + hal::period_from_rate_hz(rate_hz_);
-  std::vector<std::uint8_t> d;
-  if (legacy_) {  // acc, gyr, mag, quaternion (w first), sample counter
-    for (double v : s.acceleration_mps2) put_f32(d, v);
-    for (double v : s.rate_of_turn_radps) put_f32(d, v);
-    for (int i = 0; i < 3; ++i) put_f32(d, 0.0);
-    put_f32(d, s.orientation_xyzw[3]);
-    for (int i = 0; i < 3; ++i) put_f32(d, s.orientation_xyzw[i]);
-    put_be16(d, counter_++);
-    send(xs::kMtData, d);
-    return;
-  }
-  put_be16(d, xs::kXdiPacketCounter);
-  d.push_back(2);
-  put_be16(d, counter_++);
-  put_be16(d, xs::kXdiSampleTimeFine);
-  d.push_back(4);
-  put_be32(d, sample_time_fine(now));
-  put_be16(d, xs::kXdiQuaternion);
-  d.push_back(16);
-  put_f32(d, s.orientation_xyzw[3]);
-  put_f32(d, s.orientation_xyzw[0]);
-  put_f32(d, s.orientation_xyzw[1]);
-  put_f32(d, s.orientation_xyzw[2]);
-  put_be16(d, xs::kXdiRateOfTurn);
-  d.push_back(12);
-  for (double v : s.rate_of_turn_radps) put_f32(d, v);
-  put_be16(d, xs::kXdiAcceleration);
-  d.push_back(12);
-  for (double v : s.acceleration_mps2) put_f32(d, v);
-  send(xs::kMtData2, d);
+  if (state_ == State::WakeUpWindow && now >= state_until_) start_measurement(now);  // nobody acknowledged
+  if (state_ == State::Measurement) stream(now, s);
 }
 
 }  // namespace robot::sim

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "drivers/xsens/legacy_configuration.hpp"
 #include "drivers/xsens/mtdata_legacy.hpp"
 #include "drivers/xsens/xbus.hpp"
 
@@ -78,7 +79,7 @@ TEST(MtData2, NedOutputIsConvertedToRep103) {
                                              0x40, 0x24, 0x0C, 0, 0, 0, 0, 0, 0, 0, 0, 0xC1, 0x1C, 0xF5, 0xC3};  // NED: -g down
   MtData2 d;
   ASSERT_TRUE(decode_mtdata2(payload.data(), payload.size(), d));
-  EXPECT_EQ(d.coordinates, CoordinateSystem::Ned);
+  EXPECT_EQ(d.vector_coordinates, CoordinateSystem::Ned);
   to_rep103(d);
   EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[2], -1.0);  // turning right about "down" is turning clockwise about up
   EXPECT_NEAR(d.acceleration_mps2[2], 9.81, 1e-6);
@@ -109,18 +110,45 @@ TEST(MtDataLegacy, DecodesTheCalibratedPlusQuaternionLayout) {
   EXPECT_DOUBLE_EQ(d.rate_of_turn_radps[2], -0.25);
   EXPECT_DOUBLE_EQ(d.quaternion_wxyz[0], 1.0);
   EXPECT_EQ(d.packet_counter, 0x1234);
+  EXPECT_EQ(d.coordinates, CoordinateSystem::Nwu);  // the 2008 MTi's default earth frame
   p.pop_back();
   EXPECT_FALSE(decode_mtdata_legacy(p.data(), p.size(), d));  // wrong length: refused
-  EXPECT_EQ(legacy_period_for_rate(100), 1152);
 }
 
-TEST(MtDataLegacy, SetPeriodIsTheNearestSixteenBitPeriodOrNone) {
-  EXPECT_EQ(legacy_period_for_rate(400), 288);
-  EXPECT_EQ(legacy_period_for_rate(512), 225);
-  EXPECT_EQ(legacy_period_for_rate(13), 8862);  // 8861.54: nearest, not truncated
-  EXPECT_EQ(legacy_period_for_rate(2), 57600);
-  EXPECT_EQ(legacy_period_for_rate(1), 0);  // 115200 does not fit 16 bits
-  EXPECT_EQ(legacy_period_for_rate(0), 0);
-  EXPECT_EQ(legacy_period_for_rate(-5), 0);
-  EXPECT_EQ(kLegacyMinRateHz, 2);
+// SetPeriod takes 225..1152 ticks of 1/115200 s (512..100 Hz); slower rates need the output skip
+// factor. The old driver sent 57600 ticks for 2 Hz, which the device refuses.
+TEST(LegacyConfiguration, PeriodInRangeAndASkipFactorBelowOneHundredHertz) {
+  const auto f = NumberFormat::Float32;
+  const auto c = CoordinateSystem::Nwu;
+  EXPECT_EQ(make_legacy_configuration(100, f, c).period, 1152);
+  EXPECT_EQ(make_legacy_configuration(100, f, c).skip, 0);
+  EXPECT_EQ(make_legacy_configuration(400, f, c).period, 288);
+  EXPECT_EQ(make_legacy_configuration(512, f, c).period, 225);
+  EXPECT_EQ(make_legacy_configuration(513, f, c).period, 0);
+  const auto two = make_legacy_configuration(2, f, c);
+  EXPECT_EQ(two.period, 1152);
+  EXPECT_EQ(two.skip, 49);
+  EXPECT_DOUBLE_EQ(legacy_output_rate_hz(two), 2.0);
+  const auto one = make_legacy_configuration(1, f, c);
+  EXPECT_EQ(one.period * (one.skip + 1), 115200);
+  const auto thirty = make_legacy_configuration(30, f, c);  // 3840 ticks: 4 x 960
+  EXPECT_EQ(thirty.period, 960);
+  EXPECT_EQ(thirty.skip, 3);
+  for (int r = 1; r <= 512; ++r) {
+    const auto l = make_legacy_configuration(r, f, c);
+    ASSERT_GE(l.period, 225) << r;
+    ASSERT_LE(l.period, 1152) << r;
+    EXPECT_NEAR(legacy_output_rate_hz(l), r, r * 0.5 / l.period + 1e-9) << r;  // the nearest whole tick
+  }
+  EXPECT_EQ(make_legacy_configuration(0, f, c).period, 0);
+  EXPECT_EQ(make_legacy_configuration(100, NumberFormat::Float64, c).period, 0);  // no doubles on that generation
+  EXPECT_EQ(make_legacy_configuration(100, f, CoordinateSystem::Enu).period, 0);  // it knows NWU and NED
+}
+
+TEST(LegacyConfiguration, SettingsAskForTheCounterQuaternionNoMagnetometerAndTheFrame) {
+  const auto l = make_legacy_configuration(100, NumberFormat::Fp1220, CoordinateSystem::Ned);
+  EXPECT_EQ(l.layout.mode, 0x0006);
+  EXPECT_EQ(l.layout.settings, 0x80000141u);
+  EXPECT_EQ(legacy_payload_bytes(l.layout), 6u * 4 + 4u * 4 + 2);
+  EXPECT_EQ(legacy_payload_bytes(LegacyLayout{}), 54u);  // with the magnetometer, as before
 }

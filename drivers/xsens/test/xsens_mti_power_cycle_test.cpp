@@ -1,10 +1,12 @@
-// The MTi power-cycled under the driver after an hour of (simulated) uptime, both ways a real one
+// The MTi power-cycled under the driver after an hour of (simulated) uptime, the ways a real one
 // comes back: (a) silent longer than the data timeout, so the driver times out and reconfigures;
-// (b) back within the data timeout, measuring by itself with its stored configuration, so the
-// driver only sees SampleTimeFine (and the packet counter) jump back. Either way every stamp stays
-// on the robot clock, strictly increasing and close to its arrival, and the robot's planar EKF,
-// which ignores an IMU sample that is not after its time, keeps advancing. Before the fix the
-// post-cycle samples were stamped an hour in the past and the filter stood still.
+// (b) back within the data timeout with its WakeUp lost on the line, measuring by itself with its
+// stored configuration, so the driver only sees SampleTimeFine (and the packet counter) jump
+// back; (c) back within the data timeout and its WakeUp heard: the driver acknowledges it (the
+// device stays in config) and sets it up again. Every stamp stays on the robot clock, strictly
+// increasing and close to its arrival, and the robot's planar EKF, which ignores an IMU sample
+// that is not after its time, keeps advancing. Before the fix the post-cycle samples were stamped
+// an hour in the past and the filter stood still.
 #include <gtest/gtest.h>
 
 #include <climits>
@@ -19,15 +21,19 @@ namespace {
 using C = drivers::xsens::XsensMti::Counter;
 using S = drivers::xsens::XsensMti::State;
 
-constexpr hal::duration_ns kNearArrival = 3 * hal::kNsPerMs;  // the twin's transport is one 1 ms step at most
+// The twin takes each sample on its own clock and sends it at the next simulation step: a sample
+// is at most one step old when it arrives (100 ms steps for the hour, 1 ms after the cycle).
+constexpr hal::duration_ns kNearArrival = 3 * hal::kNsPerMs;
+constexpr hal::duration_ns kHourStep = 100 * hal::kNsPerMs;
 
 struct StampCheck {
+  hal::duration_ns near = kNearArrival;
   hal::timestamp_ns last = INT64_MIN;
   std::uint64_t samples = 0, not_increasing = 0, far_from_arrival = 0;
   void operator()(const hal::ImuSample& s, hal::timestamp_ns rx) {
     ++samples;
     if (s.timestamp_ns <= last) ++not_increasing;
-    if (std::llabs(rx - s.timestamp_ns) > kNearArrival) ++far_from_arrival;
+    if (std::llabs(rx - s.timestamp_ns) > near) ++far_from_arrival;
     last = s.timestamp_ns;
   }
 };
@@ -47,6 +53,7 @@ struct PowerCycleRig : test::MtiRig {
   Fusion fusion;
 
   explicit PowerCycleRig(const test::RigOptions& o) : test::MtiRig(o) {
+    before.near = kHourStep + kNearArrival;
     on_sample = [this](const hal::ImuSample& s, hal::timestamp_ns rx) {
       (*current)(s, rx);
       fusion(s);
@@ -63,7 +70,8 @@ struct PowerCycleRig : test::MtiRig {
     run(3600.0, 100);
     ASSERT_EQ(mti.machine_state(), S::Measuring);
   }
-  void power_cycle(double boot_s) {
+  void power_cycle(double boot_s, bool lose_wakeup = false) {
+    if (lose_wakeup) twin.corrupt_next_checksum();  // the first frame after the boot is the WakeUp
     current = &after;
     after.last = before.last;  // strictly increasing across the cycle too
     twin.power_cycle(clock.now(), boot_s);
@@ -103,13 +111,31 @@ TEST(XsensMtiPowerCycle, BackWithinTheDataTimeoutTheDriverSeesTheCounterJumpBack
   PowerCycleRig r(test::RigOptions{.rate_hz = 10, .data_timeout_s = 1.0});
   r.up_for_an_hour();
   const std::uint64_t timeouts = r.counter(C::Timeouts), dropped = r.counter(C::DroppedPackets);
-  r.power_cycle(/*boot_s=*/0.6);
+  r.power_cycle(/*boot_s=*/0.6, /*lose_wakeup=*/true);
   r.run(3.0);
+  EXPECT_EQ(r.twin.wakeups_acked(), 0u);
+  EXPECT_EQ(r.counter(C::WakeUps), 0u);
   EXPECT_TRUE(r.twin.measuring());  // by itself: the driver never sent GoToMeasurement again
   EXPECT_EQ(r.mti.machine_state(), S::Measuring);
   EXPECT_EQ(r.counter(C::Timeouts), timeouts) << "the driver never saw a silence";
   EXPECT_EQ(r.counter(C::TimeJumps), 1u);
   EXPECT_EQ(r.counter(C::TimeResets), 1u);
   EXPECT_EQ(r.counter(C::DroppedPackets), dropped) << "the packet counter's restart is no gap";
+  expect_stamps_on_the_robot_clock(r);
+}
+
+TEST(XsensMtiPowerCycle, AHeardWakeUpIsAcknowledgedAndTheDeviceSetUpAgain) {
+  PowerCycleRig r(test::RigOptions{.rate_hz = 10, .data_timeout_s = 1.0});
+  r.up_for_an_hour();
+  const std::uint64_t timeouts = r.counter(C::Timeouts);
+  r.power_cycle(/*boot_s=*/0.6);
+  r.run(3.0);
+  EXPECT_EQ(r.counter(C::WakeUps), 1u);
+  EXPECT_EQ(r.twin.wakeups_acked(), 1u) << "acknowledged within the device's wake-up window";
+  EXPECT_EQ(r.mti.machine_state(), S::Measuring);
+  EXPECT_EQ(r.counter(C::Timeouts), timeouts);
+  // The conversion restarted at the WakeUp, before any post-cycle sample: nothing to catch.
+  EXPECT_EQ(r.counter(C::TimeJumps), 0u);
+  EXPECT_EQ(r.counter(C::TimeResets), 1u);
   expect_stamps_on_the_robot_clock(r);
 }

@@ -83,27 +83,28 @@ TEST(XsensMti, LegacyMtDataConfigurationAndStreaming) {
   EXPECT_EQ(r.counter(C::DecodeErrors), 0u);
 }
 
-// SetPeriod is 16 bits of 1/115200 s: 1 Hz (115200) does not fit and used to be sent truncated
-// (49664, 2.32 Hz). The legacy driver refuses it; MTData2 takes its rate in Hz and is not limited.
-TEST(XsensMti, LegacyRefusesARateWhosePeriodDoesNotFitSixteenBits) {
-  using drivers::xsens::kLegacyMinRateHz;
-  EXPECT_EQ(Rig(true).mti.configure(), hal::Status::Ok);
+// The 2008 MTi samples at 100..512 Hz (SetPeriod 225..1152 ticks of 1/115200 s) and sends every
+// (skip+1)-th sample: the old driver's SetPeriod of 57600 for 2 Hz is refused by the twin as by
+// the device (error 0x03). MTData2 rates must divide 400 Hz, or the device would lower them.
+TEST(XsensMti, SlowLegacyRatesUseTheSkipFactorAndMtData2RatesDivideFourHundred) {
   {
-    test::MtiRig r(test::RigOptions{.legacy = true, .rate_hz = kLegacyMinRateHz - 1});
+    test::MtiRig r(test::RigOptions{.legacy = false, .rate_hz = 30});
     EXPECT_EQ(r.mti.configure(), hal::Status::InvalidArgument);
     EXPECT_EQ(r.mti.activate(), hal::Status::NotConfigured);
   }
   {
-    test::MtiRig r(test::RigOptions{.legacy = false, .rate_hz = kLegacyMinRateHz - 1});
-    EXPECT_EQ(r.mti.configure(), hal::Status::Ok);
+    test::MtiRig r(test::RigOptions{.legacy = false, .rate_hz = 100, .orientation_rate_hz = 200});
+    EXPECT_EQ(r.mti.configure(), hal::Status::InvalidArgument);  // orientation faster than the packets
   }
-  // The slowest legacy rate goes over the wire intact: the twin decodes 57600 and streams at 2 Hz.
-  test::MtiRig r(test::RigOptions{.legacy = true, .rate_hz = kLegacyMinRateHz, .data_timeout_s = 1.0});
+  test::MtiRig r(test::RigOptions{.legacy = true, .rate_hz = 2, .data_timeout_s = 1.0});
   ASSERT_EQ(r.mti.configure(), hal::Status::Ok);
   ASSERT_EQ(r.mti.activate(), hal::Status::Ok);
-  r.run(3.0);
+  r.run(3.5);
   EXPECT_EQ(r.mti.machine_state(), S::Measuring);
+  EXPECT_EQ(r.twin.legacy_output().period, 1152);
+  EXPECT_EQ(r.twin.legacy_output().skip, 49);
   EXPECT_EQ(r.twin.configured_rate_hz(), 2);
-  EXPECT_GE(r.samples, 4u);
+  EXPECT_EQ(r.twin.errors_sent(), 0u);
+  EXPECT_GE(r.samples, 5u);
   EXPECT_LE(r.samples, 7u);
 }
