@@ -70,6 +70,9 @@ odometry:
 loops:
   control: {rate_hz: 100, priority: 80, cpu: -1}
   base_io: {rate_hz: 100, priority: 82, cpu: -1}
+  # The IMU loop runs at base_io - 4 on base_io's CPU; every estimator pipeline at `pipelines`
+  # (0: normal scheduling, so that an overrunning pipeline never starves the watchdog path).
+  pipelines: {priority: 0, cpu: -1}
   housekeeping: {rate_hz: 10}
 
 supervisor:

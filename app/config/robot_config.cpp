@@ -16,10 +16,8 @@ namespace robot::app {
 namespace {
 constexpr double kBig = 1e6;
 
-LoopSettings read_loop(ConfigMap& parent, const std::string& key, const LoopSettings& def, double max_rate_hz) {
-  ConfigMap m = parent.map(key);
-  LoopSettings s;
-  s.rate_hz = m.number("rate_hz", def.rate_hz, 0.1, max_rate_hz);
+ThreadPlacement read_placement(ConfigMap& m, const ThreadPlacement& def) {
+  ThreadPlacement s;
   s.priority = static_cast<int>(m.integer("priority", def.priority, 0, 99));
   // SCHED_FIFO 99 belongs to the kernel's own per-CPU threads (migration, watchdog): a loop there
   // can starve them, and nothing of ours can preempt it.
@@ -29,6 +27,16 @@ LoopSettings read_loop(ConfigMap& parent, const std::string& key, const LoopSett
   if (s.cpu >= 0 && cpus > 0 && s.cpu >= cpus)
     m.fail("cpu", "CPU " + std::to_string(s.cpu) + " does not exist on this machine (it has " + std::to_string(cpus) +
                       ": 0 to " + std::to_string(cpus - 1) + "; -1 lets the kernel choose)");
+  return s;
+}
+
+LoopSettings read_loop(ConfigMap& parent, const std::string& key, const LoopSettings& def, double max_rate_hz) {
+  ConfigMap m = parent.map(key);
+  LoopSettings s;
+  s.rate_hz = m.number("rate_hz", def.rate_hz, 0.1, max_rate_hz);
+  const ThreadPlacement p = read_placement(m, {def.priority, def.cpu});
+  s.priority = p.priority;
+  s.cpu = p.cpu;
   m.finish();
   return s;
 }
@@ -134,21 +142,25 @@ void check_consistency(ConfigMap& root, const RobotConfig& cfg, bool scenario) {
         "limits.safety_max_yaw_rate_radps " + num(cfg.safety.max_yaw_rate_radps) + " is below max_yaw_rate_radps " +
             num(cfg.limits.max_yaw_rate_radps) + ": the supervisor would stop the robot in normal motion");
   if (scenario) return;
-  // Priorities: control and base I/O above every pipeline, pipelines above housekeeping. The
-  // pipelines' priorities are derived from base I/O's (robot_system.cpp): IMU max(1, base_io - 4),
-  // odometry fusion max(1, base_io - 6), ToF max(1, base_io - 10).
+  // Priorities, highest first: control and base I/O, the IMU loop (base I/O - 4, device I/O), the
+  // pipelines (loops.pipelines), housekeeping and the recorder (the watchdog path). 0 is the normal
+  // scheduler, below every SCHED_FIFO priority.
   const int b = cfg.base_io_loop.priority;
-  const int top_pipeline = std::max(1, b - 4);
-  const int low_pipeline = std::max(1, b - 10);
-  const std::string pipelines = "the pipelines run at max(1, loops.base_io.priority - 4 / - 6 / - 10) = " + std::to_string(top_pipeline) +
-                                " to " + std::to_string(low_pipeline);
-  check(b > top_pipeline, {"loops.base_io.priority"},
-        "loops.base_io.priority " + std::to_string(b) + " is not above the pipelines (" + pipelines + "): base I/O must preempt them; use at least 5");
-  check(cfg.control_loop.priority > top_pipeline, {"loops.control.priority", "loops.base_io.priority"},
-        "loops.control.priority " + std::to_string(cfg.control_loop.priority) + " is not above the pipelines (" + pipelines + "): the control loop must preempt them");
-  check(cfg.housekeeping_loop.priority < low_pipeline, {"loops.housekeeping.priority", "loops.base_io.priority"},
-        "loops.housekeeping.priority " + std::to_string(cfg.housekeeping_loop.priority) + " is not below the pipelines (" + pipelines +
-            "): housekeeping runs under every pipeline (0, the default, is the normal scheduler)");
+  const int imu = imu_loop_priority(cfg.base_io_loop);
+  const int p = cfg.pipelines.priority;
+  const std::string imu_text = "the IMU loop runs at loops.base_io.priority - 4 = " + std::to_string(imu);
+  check(b > imu, {"loops.base_io.priority"},
+        "loops.base_io.priority " + std::to_string(b) + " is not above the pipelines and the IMU loop (" + imu_text +
+            "): base I/O must preempt them; use at least 2");
+  check(cfg.control_loop.priority > imu, {"loops.control.priority", "loops.base_io.priority"},
+        "loops.control.priority " + std::to_string(cfg.control_loop.priority) + " is not above the pipelines and the IMU loop (" +
+            imu_text + "): the control loop must preempt them");
+  check(p == 0 || p < imu, {"loops.pipelines.priority", "loops.base_io.priority"},
+        "loops.pipelines.priority " + std::to_string(p) + " is not below the IMU loop (" + imu_text +
+            "): a pipeline must never delay device I/O; 0 (the default) is the normal scheduler");
+  check(cfg.housekeeping_loop.priority < p || cfg.housekeeping_loop.priority == 0, {"loops.housekeeping.priority", "loops.pipelines.priority"},
+        "loops.housekeeping.priority " + std::to_string(cfg.housekeeping_loop.priority) + " is not below the pipelines (loops.pipelines.priority " +
+            std::to_string(p) + "): housekeeping runs under every pipeline (0, the default, is the normal scheduler)");
 }
 
 void read_mission(ConfigMap m, RobotConfig& cfg, bool required) {
@@ -293,6 +305,11 @@ RobotConfig load_robot_config(const std::string& file) {
     cfg.control_loop = read_loop(m, "control", cfg.control_loop, 1000);
     cfg.base_io_loop = read_loop(m, "base_io", cfg.base_io_loop, 1000);
     cfg.housekeeping_loop = read_loop(m, "housekeeping", cfg.housekeeping_loop, 100);
+    {
+      ConfigMap pm = m.map("pipelines");
+      cfg.pipelines = read_placement(pm, cfg.pipelines);
+      pm.finish();
+    }
     m.finish();
   }
   {

@@ -22,6 +22,16 @@ struct LoopSettings {
   int cpu = -1;
 };
 
+// Where a group of threads runs that has no rate of its own (the estimator pipelines are driven by
+// their sensors): SCHED_FIFO priority (0: the normal scheduler) and CPU (-1: any).
+struct ThreadPlacement {
+  int priority = 0;
+  int cpu = -1;
+};
+
+// The IMU loop is device I/O: it runs just under base I/O, on base I/O's CPU.
+inline int imu_loop_priority(const LoopSettings& base_io) { return base_io.priority > 4 ? base_io.priority - 4 : (base_io.priority > 0 ? 1 : 0); }
+
 struct BaseSettings {
   std::string driver = "sim";
   double wheel_radius_m = 0.1;
@@ -51,6 +61,10 @@ struct RobotConfig {
   LoopSettings control_loop{100, 80, -1};
   LoopSettings base_io_loop{100, 82, -1};
   LoopSettings housekeeping_loop{10, 0, -1};
+  // loops.pipelines: every estimator pipeline (ToF odometry and fusion today). Normal scheduling by
+  // default: a pipeline that overruns then shares the CPU with housekeeping (the watchdog path)
+  // instead of starving it, and never delays control, base I/O or the IMU.
+  ThreadPlacement pipelines;
   double watchdog_check_s = 0.5;
   SimSettings sim;
   DriverSettings drivers;    // real drivers (base.driver cia402, imu, safety_io) and HIL

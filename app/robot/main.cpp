@@ -19,6 +19,7 @@
 #include "app/tof/tof_odometry_run.hpp"
 #include "app/robot/hil_twins_command.hpp"
 #include "app/robot/reset_command.hpp"
+#include "app/robot/rt_check_command.hpp"
 #include "app/tof/tof_plot.hpp"
 #include "hal_sim/world/world_builder.hpp"
 
@@ -40,6 +41,8 @@ const char* kUsage =
     "  hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
     "                      CiA 402 drive twins in their own process on a CAN bus over a UNIX socket\n"
     "  reset [--socket PATH] operator reset of the running robotd (latched e-stop or drive fault)\n"
+    "  rt-check [SCENARIO | --config HIL.yaml] [--seconds S] [--load quiet|busy|both]\n"
+    "                      robotd's loop lateness beside a bare clock_nanosleep loop, quiet and loaded\n"
     "With --json the last line of stdout is one JSON object.\n";
 
 int check_config(const std::string& file, bool json) {
@@ -187,6 +190,7 @@ int main(int argc, char** argv) {
   // Subcommands with flags of their own.
   if (argc > 1 && std::string(argv[1]) == "hil-twins") return robot::app::hil_twins_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "reset") return robot::app::reset_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "rt-check") return robot::app::rt_check_command(argc - 1, argv + 1);
   bool json = false;
   std::string sub;
   std::string positional;

@@ -71,7 +71,12 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   LoopSettings physics_settings{cfg_.sim.physics_rate_hz, cfg_.base_io_loop.priority, -1};
   if (simulated) physics_runner_ = std::make_unique<runtime::LoopRunner>(*physics_, loop_config("sim_physics", physics_settings, false));
   base_io_runner_ = std::make_unique<runtime::LoopRunner>(*base_io_, loop_config("base_io", cfg_.base_io_loop, true));
-  control_runner_ = std::make_unique<runtime::LoopRunner>(*control_, loop_config("control", cfg_.control_loop, true));
+  runtime::LoopConfig control_cfg = loop_config("control", cfg_.control_loop, true);
+  // A quarter period after base I/O: the command is computed from the wheel state base I/O has just
+  // read (never a race between the two), the two do not wake in the same instant, and the
+  // simulator's physics ticks (whole milliseconds at 1 kHz) fall between control's deadlines.
+  control_cfg.phase_ns = static_cast<hal::duration_ns>(0.25e9 / cfg_.control_loop.rate_hz);
+  control_runner_ = std::make_unique<runtime::LoopRunner>(*control_, control_cfg);
   housekeeping_runner_ =
       std::make_unique<runtime::LoopRunner>(*housekeeping_, loop_config("housekeeping", cfg_.housekeeping_loop, false));
   housekeeping_->watch(*base_io_runner_);
@@ -81,7 +86,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   if (imu_device) {
     imu_loop_ = std::make_unique<ImuLoop>(*imu_device, devices_->imu(), imu_samples_);
     const double rate = devices_->imu() ? cfg_.drivers.mti.rate_hz : cfg_.sensors.imu.rate_hz;
-    LoopSettings imu{2.0 * rate, std::max(1, cfg_.base_io_loop.priority - 4), cfg_.base_io_loop.cpu};
+    LoopSettings imu{2.0 * rate, imu_loop_priority(cfg_.base_io_loop), cfg_.base_io_loop.cpu};
     imu_runner_ = std::make_unique<runtime::LoopRunner>(*imu_loop_, loop_config("imu", imu, true));
     housekeeping_->watch(*imu_runner_);
   }
@@ -114,9 +119,9 @@ void RobotSystem::build_tof_odometry() {
   fusion_loop_ = std::make_unique<OdometryFusionLoop>(p, tof::PlanarPose{start.x_m, start.y_m, start.yaw_rad}, *imu_fusion_q_,
                                                       *wheel_fusion_q_, *motion_q_, fused_);
   // Frame-driven: polled at twice the frame rate, so that a frame waits at most half a period.
-  LoopSettings tof_settings{2.0 * tof->spec().rate_hz, std::max(1, cfg_.base_io_loop.priority - 10), -1};
+  LoopSettings tof_settings{2.0 * tof->spec().rate_hz, cfg_.pipelines.priority, cfg_.pipelines.cpu};
   tof_runner_ = std::make_unique<runtime::LoopRunner>(*tof_loop_, loop_config("tof_pipeline", tof_settings, false));
-  LoopSettings fusion_settings{cfg_.sensors.imu.rate_hz, std::max(1, cfg_.base_io_loop.priority - 6), -1};
+  LoopSettings fusion_settings{cfg_.sensors.imu.rate_hz, cfg_.pipelines.priority, cfg_.pipelines.cpu};
   fusion_runner_ = std::make_unique<runtime::LoopRunner>(*fusion_loop_, loop_config("odometry_fusion", fusion_settings, true));
   housekeeping_->watch(*fusion_runner_);
 }
@@ -159,6 +164,9 @@ std::string RobotSystem::start_devices() {
   rc.name = "recorder";
   rc.rate_hz = opt_.record_rate_hz;
   rc.realtime_critical = false;
+  // The recorder writes files: it runs with housekeeping, under every pipeline.
+  rc.priority = cfg_.housekeeping_loop.priority;
+  rc.cpu = cfg_.housekeeping_loop.cpu;
   recorder_runner_ = std::make_unique<runtime::LoopRunner>(*recorder_, rc);
   return {};
 }
@@ -250,7 +258,8 @@ void RobotSystem::run_realtime(const std::atomic<bool>& signal_stop, RunOutcome&
   runtime::RealtimeExecutor exec;
   for (runtime::LoopRunner* r : all_runners()) exec.add(*r);
   hal::MonotonicClock clock;
-  const hal::timestamp_ns start = clock.now() + 20 * hal::kNsPerMs;  // let every thread get ready
+  const hal::timestamp_ns now = clock.now();
+  const hal::timestamp_ns start = realtime_start_ns_ > now ? realtime_start_ns_ : now + 20 * hal::kNsPerMs;  // let every thread get ready
   exec.start(start, stop);
   const hal::timestamp_ns end = opt_.duration_s > 0 ? start + hal::from_seconds(opt_.duration_s) : INT64_MAX;
   while (!signal_stop.load() && clock.now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -65,6 +65,9 @@ class RobotSystem {
   const std::string& control_socket() const { return reset_server_.path(); }
   // Runs until the duration ends, the mission ends (lockstep without duration) or `signal_stop`.
   RunOutcome run(const std::atomic<bool>& signal_stop);
+  // Real time: the loops' first deadline on the monotonic clock, for a tool that runs a reference
+  // loop in phase with them (robot rt-check). Ignored once passed; default 20 ms after run().
+  void set_realtime_start(hal::timestamp_ns t) { realtime_start_ns_ = t; }
   // Lockstep only, for tools that look at the robot between steps: advances sim time by `seconds`.
   void advance_lockstep(double seconds, const std::atomic<bool>& stop);
   double sim_time_s() const { return hal::to_seconds(sim_clock_.now()); }
@@ -104,6 +107,7 @@ class RobotSystem {
 
   RobotConfig cfg_;
   RunOptions opt_;
+  hal::timestamp_ns realtime_start_ns_ = 0;
   hal::SimClock sim_clock_;
   hal::MonotonicClock mono_clock_;
   std::unique_ptr<sim::SimWorld> world_;

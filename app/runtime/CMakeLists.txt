@@ -1,5 +1,5 @@
 robot_library(runtime
-  SOURCES lateness_histogram.cpp loop_runner.cpp lockstep_executor.cpp realtime_executor.cpp
+  SOURCES lateness_histogram.cpp loop_runner.cpp lockstep_executor.cpp realtime_executor.cpp bare_loop.cpp
           thread_setup.cpp alloc_counter.cpp alloc_counter_state.cpp
   DEPS robot::hal Threads::Threads)
 

@@ -14,6 +14,9 @@ struct LoopConfig {
   double rate_hz = 100.0;
   int priority = 0;          // SCHED_FIFO priority in real time (0: normal scheduling)
   int cpu = -1;              // CPU to pin to in real time (-1: any)
+  // Real time: deadlines at start + phase + k periods. Lockstep ignores it (order at equal
+  // timestamps gives the same data flow there).
+  hal::duration_ns phase_ns = 0;
   std::uint64_t warmup_cycles = 100;
   bool realtime_critical = true;  // counted in the allocation-free proof
 };

@@ -2,29 +2,12 @@
 
 #include <pthread.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <ctime>
 
+#include "app/runtime/monotonic_sleep.hpp"
 #include "app/runtime/thread_setup.hpp"
 
 namespace robot::runtime {
-
-namespace {
-hal::timestamp_ns monotonic_now() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<hal::timestamp_ns>(ts.tv_sec) * hal::kNsPerS + ts.tv_nsec;
-}
-
-void sleep_until(hal::timestamp_ns t) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(t / hal::kNsPerS);
-  ts.tv_nsec = static_cast<long>(t % hal::kNsPerS);
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
-}
-}  // namespace
 
 void RealtimeExecutor::start(hal::timestamp_ns start, const std::atomic<bool>& stop) {
   threads_.reserve(runners_.size());
@@ -53,7 +36,7 @@ void RealtimeExecutor::thread_main(LoopRunner& runner, hal::timestamp_ns start, 
   prefault_stack();
 
   const hal::duration_ns period = runner.period_ns();
-  hal::timestamp_ns deadline = start;
+  hal::timestamp_ns deadline = start + cfg.phase_ns;
   while (!stop.load(std::memory_order_relaxed)) {
     sleep_until(deadline);
     const hal::timestamp_ns woke = monotonic_now();

@@ -300,6 +300,23 @@ TEST(RobotConfigSemantics, LoopPrioritiesMustBeOrdered) {
   EXPECT_NO_THROW(load_robot_config(write_config(std::string(kMinimal) + "loops:\n  control: {priority: 90}\n  base_io: {priority: 90}\n")));
 }
 
+TEST(RobotConfigSemantics, PipelinesRunBelowDeviceIoAndAboveHousekeeping) {
+  // Default: normal scheduling for pipelines and housekeeping, under every SCHED_FIFO loop.
+  const auto def = load_robot_config(write_config(kMinimal));
+  EXPECT_EQ(def.pipelines.priority, 0);
+  EXPECT_EQ(def.pipelines.cpu, -1);
+  const std::string high = config_error(std::string(kMinimal) + "loops:\n  pipelines: {priority: 78}\n");
+  EXPECT_TRUE(has(high, ":11:15: loops.pipelines.priority: loops.pipelines.priority 78 is not below the IMU loop")) << high;
+  const std::string hk = config_error(std::string(kMinimal) + "loops:\n  pipelines: {priority: 20}\n  housekeeping: {priority: 20}\n");
+  EXPECT_TRUE(has(hk, ":12:18: loops.housekeeping.priority: loops.housekeeping.priority 20 is not below the pipelines (loops.pipelines.priority 20)"))
+      << hk;
+  const std::string rate = config_error(std::string(kMinimal) + "loops:\n  pipelines: {rate_hz: 10}\n");
+  EXPECT_TRUE(has(rate, "loops.pipelines.rate_hz: unknown key")) << rate;
+  const auto rt = load_robot_config(write_config(std::string(kMinimal) + "loops:\n  pipelines: {priority: 30, cpu: 0}\n  housekeeping: {priority: 10}\n"));
+  EXPECT_EQ(rt.pipelines.priority, 30);
+  EXPECT_EQ(rt.pipelines.cpu, 0);
+}
+
 TEST(RobotConfigSemantics, CpuThatDoesNotExistIsAnError) {
   const std::string msg = config_error(std::string(kMinimal) + "loops:\n  control: {cpu: 1023}\n");
   EXPECT_TRUE(has(msg, ":11:13: loops.control.cpu: CPU 1023 does not exist on this machine")) << msg;

@@ -128,3 +128,40 @@ TEST(RobotTool, SameSeedSameRecordingOtherSeedOtherRecording) {
   EXPECT_TRUE(a == b);
   EXPECT_FALSE(a == c);
 }
+
+// The figures themselves depend on the machine (not asserted); what is checked is that every
+// phase ran the loops and the bare loop side by side for the whole time and reported both.
+TEST(RobotTool, RtCheckRunsTheLoopsBesideTheBareLoopQuietAndLoaded) {
+  const auto p = run_args({ROBOT_BIN, "rt-check", "--seconds", "1", "--json"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const auto j = JsonParser::parse(last_line(p.out));
+  ASSERT_EQ(j["phases"].arr.size(), 2u);
+  EXPECT_EQ(j["phases"].arr[0]["load"].str, "quiet");
+  EXPECT_EQ(j["phases"].arr[0]["busy_threads"].num, 0);
+  EXPECT_EQ(j["phases"].arr[1]["load"].str, "busy");
+  EXPECT_EQ(j["phases"].arr[1]["busy_threads"].num, j["cpus"].num);
+  for (const auto& phase : j["phases"].arr) {
+    for (const char* loop : {"control", "base_io", "bare"}) {
+      const double cycles = phase[loop]["cycles"].num + phase[loop]["skipped_periods"].num;
+      EXPECT_GE(cycles, 98) << loop;  // 1 s at 100 Hz
+      EXPECT_LE(cycles, 103) << loop;
+      EXPECT_GE(phase[loop]["late_max_us"].num, phase[loop]["late_p99_us"].num - 1) << loop;
+    }
+    EXPECT_GT(phase["p99_ratio"].num, 0);
+  }
+  EXPECT_EQ(j["control_priority"].num, 80);
+}
+
+TEST(RobotTool, RtCheckRefusesBadArgumentsAndHardwareRobots) {
+  EXPECT_EQ(run_args({ROBOT_BIN, "rt-check", "--seconds", "0"}).exit_code, 2);
+  EXPECT_EQ(run_args({ROBOT_BIN, "rt-check", "--load", "heavy"}).exit_code, 2);
+  EXPECT_EQ(run_args({ROBOT_BIN, "rt-check", "atlantis"}).exit_code, 2);
+  std::string cfg = robot::test::read_file(std::string(ROBOT_SOURCE_DIR) + "/app/config/hil.yaml");
+  const std::string hil = "  enabled: true ";
+  cfg.replace(cfg.find(hil), hil.size(), "  enabled: false");
+  const std::string path = robot::test::make_temp_dir("rtcheck") + "/robot.yaml";
+  robot::test::write_file(path, cfg);
+  const auto p = run_args({ROBOT_BIN, "rt-check", "--config", path});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("drives real hardware"), std::string::npos) << p.err;
+}

@@ -1,4 +1,4 @@
-robot_test(runtime_test SOURCES lateness_histogram_test.cpp lockstep_executor_test.cpp realtime_executor_test.cpp
+robot_test(runtime_test SOURCES lateness_histogram_test.cpp lockstep_executor_test.cpp realtime_executor_test.cpp bare_loop_test.cpp
   DEPS robot::runtime)
 
 # The allocation-free proof: linked with the counting allocator.
