@@ -8,8 +8,11 @@ robot_library(hal_sim
 robot_library(hal_sim_twins SOURCES twins/mti_twin.cpp twins/cia402_drive_twin.cpp twins/hil_twins.cpp
   DEPS robot::hal_sim robot::driver_xsens robot::driver_gpio)
 # The MTi twin's parts: generations' messages, settings, MTData2 and legacy output, device frames.
-target_sources(hal_sim_twins PRIVATE twins/mti_twin_messages.cpp twins/mti_settings.cpp twins/mti_output_configuration.cpp
+target_sources(robot_hal_sim_twins PRIVATE twins/mti_twin_messages.cpp twins/mti_settings.cpp twins/mti_output_configuration.cpp
   twins/mti_legacy_output.cpp twins/mti_device_frames.cpp)
+# The drive twin's parts: object dictionary, SDO server, PDOs, CiA 402 power state machine.
+target_sources(robot_hal_sim_twins PRIVATE twins/drive_twin_objects.cpp twins/drive_twin_sdo.cpp twins/drive_twin_pdo.cpp
+  twins/drive_twin_power.cpp)
 
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)

@@ -4,6 +4,7 @@ namespace robot::drivers::canopen {
 
 const char* sdo_abort_text(std::uint32_t code) {
   switch (code) {
+    case 0x05030000: return "toggle bit not alternated";
     case 0x05040000: return "SDO protocol timed out";
     case 0x05040001: return "command specifier not valid";
     case 0x06010000: return "unsupported access to an object";
@@ -11,6 +12,8 @@ const char* sdo_abort_text(std::uint32_t code) {
     case 0x06020000: return "object does not exist in the object dictionary";
     case 0x06040041: return "object cannot be mapped to the PDO";
     case 0x06070010: return "data type does not match, length of service parameter does not match";
+    case 0x06070012: return "data type does not match, length of service parameter too high";
+    case 0x06070013: return "data type does not match, length of service parameter too low";
     case 0x06090011: return "sub-index does not exist";
     case 0x06090030: return "invalid value for parameter";
     case 0x08000000: return "general error";

@@ -9,66 +9,17 @@ namespace robot::drivers::canopen {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-constexpr std::uint32_t kPdoInvalid = 0x80000000u;
 constexpr std::uint8_t kNmtStart = 0x01, kNmtStop = 0x02, kNmtPreOperational = 0x80;
-constexpr std::uint8_t kStateBootUp = 0x00, kStateOperational = 0x05;
-constexpr std::uint16_t kQuickStopOnCommunicationLoss = 3;  // 0x6007: 1 fault, 2 disable voltage, 3 quick stop
-
-std::uint16_t to_ms(double s) {
-  const double ms = std::lround(s * 1000.0);
-  return static_cast<std::uint16_t>(ms < 1 ? 1 : (ms > 65535 ? 65535 : ms));
-}
+constexpr std::uint8_t kStateBootUp = 0x00, kStateOperational = 0x05, kStatePreOperational = 0x7F;
 }  // namespace
 
 WheelDrives::WheelDrives(const WheelDriveParams& p, socketcan::CanSocket& bus, const hal::Clock& clock)
-    : p_(p), bus_(bus), clock_(clock), sdo_left_(bus, p.left_node), sdo_right_(bus, p.right_node) {
+    : p_(p), bus_(bus), clock_(clock), sdo_left_(bus, p.left_node), sdo_right_(bus, p.right_node),
+      setup_(p, sdo_left_, sdo_right_) {
   drives_[0].node = p.left_node;
   drives_[0].sign = p.left_sign;
   drives_[1].node = p.right_node;
   drives_[1].sign = p.right_sign;
-  build_startup();
-}
-
-void WheelDrives::build_startup() noexcept {
-  // PDO mapping follows CiA 301: invalidate the PDO (COB-ID bit 31), clear the mapping count,
-  // write the entries, set the count, validate the PDO again.
-  const SdoWrite list[] = {
-      {0x6060, 0, 3, 1, false},    // modes of operation: profile velocity
-      {0x1017, 0, 100, 2, false},  // heartbeat producer time: 100 ms
-      // Fail-safe: consume robotd's heartbeat; on its loss (or a missed RPDO deadline) quick stop.
-      {0x1016, 1, static_cast<std::uint32_t>(p_.master_node) << 16 | to_ms(p_.master_heartbeat_timeout_s), 4, false},
-      {0x6007, 0, kQuickStopOnCommunicationLoss, 2, false},
-      {0x6083, 0, to_counts_per_s2(p_.profile_accel_radps2), 4, false},
-      {0x6085, 0, to_counts_per_s2(p_.quick_stop_decel_radps2), 4, false},
-      // RPDO1: controlword (0x6040, 16 bit) + target velocity (0x60FF, 32 bit), acted on at once,
-      // with a reception deadline (event timer).
-      {0x1400, 1, kPdoInvalid | 0x200, 4, true},
-      {0x1600, 0, 0, 1, false},
-      {0x1600, 1, 0x60400010, 4, false},
-      {0x1600, 2, 0x60FF0020, 4, false},
-      {0x1600, 0, 2, 1, false},
-      {0x1400, 2, 0xFF, 1, false},
-      {0x1400, 5, to_ms(p_.rpdo_timeout_s), 2, false},
-      {0x1400, 1, 0x200, 4, true},
-      // TPDO1: statusword + position actual (0x6064), sent on every SYNC.
-      {0x1800, 1, kPdoInvalid | 0x180, 4, true},
-      {0x1A00, 0, 0, 1, false},
-      {0x1A00, 1, 0x60410010, 4, false},
-      {0x1A00, 2, 0x60640020, 4, false},
-      {0x1A00, 0, 2, 1, false},
-      {0x1800, 2, 1, 1, false},
-      {0x1800, 1, 0x180, 4, true},
-      // TPDO2: velocity actual (0x606C), sent on every SYNC.
-      {0x1801, 1, kPdoInvalid | 0x280, 4, true},
-      {0x1A01, 0, 0, 1, false},
-      {0x1A01, 1, 0x606C0020, 4, false},
-      {0x1A01, 0, 1, 1, false},
-      {0x1801, 2, 1, 1, false},
-      {0x1801, 1, 0x280, 4, true},
-  };
-  static_assert(sizeof list / sizeof list[0] <= sizeof startup_ / sizeof startup_[0]);
-  startup_steps_ = static_cast<int>(sizeof list / sizeof list[0]);
-  for (int i = 0; i < startup_steps_; ++i) startup_[i] = list[i];
 }
 
 hal::Status WheelDrives::configure() noexcept {
@@ -103,13 +54,31 @@ void WheelDrives::begin_setup(hal::timestamp_ns now) noexcept {
     d.first_status = true;
   }
   phase_ = Phase::Configuring;
-  config_step_ = 0;
   retry_at_ = 0;
-  sdo_left_.reset();
-  sdo_right_.reset();
+  setup_.start();
   send_nmt(kNmtPreOperational);  // SDO set-up; PDOs stop
+  await_state(Await::PreOperational, now);
   send_heartbeat(now);
   configure_step(now);
+}
+
+void WheelDrives::await_state(Await what, hal::timestamp_ns now) noexcept {
+  // A node takes its time over an NMT command (and a stopped node answers no SDO): go on when its
+  // heartbeat shows the new state, or after a heartbeat timeout (a drive whose heartbeat is off
+  // by default, or one not booted yet, whose SDO timeouts then say so).
+  await_ = what;
+  await_until_ = now + hal::from_seconds(p_.heartbeat_timeout_s);
+  for (Drive& d : drives_) d.reported = false;
+}
+
+void WheelDrives::enter_running(hal::timestamp_ns now) noexcept {
+  phase_ = Phase::Running;
+  for (Drive& d : drives_) {
+    d.last_heartbeat = now;
+    d.nmt_state = kStateOperational;  // until the drive's own heartbeat says otherwise
+    d.missed = 0;
+    d.tpdo_seen = true;
+  }
 }
 
 void WheelDrives::on_deactivate() noexcept {
@@ -158,47 +127,42 @@ void WheelDrives::send_heartbeat(hal::timestamp_ns now) noexcept {
 }
 
 void WheelDrives::configure_step(hal::timestamp_ns now) noexcept {
-  // One SDO write per drive at a time; both drives in step.
+  // One SDO request per drive at a time; both drives in step.
   if (now < retry_at_) return;
-  for (SdoClient* c : {&sdo_left_, &sdo_right_}) {
-    c->poll(now);
-    if (c->state() == SdoClient::State::Aborted || c->state() == SdoClient::State::TimedOut || c->state() == SdoClient::State::Failed) {
-      // A refused or unanswered set-up write (a drive still booting, say): count it, keep the
+  if (await_ != Await::None) {
+    if (!(drives_[0].reported && drives_[1].reported) && now < await_until_) return;
+    const Await done = await_;
+    await_ = Await::None;
+    if (done == Await::Operational) return enter_running(now);
+  }
+  switch (setup_.step(now)) {
+    case DriveSetup::Result::Busy: return;
+    case DriveSetup::Result::SdoFailed:
+      // A refused or unanswered set-up request (a drive still booting, say): count it, keep the
       // abort code, start over later. Nothing latches: the drives are not enabled until it works.
       counters_.increment(Counter::SdoErrors);
-      if (c->state() == SdoClient::State::Aborted) sdo_abort_ = c->abort_code();
-      sdo_left_.reset();
-      sdo_right_.reset();
-      config_step_ = 0;
+      if (setup_.abort_code() != 0) sdo_abort_ = setup_.abort_code();
       retry_at_ = now + hal::from_seconds(p_.startup_retry_s);
       return;
-    }
+    case DriveSetup::Result::ModeNotTaken:  // 0x6061 never showed profile velocity: try again later
+      counters_.increment(Counter::ModeMismatch);
+      retry_at_ = now + hal::from_seconds(p_.startup_retry_s);
+      return;
+    case DriveSetup::Result::WrongDevice:  // another device at our node ID: never drive it
+      counters_.increment(Counter::WrongDevice);
+      phase_ = Phase::Refused;
+      refused_.store(true, std::memory_order_release);
+      return;
+    case DriveSetup::Result::Done:
+      send_nmt(kNmtStart);  // operational: PDOs flow
+      await_state(Await::Operational, now);
+      return;
   }
-  if (sdo_left_.busy() || sdo_right_.busy()) return;
-  if (config_step_ >= startup_steps_) {
-    send_nmt(kNmtStart);  // operational: PDOs flow
-    phase_ = Phase::Running;
-    for (Drive& d : drives_) {
-      d.last_heartbeat = now;
-      d.nmt_state = kStateOperational;  // until the drive's own heartbeat says otherwise
-      d.missed = 0;
-      d.tpdo_seen = true;
-    }
-    return;
-  }
-  const SdoWrite& w = startup_[config_step_++];
-  sdo_left_.write(w.index, w.sub, w.value + (w.plus_node ? p_.left_node : 0u), w.size, now);
-  sdo_right_.write(w.index, w.sub, w.value + (w.plus_node ? p_.right_node : 0u), w.size, now);
 }
 
 std::int32_t WheelDrives::to_counts_per_s(double wheel_radps, int sign) const noexcept {
   const double c = sign * wheel_radps / kTwoPi * p_.gear_ratio * p_.counts_per_motor_rev;
   return static_cast<std::int32_t>(std::lround(std::isfinite(c) ? c : 0.0));
-}
-
-std::uint32_t WheelDrives::to_counts_per_s2(double wheel_radps2) const noexcept {
-  const double c = std::fabs(wheel_radps2) / kTwoPi * p_.gear_ratio * p_.counts_per_motor_rev;
-  return std::isfinite(c) && c < 4e9 ? static_cast<std::uint32_t>(std::lround(c)) : 0xFFFFFFFFu;
 }
 
 void WheelDrives::send_rpdo(const Drive& d, std::uint16_t cw, std::int32_t velocity) noexcept {
@@ -231,6 +195,7 @@ hal::Status WheelDrives::write(const hal::BaseCommand& cmd) noexcept {
     last_fault_reset_ = cmd.fault_reset;
     if (!request_recovery()) counters_.increment(Counter::RecoveriesRefused);
   }
+  if (phase_ == Phase::Refused) return hal::Status::Ok;  // nothing is ever commanded to a foreign device
   if (phase_ == Phase::Configuring) {
     configure_step(now);
     return hal::Status::Ok;
@@ -276,6 +241,15 @@ void WheelDrives::on_heartbeat(Drive& d, const socketcan::CanFrame& f, hal::time
   const std::uint8_t state = f.data[0] & 0x7F;
   const bool was_operational = d.nmt_state == kStateOperational;
   d.nmt_state = state;
+  // A boot-up message is no answer: it may be from before our command (the node still stopped).
+  if ((await_ == Await::PreOperational && state == kStatePreOperational) ||
+      (await_ == Await::Operational && state == kStateOperational))
+    d.reported = true;
+  // A node that boots while we set it up has lost what we wrote so far: start the set-up again.
+  if (phase_ == Phase::Configuring && state == kStateBootUp && await_ != Await::PreOperational) {
+    begin_setup(now);
+    return;
+  }
   // A node that booted (0x00) or fell out of operational while we run has lost its set-up (PDO
   // mapping, fail-safe timers): stop, latch, and set it up again; the operator resets the latch.
   if (phase_ == Phase::Running && !resetup_pending_ && (state == kStateBootUp || (was_operational && state != kStateOperational))) {
@@ -328,7 +302,7 @@ hal::Status WheelDrives::read(hal::WheelState& out) noexcept {
         fresh = true;
         // A new fault latches at once; one that outlasts a recovery's fault reset latches again.
         const DriveState state = decode_statusword(d.statusword);
-        const bool in_fault = state == DriveState::Fault;
+        const bool in_fault = state == DriveState::Fault || state == DriveState::FaultReactionActive;
         if (in_fault && (!d.in_fault || now >= fault_grace_until_)) latch(Counter::Faults);
         d.in_fault = in_fault;
         // Found in quick stop at start-up: it stopped itself when its master fell silent (robotd

@@ -1,22 +1,30 @@
 #pragma once
-// Two CiA 402 wheel drives (left, right) as the robot's BaseDevice. Start-up over SDO (profile
-// velocity mode, heartbeat producer time, PDO mapping, and the drives' own fail-safe: a consumer
-// of robotd's heartbeat (0x1016), an RPDO deadline (0x1400 sub 5) and quick stop as the
-// communication-loss reaction (0x6007), so the wheels stop by themselves if robotd dies), NMT start
-// of our nodes only, then each cycle: RPDO1 (controlword + target velocity), SYNC and, when due, our
-// heartbeat out; TPDO1/TPDO2 (statusword, position, velocity), heartbeats and EMCY in.
-// A start-up write that times out or is refused is retried every second without latching (the
-// drives are not enabled until it succeeds: a slowly booting drive just comes up later).
+// Two CiA 402 wheel drives (left, right) as the robot's BaseDevice. Start-up: NMT pre-operational
+// to our nodes only, and once each node's heartbeat says it is pre-operational (or a heartbeat
+// timeout passed: a drive whose heartbeat is off) the SDO set-up of drive_setup.hpp (identity
+// check, profile velocity mode read back, the drives' own fail-safe: a consumer of robotd's
+// heartbeat (0x1016), an RPDO deadline (0x1400 sub 5) and quick stop as the communication-loss
+// reaction (0x6007), so the wheels stop by themselves if robotd dies; unused PDOs off, PDO
+// mapping), then NMT start, again waiting for the heartbeat to say operational. Then each cycle:
+// RPDO1 (controlword + target velocity), SYNC and, when due, our heartbeat out; TPDO1/TPDO2
+// (statusword, position, velocity), heartbeats and EMCY in.
+// A start-up write that times out or is refused, or a mode the drive does not take in time, is
+// retried every second without latching (the drives are not enabled until it succeeds: a slowly
+// booting drive just comes up later). A drive whose identity is not the robot file's is refused
+// for good (refusal(): robotd exits 1).
 // A fault-class EMCY (error register bit 0), a drive in Fault, a heartbeat older than its timeout,
 // TPDOs missing for N cycles, a node that rebooted or left operational, or a bus-off put both
 // drives into quick stop and latch a fault (WheelState::fault). A rebooted node gets the whole
 // set-up again at once; the fault stays latched until an operator reset reaches request_recovery()
 // (through BaseCommand::fault_reset) with the cause gone. Warning-class EMCYs are counted only.
+#include <atomic>
 #include <cstdint>
 #include <span>
 
 #include "drivers/canopen/cia402.hpp"
+#include "drivers/canopen/drive_setup.hpp"
 #include "drivers/canopen/sdo_client.hpp"
+#include "drivers/canopen/wheel_drive_params.hpp"
 #include "drivers/hal/clock.hpp"
 #include "drivers/hal/counters.hpp"
 #include "drivers/hal/device_base.hpp"
@@ -24,29 +32,12 @@
 
 namespace robot::drivers::canopen {
 
-struct WheelDriveParams {
-  std::uint8_t left_node = 1, right_node = 2;
-  double counts_per_motor_rev = 4096;
-  double gear_ratio = 20;                // motor revolutions per wheel revolution
-  int left_sign = 1, right_sign = -1;    // mirrored mounting: forward is opposite motor directions
-  double heartbeat_timeout_s = 0.3;      // producers send every 0.1 s
-  int tpdo_missed_limit = 5;             // SYNC cycles without a TPDO before the drive counts as lost
-  // The drives' supervision of robotd: its heartbeat (node master_node, every period) and its RPDOs.
-  std::uint8_t master_node = 127;
-  double master_heartbeat_period_s = 0.05;
-  double master_heartbeat_timeout_s = 0.15;  // the drives' consumer time
-  double rpdo_timeout_s = 0.08;              // the drives' RPDO deadline (RPDOs come every cycle)
-  double quick_stop_decel_radps2 = 50;       // wheel deceleration of a quick stop (0x6085)
-  double profile_accel_radps2 = 60;          // wheel acceleration limit in the drive (0x6083)
-  double startup_retry_s = 1.0;
-  std::uint16_t device_id = 1;
-};
 
 class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
  public:
   enum class Counter : std::uint8_t {
     SyncSent, TpdoMissed, Faults, Emcy, HeartbeatTimeouts, BusOff, SdoErrors, Recoveries, EmcyWarnings, NodeReboots,
-    RecoveriesRefused, FoundStopped, kCount
+    RecoveriesRefused, FoundStopped, ModeMismatch, WrongDevice, kCount
   };
 
   WheelDrives(const WheelDriveParams& p, socketcan::CanSocket& bus, const hal::Clock& clock);
@@ -66,6 +57,9 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
   std::uint8_t last_emcy_register() const { return emcy_register_; }
   std::uint32_t last_sdo_abort() const { return sdo_abort_; }  // CiA 301 abort code of a refused set-up write
   bool running() const { return phase_ == Phase::Running; }
+  // Set (once, for good) when a node is not the drive the robot file names: which node, and both
+  // identities. Null otherwise. Safe to read from another thread.
+  const char* refusal() const { return refused_.load(std::memory_order_acquire) ? setup_.refusal() : nullptr; }
 
  private:
   void on_activate() noexcept override;
@@ -84,17 +78,14 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
     bool tpdo_seen = false;
     bool in_fault = false;
     bool first_status = true;  // the first statusword after the set-up (what state robotd found it in)
+    bool reported = false;     // its heartbeat showed the NMT state we wait for
     PowerStateMachine psm;
   };
-  struct SdoWrite {
-    std::uint16_t index;
-    std::uint8_t sub;
-    std::uint32_t value;
-    std::uint8_t size;
-    bool plus_node;  // add the node ID (COB-IDs)
-  };
-  enum class Phase : std::uint8_t { Configuring, Running };
-  void build_startup() noexcept;
+  enum class Phase : std::uint8_t { Configuring, Running, Refused };
+  // After an NMT command: the state the nodes' heartbeats must show before we go on.
+  enum class Await : std::uint8_t { None, PreOperational, Operational };
+  void await_state(Await what, hal::timestamp_ns now) noexcept;
+  void enter_running(hal::timestamp_ns now) noexcept;
   void begin_setup(hal::timestamp_ns now) noexcept;
   void latch(Counter why) noexcept;
   void configure_step(hal::timestamp_ns now) noexcept;
@@ -104,17 +95,17 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
   void on_heartbeat(Drive& d, const socketcan::CanFrame& f, hal::timestamp_ns now) noexcept;
   void on_emcy(const socketcan::CanFrame& f) noexcept;
   std::int32_t to_counts_per_s(double wheel_radps, int sign) const noexcept;
-  std::uint32_t to_counts_per_s2(double wheel_radps2) const noexcept;
 
   WheelDriveParams p_;
   socketcan::CanSocket& bus_;
   const hal::Clock& clock_;
   Drive drives_[2];
   SdoClient sdo_left_, sdo_right_;
-  SdoWrite startup_[40] = {};
-  int startup_steps_ = 0;
+  DriveSetup setup_;
   Phase phase_ = Phase::Configuring;
-  int config_step_ = 0;
+  Await await_ = Await::None;
+  hal::timestamp_ns await_until_ = 0;
+  std::atomic<bool> refused_{false};
   bool fault_ = false;
   bool resetup_pending_ = false;     // a node rebooted: stop both, then set both up again
   hal::timestamp_ns resetup_at_ = 0;
@@ -129,7 +120,7 @@ class WheelDrives final : public hal::DeviceBase<hal::BaseDevice> {
   std::uint32_t seq_ = 0;
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{
       {"sync_sent", "tpdo_missed", "faults", "emcy", "heartbeat_timeouts", "bus_off", "sdo_errors", "recoveries",
-       "emcy_warnings", "node_reboots", "recoveries_refused", "found_stopped"}};
+       "emcy_warnings", "node_reboots", "recoveries_refused", "found_stopped", "mode_mismatch", "wrong_device"}};
 };
 
 }  // namespace robot::drivers::canopen

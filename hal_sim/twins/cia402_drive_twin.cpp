@@ -1,3 +1,7 @@
+// The drive twin's bus side: frames in and out (29-bit, RTR and error frames are not for it),
+// NMT with its state rules, boot-up and heartbeat, EMCY, the supervision of its master, and the
+// test hooks. The object dictionary, SDO server, PDOs and power state machine have files of
+// their own (drive_twin_*.cpp).
 #include "hal_sim/twins/cia402_drive_twin.hpp"
 
 #include <linux/can.h>
@@ -6,49 +10,23 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
 
 namespace robot::sim {
+
+namespace {
+namespace nmt = drive_twin::nmt;
+using drive_twin::Power;
+}  // namespace
 
 Cia402DriveTwin::Cia402DriveTwin(int bus_fd, std::vector<std::uint8_t> nodes) : fd_(bus_fd) {
   for (std::uint8_t id : nodes) {
     Node n;
     n.id = id;
-    reset_objects(n);
+    n.identity = {kTwinVendorId, kTwinProductCode, 0x00010000, 0x1000u + id};
     nodes_.push_back(n);
   }
-  for (const Node& n : nodes_) {
-    const std::uint8_t boot = 0x00;  // boot-up message
-    send(0x700u + n.id, &boot, 1);
-  }
-}
-
-void Cia402DriveTwin::reset_objects(Node& n) {
-  // What a power cycle leaves: factory defaults, pre-operational, power stage off, and (an
-  // incremental encoder) position counting from zero again.
-  Node fresh;
-  fresh.id = n.id;
-  fresh.external = n.external;
-  if (n.external) fresh.position = n.position;
-  // CiA 402 default mapping, which the master may rewrite.
-  fresh.rpdo.cob_id = 0x200u + n.id;
-  fresh.rpdo.count = 2;
-  fresh.rpdo.map[0] = 0x60400010;
-  fresh.rpdo.map[1] = 0x60FF0020;
-  fresh.tpdo[0].cob_id = 0x180u + n.id;
-  fresh.tpdo[0].transmission = 1;
-  fresh.tpdo[0].count = 2;
-  fresh.tpdo[0].map[0] = 0x60410010;
-  fresh.tpdo[0].map[1] = 0x60640020;
-  fresh.tpdo[1].cob_id = 0x280u + n.id;
-  fresh.tpdo[1].transmission = 1;
-  fresh.tpdo[1].count = 1;
-  fresh.tpdo[1].map[0] = 0x606C0020;
-  fresh.comm_losses = n.comm_losses;
-  fresh.silent = n.silent;    // test hooks outlive a reboot
-  fresh.refused = n.refused;
-  n = fresh;
+  for (Node& n : nodes_) boot(n, true);
 }
 
 Cia402DriveTwin::~Cia402DriveTwin() {
@@ -81,280 +59,83 @@ void Cia402DriveTwin::send(std::uint32_t id, const std::uint8_t* data, std::uint
   (void)n;
 }
 
-std::uint16_t Cia402DriveTwin::statusword_of(const Node& n) const {
-  std::uint16_t sw = 0x0200;  // remote
-  switch (n.power) {
-    case Power::SwitchOnDisabled: sw |= 0x0040; break;
-    case Power::ReadyToSwitchOn: sw |= 0x0021; break;
-    case Power::SwitchedOn: sw |= 0x0023; break;
-    case Power::OperationEnabled: sw |= 0x0027; break;
-    case Power::QuickStop: sw |= 0x0007; break;
-    case Power::Fault: sw |= 0x0008; break;
-  }
-  if (n.power == Power::OperationEnabled && n.velocity == n.target_velocity) sw |= 0x0400;  // target reached
-  return sw;
+void Cia402DriveTwin::boot(Node& n, bool application_too) {
+  // Reset node (and a power cycle) restores every object, reset communication the communication
+  // objects only; both end in pre-operational with a boot-up message.
+  if (application_too) reset_application_objects(n);
+  reset_communication_objects(n);
+  n.nmt = nmt::kPreOperational;
+  n.pending_nmt = 0;
+  n.state_changed = false;
+  n.next_heartbeat = 0;  // the first heartbeat with the next step
+  const std::uint8_t boot_up = nmt::kBootUp;
+  send(0x700u + n.id, &boot_up, 1);
 }
 
-void Cia402DriveTwin::on_controlword(Node& n, std::uint16_t cw) {
-  const std::uint16_t prev = n.controlword;
-  n.controlword = cw;
-  if (n.power == Power::Fault) {
-    // Fault reset on the rising edge, refused while the cause persists.
-    if ((cw & 0x80) && !(prev & 0x80) && !n.fault_held) n.power = Power::SwitchOnDisabled;
-    return;
-  }
-  if ((cw & 0x02) == 0) {  // disable voltage
-    n.power = Power::SwitchOnDisabled;
-    return;
-  }
-  if ((cw & 0x07) == 0x02 && n.power == Power::OperationEnabled) {  // quick stop
-    n.power = Power::QuickStop;
-    return;
-  }
-  if ((cw & 0x87) == 0x06) {
-    n.power = Power::ReadyToSwitchOn;
-  } else if ((cw & 0x8F) == 0x07 && (n.power == Power::ReadyToSwitchOn || n.power == Power::OperationEnabled)) {
-    n.power = Power::SwitchedOn;
-  } else if ((cw & 0x8F) == 0x0F && (n.power == Power::SwitchedOn || n.power == Power::OperationEnabled)) {
-    n.power = Power::OperationEnabled;
-  }
+void Cia402DriveTwin::on_nmt(Node& n, std::uint8_t command, hal::timestamp_ns now) {
+  if (n.nmt_delay_ms == 0) return apply_nmt(n, command, now);
+  n.pending_nmt = command;
+  n.pending_nmt_at = now + static_cast<hal::timestamp_ns>(n.nmt_delay_ms) * hal::kNsPerMs;
 }
 
-namespace {
-constexpr std::uint32_t kAbortUnsupported = 0x06010000, kAbortReadOnly = 0x06010002, kAbortNoObject = 0x06020000,
-                        kAbortNotMappable = 0x06040041, kAbortPdoTooLong = 0x06040042, kAbortSubIndex = 0x06090011,
-                        kAbortDeviceState = 0x08000022, kAbortCommand = 0x05040001,
-                        kAbortValueRange = 0x06090030;
-// Objects a PDO may carry, with their size in bits.
-int mappable_bits(std::uint16_t index) {
-  switch (index) {
-    case 0x6040: case 0x6041: return 16;
-    case 0x60FF: case 0x6064: case 0x606C: return 32;
-    default: return 0;
-  }
-}
-}  // namespace
-
-std::uint32_t Cia402DriveTwin::read_object(const Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t& v,
-                                           std::uint8_t& size) const {
-  size = 4;
-  const bool tx = index == 0x1800 || index == 0x1801 || index == 0x1A00 || index == 0x1A01;
-  if (index == 0x1400 || index == 0x1600 || tx) {
-    const Pdo& pdo = index == 0x1400 || index == 0x1600 ? n.rpdo : n.tpdo[index & 1];
-    if ((index & 0x0200) != 0) {  // mapping 0x16xx / 0x1Axx
-      if (sub == 0) { v = pdo.count; size = 1; return 0; }
-      if (sub > 8) return kAbortSubIndex;
-      v = pdo.map[sub - 1];
-      return 0;
-    }
-    if (sub == 0) { v = 5; size = 1; return 0; }
-    if (sub == 1) { v = pdo.cob_id; return 0; }
-    if (sub == 2) { v = pdo.transmission; size = 1; return 0; }
-    if (sub == 5 && !tx) { v = n.rpdo_deadline_ms; size = 2; return 0; }
-    return kAbortSubIndex;
-  }
-  switch (index) {
-    case 0x1000: v = 0x00020192; return 0;
-    case 0x1016:
-      if (sub == 0) { v = 1; size = 1; return 0; }
-      if (sub != 1) return kAbortSubIndex;
-      v = static_cast<std::uint32_t>(n.consumer_node) << 16 | n.consumer_ms;
-      return 0;
-    case 0x6007: v = static_cast<std::uint16_t>(n.comm_loss_option); size = 2; return 0;
-    case 0x6083: v = n.profile_accel; return 0;
-    case 0x6085: v = n.quick_stop_decel; return 0;
-    case 0x1017: v = n.heartbeat_ms; size = 2; return 0;
-    case 0x6040: v = n.controlword; size = 2; return 0;
-    case 0x6041: v = statusword_of(n); size = 2; return 0;
-    case 0x6060: case 0x6061: v = static_cast<std::uint8_t>(n.mode); size = 1; return 0;
-    case 0x6064: v = static_cast<std::uint32_t>(static_cast<std::int32_t>(n.position)); return 0;
-    case 0x606C: v = static_cast<std::uint32_t>(n.velocity); return 0;
-    case 0x60FF: v = static_cast<std::uint32_t>(n.target_velocity); return 0;
-    default: return kAbortNoObject;
-  }
-}
-
-std::uint32_t Cia402DriveTwin::write_pdo_parameter(Pdo& pdo, bool mapping, bool receive, std::uint8_t sub, std::uint32_t v) {
-  const bool valid = (pdo.cob_id & 0x80000000u) == 0;
-  if (!mapping) {
-    if (sub == 1) {
-      // Only the valid bit and the 11-bit identifier; a valid PDO's identifier cannot change.
-      if (valid && (v & 0x80000000u) == 0 && (v & 0x7FFu) != (pdo.cob_id & 0x7FFu)) return kAbortDeviceState;
-      pdo.cob_id = v & 0x800007FFu;
-      return 0;
-    }
-    if (sub == 2) {
-      if (!receive && v != 0xFF && (v == 0 || v > 240)) return kAbortUnsupported;  // the twin sends on SYNC
-      pdo.transmission = static_cast<std::uint8_t>(v);
-      return 0;
-    }
-    return sub == 0 ? kAbortReadOnly : kAbortSubIndex;
-  }
-  if (valid) return kAbortDeviceState;  // CiA 301: invalidate the PDO before touching its mapping
-  if (sub == 0) {
-    if (v > 8) return kAbortPdoTooLong;
-    int bits = 0;
-    for (std::uint32_t i = 0; i < v; ++i) bits += static_cast<int>(pdo.map[i] & 0xFF);
-    if (bits > 64) return kAbortPdoTooLong;
-    pdo.count = static_cast<std::uint8_t>(v);
-    return 0;
-  }
-  if (sub > 8) return kAbortSubIndex;
-  if (pdo.count != 0) return kAbortDeviceState;  // the count must be 0 while entries change
-  const auto index = static_cast<std::uint16_t>(v >> 16);
-  const int bits = mappable_bits(index);
-  const bool direction_ok = receive ? (index == 0x6040 || index == 0x60FF) : (index != 0x6040 && index != 0x60FF);
-  if (bits == 0 || !direction_ok || ((v >> 8) & 0xFF) != 0 || static_cast<int>(v & 0xFF) != bits) return kAbortNotMappable;
-  pdo.map[sub - 1] = v;
-  return 0;
-}
-
-std::uint32_t Cia402DriveTwin::write_object(Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t v) {
-  if (n.refused != 0 && index == n.refused) return 0x06090030;  // value range of parameter exceeded
-  switch (index) {
-    case 0x1400:
-      if (sub == 5) {  // event timer of an RPDO: its reception deadline, ms (0: off)
-        if (v > 0xFFFF) return kAbortValueRange;
-        n.rpdo_deadline_ms = static_cast<std::uint16_t>(v);
-        n.last_rpdo = -1;
-        return 0;
+void Cia402DriveTwin::apply_nmt(Node& n, std::uint8_t command, hal::timestamp_ns) {
+  const std::uint8_t before = n.nmt;
+  // CiA 402: entering Stopped or a reset while enabled counts as a lost connection (0x6007).
+  const bool enabled = n.power == Power::OperationEnabled;
+  switch (command) {
+    case 0x01:
+      n.nmt = nmt::kOperational;
+      if (before != nmt::kOperational) {
+        for (Pdo& t : n.tpdo) {
+          t.syncs = 0;
+          t.sent_once = false;  // event-driven TPDOs go out once on entering operational
+        }
+        for (Pdo& r : n.rpdo) r.last_rx = -1;
       }
-      return write_pdo_parameter(n.rpdo, false, true, sub, v);
-    case 0x1016:
-      if (sub == 0) return kAbortReadOnly;
-      if (sub != 1) return kAbortSubIndex;
-      if ((v >> 24) != 0) return kAbortValueRange;
-      n.consumer_node = static_cast<std::uint8_t>(v >> 16);
-      n.consumer_ms = static_cast<std::uint16_t>(v & 0xFFFF);
-      n.last_master_heartbeat = -1;
-      return 0;
-    case 0x6007:
-      if (static_cast<std::int16_t>(v) < 0 || static_cast<std::int16_t>(v) > 3) return kAbortValueRange;
-      n.comm_loss_option = static_cast<std::int16_t>(v);
-      return 0;
-    case 0x6083: n.profile_accel = v; return 0;
-    case 0x6085: n.quick_stop_decel = v; return 0;
-    case 0x1600: return write_pdo_parameter(n.rpdo, true, true, sub, v);
-    case 0x1800: case 0x1801: return write_pdo_parameter(n.tpdo[index & 1], false, false, sub, v);
-    case 0x1A00: case 0x1A01: return write_pdo_parameter(n.tpdo[index & 1], true, false, sub, v);
-    case 0x1017: n.heartbeat_ms = static_cast<std::uint16_t>(v); return 0;
-    case 0x6040: on_controlword(n, static_cast<std::uint16_t>(v)); return 0;
-    case 0x6060: n.mode = static_cast<std::int8_t>(v); return 0;
-    case 0x60FF: n.target_velocity = static_cast<std::int32_t>(v); return 0;
-    case 0x1000: case 0x6041: case 0x6061: case 0x6064: case 0x606C: return kAbortReadOnly;
-    default: return kAbortNoObject;
+      break;
+    case 0x02:
+      if (enabled) abort_connection(n, 0x8100);
+      n.nmt = nmt::kStopped;
+      break;
+    case 0x80: n.nmt = nmt::kPreOperational; break;
+    case 0x81:
+      boot(n, true);
+      return;
+    case 0x82:
+      if (enabled) abort_connection(n, 0x8100);
+      boot(n, false);
+      return;
+    default: return;  // not an NMT command: ignored
   }
-}
-
-void Cia402DriveTwin::on_sdo(Node& n, const std::uint8_t* d) {
-  const std::uint16_t index = static_cast<std::uint16_t>(d[1] | (d[2] << 8));
-  const std::uint8_t sub = d[3];
-  std::uint8_t r[8] = {0, d[1], d[2], d[3], 0, 0, 0, 0};
-  auto reply = [&](std::uint32_t abort_code) {
-    if (abort_code != 0) {
-      r[0] = 0x80;
-      std::memcpy(r + 4, &abort_code, 4);
-    }
-    send(0x580u + n.id, r, 8);
-  };
-  std::uint32_t value = 0;
-  std::memcpy(&value, d + 4, 4);
-  const std::uint8_t cmd = d[0];
-  if ((cmd & 0xE0) == 0x20) {  // download (write)
-    if (!(cmd & 0x02)) return reply(kAbortCommand);  // only expedited
-    if (cmd & 0x01) value &= 0xFFFFFFFFu >> (8 * ((cmd >> 2) & 0x03));  // size indicated: unused bytes ignored
-    r[0] = 0x60;
-    return reply(write_object(n, index, sub, value));
-  }
-  if ((cmd & 0xE0) == 0x40) {  // upload (read)
-    std::uint32_t v = 0;
-    std::uint8_t size = 4;
-    const std::uint32_t err = read_object(n, index, sub, v, size);
-    if (err != 0) return reply(err);
-    r[0] = static_cast<std::uint8_t>(0x43 | ((4 - size) << 2));
-    std::memcpy(r + 4, &v, 4);
-    return reply(0);
-  }
-  reply(kAbortCommand);
-}
-
-void Cia402DriveTwin::send_tpdo(const Node& n, const Pdo& pdo) {
-  if (pdo.cob_id & 0x80000000u) return;
-  std::uint8_t data[8] = {};
-  std::uint8_t at = 0;
-  for (std::uint8_t i = 0; i < pdo.count; ++i) {
-    std::uint32_t v = 0;
-    std::uint8_t size = 0;
-    read_object(n, static_cast<std::uint16_t>(pdo.map[i] >> 16), 0, v, size);
-    const std::uint8_t bytes = static_cast<std::uint8_t>((pdo.map[i] & 0xFF) / 8);
-    std::memcpy(data + at, &v, bytes);  // little endian, as CANopen sends
-    at = static_cast<std::uint8_t>(at + bytes);
-  }
-  send(pdo.cob_id & 0x7FFu, data, at);
-}
-
-void Cia402DriveTwin::on_rpdo(Node& n, const std::uint8_t* d, std::uint8_t dlc) {
-  std::uint8_t at = 0;
-  for (std::uint8_t i = 0; i < n.rpdo.count; ++i) {
-    const std::uint8_t bytes = static_cast<std::uint8_t>((n.rpdo.map[i] & 0xFF) / 8);
-    if (at + bytes > dlc) return;  // shorter than the mapping: CiA 301 says ignore it
-    std::uint32_t v = 0;
-    std::memcpy(&v, d + at, bytes);
-    if (bytes == 2) v = static_cast<std::uint32_t>(static_cast<std::int32_t>(static_cast<std::int16_t>(v)));
-    write_object(n, static_cast<std::uint16_t>(n.rpdo.map[i] >> 16), 0, v);
-    at = static_cast<std::uint8_t>(at + bytes);
+  if (n.nmt != before) n.state_changed = true;
+  if (before == nmt::kStopped && n.nmt != nmt::kStopped && n.emcy_pending) {
+    n.emcy_pending = false;
+    send(0x080u + n.id, n.pending_emcy, 8);
   }
 }
 
 void Cia402DriveTwin::on_frame(std::uint32_t id, const std::uint8_t* d, std::uint8_t dlc, hal::timestamp_ns now) {
-  if (id == 0x000 && dlc >= 2) {  // NMT
-    for (Node& n : nodes_) {
-      if (!n.powered || (d[1] != 0 && d[1] != n.id)) continue;
-      switch (d[0]) {
-        case 0x01: n.nmt = 0x05; break;
-        case 0x02: n.nmt = 0x04; break;
-        case 0x80: n.nmt = 0x7F; break;
-        case 0x81:
-        case 0x82: {
-          reset_objects(n);
-          const std::uint8_t boot = 0x00;
-          send(0x700u + n.id, &boot, 1);
-          break;
-        }
-        default: break;
-      }
-    }
+  if (id == 0x000) {  // NMT: exactly two bytes, command and node (0: all)
+    if (dlc != 2) return;
+    for (Node& n : nodes_)
+      if (n.powered && (d[1] == 0 || d[1] == n.id)) on_nmt(n, d[0], now);
     return;
   }
-  if (id == 0x080) {  // SYNC: every operational node answers with its synchronous TPDOs
-    for (Node& n : nodes_) {
-      if (!n.powered || n.nmt != 0x05) continue;
-      for (const Pdo& t : n.tpdo)
-        if (t.transmission >= 1 && t.transmission <= 240) send_tpdo(n, t);
-    }
+  if (id == 0x080) {  // SYNC
+    for (Node& n : nodes_)
+      if (n.powered && n.nmt == nmt::kOperational) on_sync(n, now);
     return;
   }
-  bool heard = false;
+  for (Node& n : nodes_)
+    if (n.powered && n.consumer_ms != 0 && id == 0x700u + n.consumer_node) n.last_master_heartbeat = now;
   for (Node& n : nodes_) {
-    if (n.powered && n.consumer_ms != 0 && id == 0x700u + n.consumer_node) {
-      n.last_master_heartbeat = now;
-      heard = true;
-    }
+    if (!n.powered || n.nmt != nmt::kOperational) continue;
+    for (Pdo& r : n.rpdo)
+      if (r.valid() && id == (r.cob_id & 0x7FFu)) on_rpdo(n, r, d, dlc, now);
   }
-  if (heard) return;
-  for (Node& n : nodes_) {
-    if (n.powered && n.nmt == 0x05 && (n.rpdo.cob_id & 0x80000000u) == 0 && id == (n.rpdo.cob_id & 0x7FFu)) {
-      n.last_rpdo = now;
-      on_rpdo(n, d, dlc);
-      return;
-    }
-  }
-  const std::uint8_t node_id = static_cast<std::uint8_t>(id & 0x7F);
-  Node* n = node(node_id);
-  if (!n || !n->powered) return;
-  const std::uint32_t fn = id & 0x780;
-  if (fn == 0x600 && dlc == 8) {
-    on_sdo(*n, d);
+  if ((id & 0x780) == 0x600) {
+    Node* n = node(static_cast<std::uint8_t>(id & 0x7F));
+    if (n && n->powered) on_sdo(*n, d, dlc, now);
   }
 }
 
@@ -364,7 +145,9 @@ void Cia402DriveTwin::step(hal::timestamp_ns now) {
     const ssize_t r = ::recv(fd_, &f, sizeof f, MSG_DONTWAIT);
     if (r != static_cast<ssize_t>(sizeof f)) break;
     if (bus_off_) continue;  // a bus-off controller neither sends nor receives
-    on_frame(f.can_id & CAN_SFF_MASK, f.data, f.can_dlc, now);
+    // CANopen's services use 11-bit identifiers; remote requests are served by nobody here.
+    if (f.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG)) continue;
+    on_frame(f.can_id & CAN_SFF_MASK, f.data, std::min<std::uint8_t>(f.can_dlc, 8), now);
   }
   const double dt = last_ < 0 ? 0.0 : hal::to_seconds(now - last_);
   last_ = now;
@@ -374,64 +157,71 @@ void Cia402DriveTwin::step(hal::timestamp_ns now) {
       n.velocity = 0;
       continue;
     }
+    if (n.pending_nmt != 0 && now >= n.pending_nmt_at) {
+      const std::uint8_t c = n.pending_nmt;
+      n.pending_nmt = 0;
+      apply_nmt(n, c, now);
+    }
     supervise_master(n, now);
-    move_motor(n, dt);
-    if (!n.silent && n.heartbeat_ms > 0 && now >= n.next_heartbeat) {
+    move_motor(n, dt, now);
+    if (n.nmt == nmt::kOperational) send_due_tpdos(n, now);
+    if (!n.silent && n.heartbeat_ms > 0 && (now >= n.next_heartbeat || n.state_changed)) {
       send(0x700u + n.id, &n.nmt, 1);
       n.next_heartbeat = now + static_cast<hal::timestamp_ns>(n.heartbeat_ms) * hal::kNsPerMs;
     }
+    n.state_changed = false;
   }
 }
 
 void Cia402DriveTwin::supervise_master(Node& n, hal::timestamp_ns now) {
-  // CiA 301: heartbeat consumption starts with the first heartbeat heard; the RPDO deadline with
+  // CiA 301: heartbeat consumption starts with the first heartbeat heard; an RPDO deadline with
   // the first RPDO, and only while operational (PDOs flow only then).
-  std::uint16_t code = 0;
-  if (n.consumer_ms != 0 && n.last_master_heartbeat >= 0 && now - n.last_master_heartbeat > n.consumer_ms * hal::kNsPerMs) {
-    code = 0x8130;  // life guard / heartbeat error
-  } else if (n.nmt == 0x05 && n.rpdo_deadline_ms != 0 && n.last_rpdo >= 0 && now - n.last_rpdo > n.rpdo_deadline_ms * hal::kNsPerMs) {
-    code = 0x8250;  // RPDO timeout
-  }
-  if (code == 0) return;
+  if (n.consumer_ms != 0 && n.last_master_heartbeat >= 0 && now - n.last_master_heartbeat > n.consumer_ms * hal::kNsPerMs)
+    return communication_lost(n, 0x8130);  // life guard / heartbeat error
+  if (n.nmt != nmt::kOperational) return;
+  for (const Pdo& r : n.rpdo)
+    if (r.valid() && r.event_ms != 0 && r.last_rx >= 0 && now - r.last_rx > r.event_ms * hal::kNsPerMs)
+      return communication_lost(n, 0x8250);  // RPDO timeout
+}
+
+void Cia402DriveTwin::communication_lost(Node& n, std::uint16_t code) {
   n.last_master_heartbeat = -1;
-  n.last_rpdo = -1;
+  for (Pdo& r : n.rpdo) r.last_rx = -1;
   ++n.comm_losses;
+  if (n.comm_loss_option == 1) {
+    n.error_register |= 0x10;  // communication error
+    return fault(n, code);
+  }
   emcy(n, code, 0x11);  // generic + communication error
+  abort_connection(n, code);
+}
+
+void Cia402DriveTwin::abort_connection(Node& n, std::uint16_t code) {
   switch (n.comm_loss_option) {  // 0x6007, abort connection option code
-    case 1: n.power = Power::Fault; break;
-    case 2: n.power = Power::SwitchOnDisabled; break;
-    case 3: if (n.power == Power::OperationEnabled) n.power = Power::QuickStop; break;
+    case 1: fault(n, code); break;
+    case 2: n.power = Power::SwitchOnDisabled; break;  // disable voltage
+    case 3:  // quick stop
+      if (n.power == Power::OperationEnabled) n.power = n.quick_stop_option == 0 ? Power::SwitchOnDisabled : Power::QuickStopActive;
+      break;
     default: break;
   }
 }
 
-void Cia402DriveTwin::move_motor(Node& n, double dt) {
-  // Enabled: towards the target at the profile acceleration. Otherwise down to standstill at the
-  // quick-stop deceleration (a drive with its power stage off brakes too; this twin does not coast).
-  const double target = n.power == Power::OperationEnabled ? n.target_velocity : 0.0;
-  const double rate = n.power == Power::OperationEnabled ? n.profile_accel : n.quick_stop_decel;
-  if (rate <= 0 || dt <= 0) {
-    n.speed = target;
-  } else {
-    const double step = rate * dt;
-    n.speed = std::clamp(target, n.speed - step, n.speed + step);
+void Cia402DriveTwin::emcy(Node& n, std::uint16_t code, std::uint8_t error_register) {
+  const std::uint8_t e[8] = {static_cast<std::uint8_t>(code & 0xFF), static_cast<std::uint8_t>(code >> 8), error_register, 0, 0, 0, 0, 0};
+  if (n.nmt == nmt::kStopped) {  // CiA 301: no EMCY in Stopped; it goes out once the node may speak
+    std::memcpy(n.pending_emcy, e, 8);
+    n.emcy_pending = true;
+    return;
   }
-  if (n.external) return;  // the simulated base reports position and velocity (set_actual)
-  n.velocity = static_cast<std::int32_t>(std::lround(n.speed));
-  n.position += n.speed * dt;
-}
-
-void Cia402DriveTwin::emcy(const Node& n, std::uint16_t code, std::uint8_t error_register) {
-  std::uint8_t e[8] = {static_cast<std::uint8_t>(code & 0xFF), static_cast<std::uint8_t>(code >> 8), error_register, 0, 0, 0, 0, 0};
   send(0x080u + n.id, e, 8);
 }
 
 void Cia402DriveTwin::inject_fault(std::uint8_t id, std::uint16_t code, bool held) {
   Node* n = node(id);
   if (!n) return;
-  n->power = Power::Fault;
   n->fault_held = held;
-  emcy(*n, code, 0x01);
+  fault(*n, code);
 }
 
 void Cia402DriveTwin::release_fault(std::uint8_t id) {
@@ -439,22 +229,18 @@ void Cia402DriveTwin::release_fault(std::uint8_t id) {
 }
 
 void Cia402DriveTwin::inject_warning(std::uint8_t id, std::uint16_t code) {
-  if (const Node* n = node(id)) emcy(*n, code, 0x00);
+  if (Node* n = node(id)) emcy(*n, code, 0x00);
 }
 
 void Cia402DriveTwin::reboot(std::uint8_t id) {
-  Node* n = node(id);
-  if (!n) return;
-  reset_objects(*n);
-  const std::uint8_t boot = 0x00;
-  send(0x700u + id, &boot, 1);
+  if (Node* n = node(id)) boot(*n, true);
 }
 
 void Cia402DriveTwin::set_powered(std::uint8_t id, bool on) {
   Node* n = node(id);
   if (!n || n->powered == on) return;
   n->powered = on;
-  if (on) reboot(id);
+  if (on) boot(*n, true);
 }
 
 int Cia402DriveTwin::communication_losses(std::uint8_t id) const { return node(id) ? node(id)->comm_losses : 0; }
@@ -489,11 +275,29 @@ void Cia402DriveTwin::set_actual(std::uint8_t id, double position_counts, std::i
   }
 }
 
+void Cia402DriveTwin::set_identity(std::uint8_t id, std::uint32_t vendor_id, std::uint32_t product_code) {
+  if (Node* n = node(id)) {
+    n->identity.vendor_id = vendor_id;
+    n->identity.product_code = product_code;
+  }
+}
+
+void Cia402DriveTwin::set_nmt_delay(std::uint8_t id, std::uint16_t ms) {
+  if (Node* n = node(id)) n->nmt_delay_ms = ms;
+}
+
+void Cia402DriveTwin::set_mode_switch(std::uint8_t id, std::uint16_t delay_ms, bool follows) {
+  if (Node* n = node(id)) {
+    n->mode_delay_ms = delay_ms;
+    n->mode_follows = follows;
+  }
+}
+
 void Cia402DriveTwin::set_tpdo_mapping(std::uint8_t id, int which, const std::vector<std::uint32_t>& entries) {
   Node* n = node(id);
   if (!n) return;
-  Pdo& t = n->tpdo[which & 1];
-  if (entries.empty()) t.cob_id |= 0x80000000u;
+  Pdo& t = n->tpdo[which & 3];
+  if (entries.empty()) t.cob_id |= drive_twin::kPdoInvalid;
   t.count = static_cast<std::uint8_t>(std::min<std::size_t>(entries.size(), 8));
   for (std::size_t i = 0; i < t.count; ++i) t.map[i] = entries[i];
 }
@@ -505,15 +309,19 @@ void Cia402DriveTwin::refuse_object(std::uint8_t id, std::uint16_t index) {
 std::vector<std::uint32_t> Cia402DriveTwin::tpdo_mapping(std::uint8_t id, int which) const {
   const Node* n = node(id);
   if (!n) return {};
-  const Pdo& t = n->tpdo[which & 1];
+  const Pdo& t = n->tpdo[which & 3];
   return {t.map, t.map + t.count};
 }
 
-std::vector<std::uint32_t> Cia402DriveTwin::rpdo_mapping(std::uint8_t id) const {
+std::vector<std::uint32_t> Cia402DriveTwin::rpdo_mapping(std::uint8_t id, int which) const {
   const Node* n = node(id);
   if (!n) return {};
-  return {n->rpdo.map, n->rpdo.map + n->rpdo.count};
+  const Pdo& r = n->rpdo[which & 3];
+  return {r.map, r.map + r.count};
 }
+
+std::uint32_t Cia402DriveTwin::tpdo_cob_id(std::uint8_t id, int which) const { return node(id) ? node(id)->tpdo[which & 3].cob_id : 0; }
+std::uint32_t Cia402DriveTwin::rpdo_cob_id(std::uint8_t id, int which) const { return node(id) ? node(id)->rpdo[which & 3].cob_id : 0; }
 
 bool Cia402DriveTwin::enabled(std::uint8_t id) const { return node(id) && node(id)->power == Power::OperationEnabled; }
 
@@ -521,5 +329,6 @@ std::uint16_t Cia402DriveTwin::statusword(std::uint8_t id) const { return node(i
 std::int32_t Cia402DriveTwin::target_velocity(std::uint8_t id) const { return node(id) ? node(id)->target_velocity : 0; }
 std::int32_t Cia402DriveTwin::position(std::uint8_t id) const { return node(id) ? static_cast<std::int32_t>(node(id)->position) : 0; }
 std::uint8_t Cia402DriveTwin::nmt_state(std::uint8_t id) const { return node(id) ? node(id)->nmt : 0; }
+std::int8_t Cia402DriveTwin::mode_display(std::uint8_t id) const { return node(id) ? node(id)->mode_display : 0; }
 
 }  // namespace robot::sim

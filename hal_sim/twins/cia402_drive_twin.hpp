@@ -1,22 +1,36 @@
 #pragma once
 // Byte-level twins of CiA 402 wheel drives on a CAN bus (one end of a socketpair carrying
-// struct can_frame, or a vcan socket): per node an NMT slave, heartbeat producer, expedited SDO
-// server over a small object dictionary, one RPDO and two TPDOs whose COB-IDs and mappings the
-// master sets over SDO (CiA 301 procedure; the defaults are RPDO1 = controlword + target velocity,
-// TPDO1 = statusword + position actual, TPDO2 = velocity actual, TPDOs sent on SYNC); the 402 power
-// state machine; EMCY on faults. Like a real drive it watches its master: a heartbeat consumer
-// (0x1016) and an RPDO deadline (0x1400 sub 5); when either expires it sends EMCY and reacts as
-// 0x6007 says (quick stop, disable voltage or fault), with nothing from the master needed. Faults
-// (held or one-shot), a silent heartbeat, a reboot and bus-off can be injected. The motor either
-// follows its target itself, ramped by the profile acceleration (0x6083) and the quick-stop
-// deceleration (0x6085), or takes its position and velocity from the simulated base (set_actual).
-// Stepped by the simulator or by `robot hil-twins` in a process of its own.
+// struct can_frame, or a vcan socket), as strict as CiA 301/402 make a real drive:
+// - NMT: pre-operational after boot; SDO only in pre-operational and operational, PDOs only in
+//   operational, no EMCY in stopped; reset node restores every object, reset communication the
+//   communication objects (0x1000-0x1FFF), both reboot (boot-up message, pre-operational).
+// - SDO server: expedited transfers with length and sub-index checks and CiA 301 abort codes,
+//   segmented upload (0x1008), no answer to a client's abort; 29-bit and RTR frames are ignored.
+// - Objects: 0x1000, 0x1001, 0x1008, 0x1016, 0x1017, 0x1018 identity, 4 RPDOs and 4 TPDOs (all
+//   valid by default, as many drives ship), 0x603F, 0x6040/41, 0x605A, 0x6060 (validated against
+//   0x6502) / 0x6061, 0x6064, 0x606C, 0x607A, 0x6083, 0x6085, 0x60FF, 0x6502.
+// - PDOs: COB-ID flags kept (bit 30 must say "no RTR": this drive serves none), TPDO transmission
+//   types 0 (on SYNC when changed), 1-240 (every n-th SYNC), 254/255 (on change, inhibit time,
+//   event timer); synchronous RPDOs acted on at the next SYNC; RPDOs of the wrong length reported.
+// - The full 402 power state machine, fault reaction included; motion only in the mode selected.
+// Like a real drive it watches its master: a heartbeat consumer (0x1016) and an RPDO deadline
+// (0x1400 sub 5); when either expires, or NMT stops or resets it while enabled, it sends EMCY and
+// reacts as 0x6007 says (quick stop, disable voltage or fault), with nothing from the master
+// needed. Faults (held or one-shot), a silent heartbeat, a reboot, a slow NMT, a mode that takes
+// time to switch, another identity and bus-off can be injected. The motor either follows its
+// target itself, ramped by 0x6083 / 0x6085, or takes its position and velocity from the simulated
+// base (set_actual). Stepped by the simulator or by `robot hil-twins` in a process of its own.
 #include <cstdint>
 #include <vector>
 
 #include "drivers/hal/time.hpp"
+#include "hal_sim/twins/drive_twin_node.hpp"
 
 namespace robot::sim {
+
+// The identity (0x1018) the twins report unless told otherwise. The vendor ID is not one CiA
+// assigned to anybody we know of: it spells "RBTD".
+constexpr std::uint32_t kTwinVendorId = 0x52425444, kTwinProductCode = 0x00000402;
 
 class Cia402DriveTwin {
  public:
@@ -60,72 +74,61 @@ class Cia402DriveTwin {
   void set_actual(std::uint8_t node, double position_counts, std::int32_t velocity_counts_per_s);
   bool enabled(std::uint8_t node) const;  // operation enabled: the motor follows its target
 
+  // Real variations. Another drive's identity (0x1018 subs 1 and 2; survives reboots).
+  void set_identity(std::uint8_t node, std::uint32_t vendor_id, std::uint32_t product_code);
+  // NMT commands take effect `ms` later (the node answers SDOs as its old state allows meanwhile).
+  void set_nmt_delay(std::uint8_t node, std::uint16_t ms);
+  // 0x6061 shows a newly selected mode `ms` after 0x6060 was written; follows = false: never.
+  void set_mode_switch(std::uint8_t node, std::uint16_t delay_ms, bool follows = true);
+
   // Test hooks: another configuration's mapping, an object whose writes are refused (0: none).
   void set_tpdo_mapping(std::uint8_t node, int which, const std::vector<std::uint32_t>& entries);
   void refuse_object(std::uint8_t node, std::uint16_t index);
   std::vector<std::uint32_t> tpdo_mapping(std::uint8_t node, int which) const;
-  std::vector<std::uint32_t> rpdo_mapping(std::uint8_t node) const;
+  std::vector<std::uint32_t> rpdo_mapping(std::uint8_t node, int which = 0) const;
+  std::uint32_t tpdo_cob_id(std::uint8_t node, int which) const;
+  std::uint32_t rpdo_cob_id(std::uint8_t node, int which) const;
 
   std::uint16_t statusword(std::uint8_t node) const;
   std::int32_t target_velocity(std::uint8_t node) const;  // counts/s, as commanded
   std::int32_t position(std::uint8_t node) const;         // counts
   std::uint8_t nmt_state(std::uint8_t node) const;        // 0x7F pre-op, 0x05 operational, 0x04 stopped
+  std::int8_t mode_display(std::uint8_t node) const;      // 0x6061
 
  private:
-  enum class Power : std::uint8_t { SwitchOnDisabled, ReadyToSwitchOn, SwitchedOn, OperationEnabled, QuickStop, Fault };
-  struct Pdo {
-    std::uint32_t cob_id = 0;  // bit 31 set: invalid
-    std::uint8_t transmission = 0xFF;
-    std::uint8_t count = 0;
-    std::uint32_t map[8] = {};  // index << 16 | sub << 8 | bits
-  };
-  struct Node {
-    std::uint8_t id = 0;
-    bool powered = true;
-    bool fault_held = false;
-    // Master supervision: heartbeat consumer (0x1016 sub 1: node << 16 | ms) and RPDO deadline.
-    std::uint8_t consumer_node = 0;
-    std::uint16_t consumer_ms = 0;
-    hal::timestamp_ns last_master_heartbeat = -1;  // monitoring starts with the first heartbeat
-    std::uint16_t rpdo_deadline_ms = 0;
-    hal::timestamp_ns last_rpdo = -1;
-    std::int16_t comm_loss_option = 1;             // 0x6007; 1 (fault) is the usual factory default
-    bool comm_lost = false;
-    int comm_losses = 0;
-    std::uint32_t profile_accel = 0;                // 0x6083, counts/s^2; 0: immediate
-    std::uint32_t quick_stop_decel = 0;             // 0x6085, counts/s^2; 0: immediate
-    std::uint8_t nmt = 0x7F;
-    Power power = Power::SwitchOnDisabled;
-    std::uint16_t controlword = 0;
-    std::int32_t target_velocity = 0, velocity = 0;
-    double position = 0;
-    double speed = 0;  // counts/s, the motor's actual (ramped) speed
-    std::uint16_t heartbeat_ms = 100;
-    hal::timestamp_ns next_heartbeat = 0;
-    bool silent = false;
-    std::int8_t mode = 3;  // profile velocity
-    bool external = false;
-    std::uint16_t refused = 0;
-    Pdo rpdo;
-    Pdo tpdo[2];
-  };
+  using Node = drive_twin::Node;
+  using Pdo = drive_twin::Pdo;
   Node* node(std::uint8_t id);
   const Node* node(std::uint8_t id) const;
   void send(std::uint32_t id, const std::uint8_t* data, std::uint8_t dlc);
   void on_frame(std::uint32_t id, const std::uint8_t* data, std::uint8_t dlc, hal::timestamp_ns now);
-  void on_controlword(Node& n, std::uint16_t cw);
-  void reset_objects(Node& n);
+  // NMT (cia402_drive_twin.cpp).
+  void on_nmt(Node& n, std::uint8_t command, hal::timestamp_ns now);
+  void apply_nmt(Node& n, std::uint8_t command, hal::timestamp_ns now);
+  void boot(Node& n, bool application_too);
+  void abort_connection(Node& n, std::uint16_t emcy_code);
   void supervise_master(Node& n, hal::timestamp_ns now);
-  void move_motor(Node& n, double dt);
-  void emcy(const Node& n, std::uint16_t code, std::uint8_t error_register);
-  void on_sdo(Node& n, const std::uint8_t* d);
-  // Object dictionary access shared by SDO and PDOs; return 0 or a CiA 301 abort code.
-  std::uint32_t read_object(const Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t& value, std::uint8_t& size) const;
-  std::uint32_t write_object(Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t value);
-  std::uint32_t write_pdo_parameter(Pdo& pdo, bool mapping, bool receive, std::uint8_t sub, std::uint32_t value);
-  void send_tpdo(const Node& n, const Pdo& pdo);
-  void on_rpdo(Node& n, const std::uint8_t* d, std::uint8_t dlc);
+  void communication_lost(Node& n, std::uint16_t emcy_code);
+  void emcy(Node& n, std::uint16_t code, std::uint8_t error_register);
+  // CiA 402 power state machine and motor (drive_twin_power.cpp).
+  void on_controlword(Node& n, std::uint16_t cw);
+  void fault(Node& n, std::uint16_t code);
+  void move_motor(Node& n, double dt, hal::timestamp_ns now);
   std::uint16_t statusword_of(const Node& n) const;
+  // Object dictionary (drive_twin_objects.cpp); 0 or a CiA 301 abort code.
+  std::uint32_t read_object(const Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t& value, std::uint8_t& size) const;
+  std::uint32_t write_object(Node& n, std::uint16_t index, std::uint8_t sub, std::uint32_t value, hal::timestamp_ns now);
+  std::uint32_t write_pdo_parameter(Pdo& pdo, bool mapping, bool receive, std::uint8_t sub, std::uint32_t value);
+  void reset_communication_objects(Node& n);
+  void reset_application_objects(Node& n);
+  // SDO server (drive_twin_sdo.cpp).
+  void on_sdo(Node& n, const std::uint8_t* data, std::uint8_t dlc, hal::timestamp_ns now);
+  // PDOs (drive_twin_pdo.cpp).
+  void on_sync(Node& n, hal::timestamp_ns now);
+  void on_rpdo(Node& n, Pdo& pdo, const std::uint8_t* data, std::uint8_t dlc, hal::timestamp_ns now);
+  void apply_rpdo(Node& n, const Pdo& pdo, const std::uint8_t* data, hal::timestamp_ns now);
+  void send_due_tpdos(Node& n, hal::timestamp_ns now);
+  std::uint8_t tpdo_payload(const Node& n, const Pdo& pdo, std::uint8_t* data) const;
 
   int fd_;
   bool bus_off_ = false;

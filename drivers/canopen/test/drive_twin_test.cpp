@@ -1,5 +1,7 @@
 // The CANopen master pieces against the CiA 402 drive twin on a socketpair bus: NMT, heartbeat,
 // SDO, RPDO/TPDO on SYNC, the power state machine to operation enabled, EMCY and fault reset.
+// These use the drive's factory mapping: RPDO4 (0x500 + node) carries controlword + target
+// velocity, TPDO3 (0x380 + node, every SYNC) statusword + position actual.
 #include <gtest/gtest.h>
 #include <sys/socket.h>
 
@@ -36,7 +38,7 @@ struct Bus {
   }
   void rpdo(std::uint8_t node, std::uint16_t cw, std::int32_t velocity) {
     socketcan::CanFrame f;
-    f.id = 0x200u + node;
+    f.id = 0x500u + node;
     f.dlc = 6;
     std::memcpy(f.data, &cw, 2);
     std::memcpy(f.data + 2, &velocity, 4);
@@ -50,7 +52,7 @@ struct Bus {
     socketcan::CanFrame f;
     while (master.read(f) == hal::Status::Ok) {
       if (sdo && sdo->on_frame(f)) continue;
-      if (f.id == 0x181) {
+      if (f.id == 0x381) {
         std::memcpy(&statusword, f.data, 2);
         std::memcpy(&position, f.data + 2, 4);
       } else if (f.id == 0x701) {
@@ -89,6 +91,7 @@ TEST(Cia402DriveTwin, SdoNmtAndPowerStateMachineOverTheBus) {
   b.cycle();
   EXPECT_EQ(canopen::decode_statusword(b.statusword), canopen::DriveState::OperationEnabled);
   EXPECT_EQ(b.twin->nmt_state(1), 0x05);
+  EXPECT_EQ(b.twin->mode_display(1), 3);
   const std::int32_t p0 = b.position;
   for (int i = 0; i < 100; ++i) b.cycle();  // one second at 4096 counts/s
   EXPECT_NEAR(b.position - p0, 4096, 50);
@@ -138,10 +141,12 @@ TEST(Cia402DriveTwin, SilentMasterStopsTheMotorOnlyWithTheFailSafeObjects) {
       b.cycle(&sdo);
       ASSERT_EQ(sdo.state(), canopen::SdoClient::State::Done) << std::hex << index;
     };
+    write(0x6060, 0, 3, 1);  // profile velocity: without a mode the drive does not move
     if (failsafe) {
       write(0x1016, 1, 0x007F0000u | 150, 4);  // consume node 127's heartbeat, 150 ms
-      write(0x1400, 5, 100, 2);                // RPDO deadline 100 ms
+      write(0x1403, 5, 100, 2);                // RPDO4's deadline 100 ms
       write(0x6007, 0, 3, 2);                  // communication loss: quick stop
+      write(0x605A, 0, 6, 2);                  // and stay in quick stop active
     }
     b.frame(0x000, {0x01, 0x01});
     canopen::PowerStateMachine psm;

@@ -104,7 +104,12 @@ TEST(WheelDrivesFailSafe, RebootedDriveIsSetUpAgainAndWaitsForTheOperator) {
   EXPECT_EQ(r.count(C::NodeReboots), 1u);
   r.cycles(100, 1.0, 1.0);  // the set-up runs again by itself
   EXPECT_EQ(r.twin->nmt_state(1), 0x05);
+  // The whole set-up again, mapping included: the reboot brought the factory PDOs back.
   EXPECT_EQ(r.twin->rpdo_mapping(1), (std::vector<std::uint32_t>{0x60400010, 0x60FF0020}));
+  EXPECT_EQ(r.twin->tpdo_mapping(1, 0), (std::vector<std::uint32_t>{0x60410010, 0x60640020}));
+  EXPECT_NE(r.twin->tpdo_cob_id(1, 3) & 0x80000000u, 0u);
+  EXPECT_NE(r.twin->rpdo_cob_id(1, 3) & 0x80000000u, 0u);
+  EXPECT_EQ(r.twin->mode_display(1), 3);
   EXPECT_TRUE(r.drives->fault_latched());
   EXPECT_EQ(r.twin->target_velocity(1), 0);
   ++r.resets;

@@ -19,7 +19,9 @@ TEST(WheelDrives, StartsUpEnablesAndDrivesBothWheels) {
   Rig r;
   const int startup_cycles = r.start();
   ASSERT_TRUE(r.drives->enabled());
-  EXPECT_LT(startup_cycles, 40);  // one SDO round trip per cycle, both drives in step
+  // One SDO round trip per cycle, both drives in step: ~44 requests, and the NMT states'
+  // heartbeats (pre-operational, operational) awaited.
+  EXPECT_LT(startup_cycles, 60);
   EXPECT_FALSE(r.drives->fault_latched());
   EXPECT_EQ(r.twin->nmt_state(1), 0x05);
   // 1 rad/s on both wheels: 4096 x 20 / (2 pi) counts/s, opposite signs on the mirrored motors.
