@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "drivers/xsens/legacy_configuration.hpp"
 #include "drivers/xsens/mtdata_legacy.hpp"
+#include "drivers/xsens/output_configuration.hpp"
 #include "drivers/xsens/xbus.hpp"
 
 using namespace robot::drivers::xsens;
@@ -151,4 +153,34 @@ TEST(LegacyConfiguration, SettingsAskForTheCounterQuaternionNoMagnetometerAndThe
   EXPECT_EQ(l.layout.settings, 0x80000141u);
   EXPECT_EQ(legacy_payload_bytes(l.layout), 6u * 4 + 4u * 4 + 2);
   EXPECT_EQ(legacy_payload_bytes(LegacyLayout{}), 54u);  // with the magnetometer, as before
+}
+
+TEST(OutputConfiguration, TheRequestCarriesFormatFrameAndRatesAndOnlyAnIdenticalAckMatches) {
+  const OutputRequest r = make_output_request(100, 50, NumberFormat::Float64, CoordinateSystem::Ned);
+  const std::vector<std::uint8_t> expected = {0x10, 0x20, 0xFF, 0xFF, 0x10, 0x60, 0xFF, 0xFF, 0x20, 0x17, 0x00, 0x32,
+                                              0x80, 0x27, 0x00, 0x64, 0x40, 0x27, 0x00, 0x64};
+  ASSERT_EQ(std::vector<std::uint8_t>(r.bytes, r.bytes + r.size()), expected);
+  EXPECT_TRUE(output_ack_matches(r, expected.data(), expected.size()));
+  auto lowered = expected;
+  lowered[11] = 0x19;  // the quaternion at 25 Hz instead of 50
+  EXPECT_FALSE(output_ack_matches(r, lowered.data(), lowered.size()));
+  auto enu = expected;
+  enu[13] = 0x23;  // rate of turn in ENU: the device did not take NED
+  EXPECT_FALSE(output_ack_matches(r, enu.data(), enu.size()));
+  EXPECT_FALSE(output_ack_matches(r, expected.data(), expected.size() - 4));  // an item dropped
+  EXPECT_TRUE(mtdata2_rate_supported(400));
+  EXPECT_TRUE(mtdata2_rate_supported(16));
+  EXPECT_FALSE(mtdata2_rate_supported(30));
+  EXPECT_FALSE(mtdata2_rate_supported(800));
+}
+
+TEST(MtData2, NwuOrientationIsTurnedIntoEnu) {
+  MtData2 d;
+  d.has_quaternion = true;
+  d.coordinates = CoordinateSystem::Nwu;  // identity in NWU: facing north
+  to_rep103(d);
+  // Facing north in ENU is a yaw of +90 degrees: (cos 45, 0, 0, sin 45).
+  EXPECT_NEAR(d.quaternion_wxyz[0], std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(d.quaternion_wxyz[3], std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(d.coordinates, CoordinateSystem::Enu);
 }
