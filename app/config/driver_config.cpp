@@ -15,6 +15,10 @@ void read_canopen(ConfigMap m, DriverSettings& d) {
   w.left_node = static_cast<std::uint8_t>(m.integer("left_node", w.left_node, 1, 127));
   w.right_node = static_cast<std::uint8_t>(m.integer("right_node", w.right_node, 1, 127));
   if (w.left_node == w.right_node) m.fail("right_node", "must differ from left_node");
+  // The drives' identity (their 0x1018 sub 1 and 2), checked at every set-up: robotd refuses
+  // (exit 1) a node that answers with another. The defaults are hal_sim's drive twins'.
+  w.vendor_id = static_cast<std::uint32_t>(m.integer("vendor_id", w.vendor_id, 0, 0xFFFFFFFFLL));
+  w.product_code = static_cast<std::uint32_t>(m.integer("product_code", w.product_code, 0, 0xFFFFFFFFLL));
   w.counts_per_motor_rev =
       static_cast<double>(m.integer("counts_per_motor_rev", static_cast<std::int64_t>(w.counts_per_motor_rev), 1, 1000000000));
   w.gear_ratio = m.number("gear_ratio", w.gear_ratio, 0.01, 1e4);

@@ -21,6 +21,8 @@ canopen:
   interface: can0           # SocketCAN interface on the robot
   left_node: 1
   right_node: 2
+  vendor_id: 0x52425444     # the drives' identity (0x1018 sub 1, 2); robotd refuses another device
+  product_code: 0x00000402  #   at the node ID (exit 1). These are the twins'; put your drives' here
   counts_per_motor_rev: 4096
   gear_ratio: 20            # motor revolutions per wheel revolution
   left_sign: 1

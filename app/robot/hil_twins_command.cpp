@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -25,11 +26,15 @@ namespace {
 const char* kUsage =
     "usage: robot hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
     "                       [--fault-at S --fault-node N [--fault-code 0x2310] [--fault-hold S]]\n"
+    "                       [--reboot-at S --reboot-node N] [--vendor-id ID] [--product-code CODE]\n"
     "  CiA 402 drive twins on a CAN bus served at PATH (UNIX seqpacket, struct can_frame records);\n"
     "  robotd connects with `canopen.interface: unix:PATH`. --log writes t_ns,node,velocity,statusword,\n"
     "  nmt_state,communication_losses every 2 ms (monotonic clock). Runs until SIGINT/SIGTERM or S seconds.\n"
     "  --fault-at: node N faults (EMCY code, error register 1) S seconds after the first master connected;\n"
-    "  its cause persists for --fault-hold seconds (default 0: a fault reset clears it at once).\n";
+    "  its cause persists for --fault-hold seconds (default 0: a fault reset clears it at once).\n"
+    "  --reboot-at: node N power-cycles S seconds after the first master connected (factory objects,\n"
+    "  boot-up message, pre-operational). --vendor-id / --product-code: the identity every node reports\n"
+    "  in 0x1018 (default the twins' own, 0x52425444 / 0x00000402).\n";
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
@@ -88,8 +93,9 @@ int hil_twins_command(int argc, char** argv) {
   std::string socket_path, log_path;
   std::vector<std::uint8_t> nodes;
   double seconds = 0;
-  double fault_at = -1, fault_hold = 0;
-  int fault_node = 0;
+  double fault_at = -1, fault_hold = 0, reboot_at = -1;
+  int fault_node = 0, reboot_node = 0;
+  unsigned long vendor_id = sim::kTwinVendorId, product_code = sim::kTwinProductCode;
   unsigned long fault_code = 0x2310;  // over-current
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -129,6 +135,26 @@ int hil_twins_command(int argc, char** argv) {
       if (a == "--fault-hold") fault_hold = d;
       if (a == "--fault-node") fault_node = static_cast<int>(d);
       if (a == "--fault-code") fault_code = static_cast<unsigned long>(d);
+    } else if (a == "--reboot-at" || a == "--reboot-node") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double d = std::strtod(v.c_str(), &end);
+      if (*end || !(d >= 0) || (a == "--reboot-node" && (d < 1 || d > 127 || d != static_cast<int>(d)))) {
+        std::fprintf(stderr, "robot hil-twins: %s: '%s' is out of range\n", a.c_str(), v.c_str());
+        return 2;
+      }
+      if (a == "--reboot-at") reboot_at = d;
+      if (a == "--reboot-node") reboot_node = static_cast<int>(d);
+    } else if (a == "--vendor-id" || a == "--product-code") {
+      const std::string v = value();
+      char* end = nullptr;
+      errno = 0;
+      const unsigned long long id = std::strtoull(v.c_str(), &end, 0);
+      if (v.empty() || *end || errno != 0 || id > 0xFFFFFFFFull || v[0] == '-') {
+        std::fprintf(stderr, "robot hil-twins: %s: '%s' is not a 32-bit number\n", a.c_str(), v.c_str());
+        return 2;
+      }
+      (a == "--vendor-id" ? vendor_id : product_code) = static_cast<unsigned long>(id);
     } else if (a == "--help" || a == "-h") {
       std::fputs(kUsage, stdout);
       return 0;
@@ -156,6 +182,14 @@ int hil_twins_command(int argc, char** argv) {
     std::fprintf(stderr, "robot hil-twins: --fault-at and --fault-node go together\n");
     return 2;
   }
+  if ((reboot_at >= 0) != (reboot_node != 0)) {
+    std::fprintf(stderr, "robot hil-twins: --reboot-at and --reboot-node go together\n");
+    return 2;
+  }
+  if (reboot_node != 0 && std::find(nodes.begin(), nodes.end(), static_cast<std::uint8_t>(reboot_node)) == nodes.end()) {
+    std::fprintf(stderr, "robot hil-twins: --reboot-node %d is not one of --nodes\n", reboot_node);
+    return 2;
+  }
   std::FILE* log = nullptr;
   if (!log_path.empty() && !(log = std::fopen(log_path.c_str(), "w"))) {
     std::fprintf(stderr, "robot hil-twins: cannot write %s: %s\n", log_path.c_str(), std::strerror(errno));
@@ -179,6 +213,7 @@ int hil_twins_command(int argc, char** argv) {
   // have no descriptor (-1): what they send then (boot-up, heartbeats) reaches nobody, as on a bus
   // with no other node listening.
   sim::Cia402DriveTwin twins(-1, nodes);
+  for (std::uint8_t n : nodes) twins.set_identity(n, static_cast<std::uint32_t>(vendor_id), static_cast<std::uint32_t>(product_code));
   if (log) std::fprintf(log, "t_ns,node,velocity,statusword,nmt_state,communication_losses\n");
   std::fprintf(stderr, "robot hil-twins: drives %zu at %s\n", nodes.size(), socket_path.c_str());
   hal::MonotonicClock clock;
@@ -209,6 +244,11 @@ int hil_twins_command(int argc, char** argv) {
         twins.release_fault(node);
         fault = Fault::Done;
       }
+    }
+    if (reboot_at >= 0 && first_connection >= 0 && hal::to_seconds(now - first_connection) >= reboot_at) {
+      twins.reboot(static_cast<std::uint8_t>(reboot_node));
+      std::fprintf(stderr, "robot hil-twins: node %d rebooted at %.2f s\n", reboot_node, hal::to_seconds(now - first_connection));
+      reboot_at = -1;
     }
     twins.step(now);
     if (log && now >= next_log) {

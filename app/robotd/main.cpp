@@ -234,6 +234,10 @@ int main(int argc, char** argv) {
       }
       std::fprintf(stderr, "robotd: report written to %s/report.json\n", args.report_dir.c_str());
     }
+    if (!out.device_fault.empty()) {
+      std::fprintf(stderr, "robotd: runtime fault: %s\n", out.device_fault.c_str());
+      return kExitRuntime;
+    }
     return out.zero_command_sent ? kExitOk : kExitRuntime;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "robotd: runtime fault: %s\n", e.what());

@@ -40,6 +40,9 @@ class RobotDevices {
   const hal::Device* imu_device() const { return mti_.get(); }
   const hal::Device& input_device() const { return *inputs_; }
   drivers::canopen::WheelDrives* wheel_drives() { return wheels_.get(); }
+  // A device that refused for good what the robot file describes (a drive with another identity):
+  // why, or null. Read from any thread while the loops run; robotd stops with exit 1.
+  const char* fatal_error() const { return wheels_ ? wheels_->refusal() : nullptr; }
 
  private:
   const RobotConfig& cfg_;

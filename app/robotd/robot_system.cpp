@@ -222,6 +222,7 @@ RunOutcome RobotSystem::run(const std::atomic<bool>& signal_stop) {
   }
   out.wall_time_s = wall_seconds() - w0;
   out.stopped_by_signal = signal_stop.load();
+  if (const char* why = devices_->fatal_error()) out.device_fault = why;
   notifier_.notify("STOPPING=1");
   housekeeping_->finish_status();
   // The last sample taken inside the running loops: memory in use while the robot runs, not
@@ -248,6 +249,7 @@ void RobotSystem::run_lockstep(const std::atomic<bool>& signal_stop, RunOutcome&
       t = exec.run_until(std::min(cap, t + hal::kNsPerS), signal_stop);
       const ControlSnapshot& s = housekeeping_->snapshot();
       if (s.mission_done && s.mission_done_ns > 0 && t - s.mission_done_ns >= hal::kNsPerS) break;
+      if (devices_->fatal_error()) break;
     }
   }
   out.sim_time_s = hal::to_seconds(sim_clock_.now() - start);
@@ -262,7 +264,8 @@ void RobotSystem::run_realtime(const std::atomic<bool>& signal_stop, RunOutcome&
   const hal::timestamp_ns start = realtime_start_ns_ > now ? realtime_start_ns_ : now + 20 * hal::kNsPerMs;  // let every thread get ready
   exec.start(start, stop);
   const hal::timestamp_ns end = opt_.duration_s > 0 ? start + hal::from_seconds(opt_.duration_s) : INT64_MAX;
-  while (!signal_stop.load() && clock.now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (!signal_stop.load() && clock.now() < end && !devices_->fatal_error())
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   stop.store(true);
   exec.join();
   out.realtime_warnings = exec.warnings();

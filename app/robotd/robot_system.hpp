@@ -48,6 +48,7 @@ struct RunOutcome {
   int realtime_warnings = 0;
   std::string memory_lock_warning;
   std::string recording_error;
+  std::string device_fault;  // why a device refused the robot file (the run stopped early), or empty
   std::uint64_t recorded_messages = 0;
 };
 

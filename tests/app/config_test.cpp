@@ -375,3 +375,13 @@ TEST(RobotConfigSemantics, EveryShippedFileLoads) {
                            "tof_square_blackout", "tof_square_clean"})
     EXPECT_NO_THROW(robot::app::load_sim_config(name)) << name;
 }
+
+TEST(RobotConfigSemantics, DriveIdentityKeysTakeHexAndRefuseMoreThan32Bits) {
+  const auto cfg = load_robot_config(write_config(std::string(kMinimal) + "canopen:\n  vendor_id: 0x000000FB\n  product_code: 0x61500000\n"));
+  EXPECT_EQ(cfg.drivers.wheels.vendor_id, 0xFBu);
+  EXPECT_EQ(cfg.drivers.wheels.product_code, 0x61500000u);
+  const auto def = load_robot_config(write_config(kMinimal));
+  EXPECT_EQ(def.drivers.wheels.vendor_id, 0x52425444u);  // the hal_sim twins'
+  const std::string big = config_error(std::string(kMinimal) + "canopen:\n  vendor_id: 0x100000000\n");
+  EXPECT_TRUE(has(big, "canopen.vendor_id: 0x100000000 is out of range")) << big;
+}
