@@ -27,18 +27,25 @@ namespace {
 
 using namespace robot;
 
-// Drains what the master sent; with `answer`, acknowledges every SDO download (set-up write) as a
-// drive would.
+// Drains what the master sent; with `answer`, acknowledges every SDO download (set-up write) and
+// answers every upload (identity, mode read back, COB-IDs) as the default drive would.
 void serve(int fd, bool answer) {
   can_frame f{};
   while (::recv(fd, &f, sizeof f, MSG_DONTWAIT) == static_cast<ssize_t>(sizeof f)) {
     const std::uint32_t id = f.can_id & CAN_SFF_MASK;
-    if (!answer || id < 0x601 || id > 0x67F || (f.data[0] & 0xE0) != 0x20) continue;
+    const bool download = (f.data[0] & 0xE0) == 0x20, upload = (f.data[0] & 0xE0) == 0x40;
+    if (!answer || id < 0x601 || id > 0x67F || !(download || upload)) continue;
     can_frame r{};
     r.can_id = 0x580 + (id - 0x600);
     r.can_dlc = 8;
-    r.data[0] = 0x60;
+    r.data[0] = download ? 0x60 : 0x43;
     std::memcpy(r.data + 1, f.data + 1, 3);  // index, sub-index
+    if (upload) {
+      const std::uint16_t index = static_cast<std::uint16_t>(f.data[1] | f.data[2] << 8);
+      const drivers::canopen::WheelDriveParams p;
+      const std::uint32_t v = index == 0x1018 ? (f.data[3] == 1 ? p.vendor_id : p.product_code) : index == 0x6061 ? 3u : 0u;
+      std::memcpy(r.data + 4, &v, 4);
+    }
     ::send(fd, &r, sizeof r, MSG_DONTWAIT | MSG_NOSIGNAL);
   }
 }
@@ -66,7 +73,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     drives.read(ws);
   };
   if (drives.configure() == hal::Status::Ok && drives.activate() == hal::Status::Ok) {
-    for (int i = 0; i < 80 && answer && drives.configuring(); ++i) cycle(10);
+    // ~50 SDO round trips plus the two NMT waits (this stand-in sends no heartbeat: 0.3 s each).
+    for (int i = 0; i < 200 && answer && drives.configuring(); ++i) cycle(10);
     static const std::uint32_t kBase[] = {0x180, 0x280, 0x700, 0x080, 0x580};
     std::size_t i = 1;
     while (i < size) {
