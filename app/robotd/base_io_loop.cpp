@@ -14,7 +14,7 @@ void BaseIoLoop::step(hal::timestamp_ns now) noexcept {
       ++counters_.readings;
       wheels_out_.publish(ws);
       if (feed_) feed_->try_push(ws);
-      if (fusion_) fusion_->try_push(ws);
+      wheel_feeds_.push(ws);
       break;
     case hal::Status::NoData: ++counters_.no_data; break;
     default: ++counters_.read_errors; break;

@@ -3,6 +3,8 @@
 // (the drives expect a steady stream; a command older than the timeout is replaced by a stop).
 #include <cstdint>
 
+#include "app/robotd/feed_fan_out.hpp"
+#include "app/robotd/loop_messages.hpp"
 #include "app/runtime/loop_body.hpp"
 #include "drivers/hal/base_command.hpp"
 #include "drivers/hal/device.hpp"
@@ -28,7 +30,8 @@ class BaseIoLoop final : public runtime::LoopBody {
   const BaseIoCounters& counters() const { return counters_; }
   // Also queue every reading here (for the recorder); start-up only.
   void set_recording_feed(hal::SpscQueue<hal::WheelState, 512>* q) { feed_ = q; }
-  void set_fusion_feed(hal::SpscQueue<hal::WheelState, 256>* q) { fusion_ = q; }  // start-up only
+  // Start-up only: every wheel reading also goes to this consumer (a pipeline); false if too many.
+  bool add_wheel_feed(WheelFeedQueue* q) { return wheel_feeds_.add(q); }
 
  private:
   hal::BaseDevice& base_;
@@ -39,7 +42,7 @@ class BaseIoLoop final : public runtime::LoopBody {
   std::uint32_t stop_seq_ = 0;
   BaseIoCounters counters_;
   hal::SpscQueue<hal::WheelState, 512>* feed_ = nullptr;
-  hal::SpscQueue<hal::WheelState, 256>* fusion_ = nullptr;
+  FeedFanOut<WheelFeedQueue> wheel_feeds_;
 };
 
 }  // namespace robot::app

@@ -4,9 +4,16 @@
 
 #include "control/pose2d.hpp"
 #include "control/safety_supervisor.hpp"
+#include "drivers/hal/imu_sample.hpp"
+#include "drivers/hal/spsc_queue.hpp"
 #include "drivers/hal/time.hpp"
+#include "drivers/hal/wheel_state.hpp"
 
 namespace robot::app {
+
+// What the device loops hand to the pipelines and the recorder, one queue per consumer.
+using ImuQueue = hal::SpscQueue<hal::ImuSample, 512>;
+using WheelFeedQueue = hal::SpscQueue<hal::WheelState, 256>;
 
 // What the control loop did this cycle, for the housekeeping loop (status, recording, report).
 struct ControlSnapshot {

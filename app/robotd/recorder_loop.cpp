@@ -138,9 +138,13 @@ void RecorderLoop::record_calibration(hal::timestamp_ns now) {
   }
 }
 
-void RecorderLoop::set_fused_source(FusedQueue* q) {
-  fused_source_ = q;
-  if (q && fused_ch_ == 0) fused_ch_ = channel(writer_, rec::kOdometrySchema, "/tof_odometry/odom");
+void RecorderLoop::add_source(RecordSource& source) {
+  source.open(*this);
+  sources_.push_back(&source);
+}
+
+std::uint16_t RecorderLoop::add_channel(const recording::RosSchema& schema, const std::string& topic) {
+  return channel(writer_, schema, topic);
 }
 
 void RecorderLoop::record_imu() {
@@ -185,15 +189,7 @@ void RecorderLoop::step(hal::timestamp_ns now) noexcept {
     record_stereo();
     record_tof();
     record_imu();
-    if (fused_source_) {
-      FusedOdometry f;
-      while (fused_source_->try_pop(f)) {
-        const double lin[3] = {f.vx_mps, f.vy_mps, 0}, ang[3] = {0, 0, f.omega_radps};
-        rec::encode_odometry(buf_, f.timestamp_ns, "odom", "base_link", rec::planar_pose(f.x_m, f.y_m, f.yaw_rad), lin, ang,
-                             f.cov_xy_yaw);
-        write(fused_ch_, f.timestamp_ns);
-      }
-    }
+    for (RecordSource* s : sources_) s->drain(*this);
     hal::WheelState ws;
     while (wheels_.try_pop(ws)) {
       rec::encode_joint_state(buf_, ws.timestamp_ns, wheel_names_, ws.position_rad, ws.velocity_radps, 2);

@@ -12,7 +12,7 @@
 #include "app/recording/ros_messages.hpp"
 #include "app/robotd/loop_messages.hpp"
 #include "app/robotd/sim_sensor_suite.hpp"
-#include "app/robotd/tof_odometry_messages.hpp"
+#include "app/robotd/pipelines/pipeline.hpp"
 #include "app/runtime/loop_body.hpp"
 #include "drivers/hal/base_command.hpp"
 #include "drivers/hal/mailbox.hpp"
@@ -24,7 +24,7 @@ namespace robot::app {
 using WheelQueue = hal::SpscQueue<hal::WheelState, 512>;
 using SnapshotQueue = hal::SpscQueue<ControlSnapshot, 512>;
 
-class RecorderLoop final : public runtime::LoopBody {
+class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, public PipelineRecording {
  public:
   RecorderLoop(recording::McapWriter& writer, SimSensorSuite& sensors, WheelQueue& wheels, SnapshotQueue& snapshots,
                hal::Mailbox<sim::GroundTruth>& truth);
@@ -34,15 +34,19 @@ class RecorderLoop final : public runtime::LoopBody {
   std::uint64_t messages() const { return writer_.message_count(); }
   std::uint64_t write_errors() const { return write_errors_; }
   // Start-up only. When a loop already reads a device, the recorder takes its copy from that loop:
-  // IMU samples from the IMU loop, ToF frames from the ToF pipeline's pool; and the fused ToF
-  // odometry goes on /tof_odometry/odom.
+  // IMU samples from the IMU loop, ToF frames from the pipeline that reads the ToF camera.
   void set_imu_source(ImuQueue* q) { imu_source_ = q; }
-  void set_tof_source(hal::TofPool* p) { tof_source_ = p; }
-  void set_fused_source(FusedQueue* q);
+  void take_tof_frames_from(hal::TofPool& pool) override { tof_source_ = &pool; }
+  // Start-up only: a pipeline's channels, opened now, drained every cycle.
+  void add_source(RecordSource& source) override;
+
+  // RecordingChannels, for the pipelines' sources (recorder thread only).
+  std::uint16_t add_channel(const recording::RosSchema& schema, const std::string& topic) override;
+  std::vector<std::uint8_t>& buffer() override { return buf_; }
+  void write(std::uint16_t ch, std::int64_t stamp_ns) override;
 
  private:
   std::uint16_t channel(recording::McapWriter& w, const recording::RosSchema& s, const std::string& topic);
-  void write(std::uint16_t ch, std::int64_t stamp_ns);
   void record_poses(hal::SpscQueue<sim::SensorTruth, 64>& poses, std::uint16_t ch);
   void record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame);
   void record_stereo();
@@ -68,8 +72,7 @@ class RecorderLoop final : public runtime::LoopBody {
   bool calibration_written_ = false;
   ImuQueue* imu_source_ = nullptr;
   hal::TofPool* tof_source_ = nullptr;
-  FusedQueue* fused_source_ = nullptr;
-  std::uint16_t fused_ch_ = 0;
+  std::vector<RecordSource*> sources_;
   std::vector<std::uint16_t> people_ch_, arm_ch_;
 };
 

@@ -50,6 +50,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   // Drivers read time through a Clock: the simulated one in lockstep, the monotonic one otherwise.
   const hal::Clock& driver_clock = opt_.mode == ExecutionMode::Lockstep ? static_cast<const hal::Clock&>(sim_clock_) : mono_clock_;
   devices_ = std::make_unique<RobotDevices>(cfg_, *world_, driver_clock);
+  device_set_ = assemble_devices(cfg_, *devices_, *sensors_);
 
   physics_ = std::make_unique<SimPhysicsLoop>(*world_);
   base_io_ = std::make_unique<BaseIoLoop>(devices_->base(), wheels_, commands_, cfg_.safety.command_timeout_s);
@@ -82,15 +83,13 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   housekeeping_->watch(*base_io_runner_);
   housekeeping_->watch(*control_runner_);
   // The IMU loop: the MTi driver (HIL, robot) or the simulated IMU, read in one place.
-  hal::ImuDevice* imu_device = devices_->imu() ? static_cast<hal::ImuDevice*>(devices_->imu()) : sensors_->imu();
-  if (imu_device) {
-    imu_loop_ = std::make_unique<ImuLoop>(*imu_device, devices_->imu(), imu_samples_);
-    const double rate = devices_->imu() ? cfg_.drivers.mti.rate_hz : cfg_.sensors.imu.rate_hz;
-    LoopSettings imu{2.0 * rate, imu_loop_priority(cfg_.base_io_loop), cfg_.base_io_loop.cpu};
+  if (device_set_.imu.device) {
+    imu_loop_ = std::make_unique<ImuLoop>(*device_set_.imu.device, devices_->imu(), imu_samples_);
+    LoopSettings imu{2.0 * device_set_.imu.rate_hz, imu_loop_priority(cfg_.base_io_loop), cfg_.base_io_loop.cpu};
     imu_runner_ = std::make_unique<runtime::LoopRunner>(*imu_loop_, loop_config("imu", imu, true));
     housekeeping_->watch(*imu_runner_);
   }
-  build_tof_odometry();
+  build_pipelines();
   if (devices_->hil()) {
     hil_loop_ = std::make_unique<HilTwinLoop>(*devices_->hil());
     hil_runner_ = std::make_unique<runtime::LoopRunner>(*hil_loop_, loop_config("hil_twins", physics_settings, false));
@@ -99,37 +98,16 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
 
 RobotSystem::~RobotSystem() = default;
 
-void RobotSystem::build_tof_odometry() {
-  sim::SimTof* tof = sensors_->tof();
-  if (!cfg_.tof_odometry || !tof || !imu_loop_) return;
-  const render::CameraIntrinsics k = tof->intrinsics();
-  tof::TofOdometryParams p;
-  p.intrinsics = {k.width, k.height, k.fx, k.fy, k.cx, k.cy};
-  p.base_to_optical = tof->spec().mount.base_to_optical();
-  p.base_to_imu = devices_->imu() ? Eigen::Isometry3d::Identity() : cfg_.sensors.imu.mount.base_to_link();
-  p.wheel_radius_m = cfg_.base.wheel_radius_m;
-  p.wheel_separation_m = cfg_.base.wheel_separation_m;
-  imu_fusion_q_ = std::make_unique<ImuQueue>();
-  wheel_fusion_q_ = std::make_unique<FusionWheelQueue>();
-  motion_q_ = std::make_unique<MotionQueue>();
-  imu_loop_->set_fusion_feed(imu_fusion_q_.get());
-  base_io_->set_fusion_feed(wheel_fusion_q_.get());
-  tof_loop_ = std::make_unique<TofPipelineLoop>(*tof, p.intrinsics, p.base_to_optical, *motion_q_);
-  const auto& start = cfg_.sim.base.start;
-  fusion_loop_ = std::make_unique<OdometryFusionLoop>(p, tof::PlanarPose{start.x_m, start.y_m, start.yaw_rad}, *imu_fusion_q_,
-                                                      *wheel_fusion_q_, *motion_q_, fused_);
-  // Frame-driven: polled at twice the frame rate, so that a frame waits at most half a period.
-  LoopSettings tof_settings{2.0 * tof->spec().rate_hz, cfg_.pipelines.priority, cfg_.pipelines.cpu};
-  tof_runner_ = std::make_unique<runtime::LoopRunner>(*tof_loop_, loop_config("tof_pipeline", tof_settings, false));
-  LoopSettings fusion_settings{cfg_.sensors.imu.rate_hz, cfg_.pipelines.priority, cfg_.pipelines.cpu};
-  fusion_runner_ = std::make_unique<runtime::LoopRunner>(*fusion_loop_, loop_config("odometry_fusion", fusion_settings, true));
-  housekeeping_->watch(*fusion_runner_);
-}
-
-FusedOdometry RobotSystem::tof_odometry() const {
-  FusedOdometry f;
-  fused_.read(f);
-  return f;
+void RobotSystem::build_pipelines() {
+  const PipelineContext ctx{cfg_, device_set_, imu_loop_.get(), *base_io_};
+  for (const PipelineEntry& e : pipeline_registry()) {
+    if (!e.wanted(cfg_, device_set_)) {
+      pipelines_.push_back(nullptr);
+      continue;
+    }
+    pipelines_.push_back(e.make(ctx));
+    for (runtime::LoopRunner* r : pipelines_.back()->watched()) housekeeping_->watch(*r);
+  }
 }
 
 std::string RobotSystem::start_devices() {
@@ -150,15 +128,11 @@ std::string RobotSystem::start_devices() {
     imu_loop_->set_recording_feed(imu_record_q_.get());
     recorder_->set_imu_source(imu_record_q_.get());
   }
-  if (tof_loop_) {
-    const sim::TofSpec& ts = sensors_->tof()->spec();
-    const std::size_t bytes = static_cast<std::size_t>(ts.width) * static_cast<std::size_t>(ts.height) * (sizeof(float) + sizeof(std::uint16_t));
-    if (tof_record_pool_.configure(8, bytes) != hal::Status::Ok) return "recording: cannot allocate the ToF frame pool";
-    tof_loop_->set_recording_pool(&tof_record_pool_);
-    recorder_->set_tof_source(&tof_record_pool_);
-    fused_record_q_ = std::make_unique<FusedQueue>();
-    fusion_loop_->set_recording_feed(fused_record_q_.get());
-    recorder_->set_fused_source(fused_record_q_.get());
+  const auto& registry = pipeline_registry();
+  for (std::size_t i = 0; i < pipelines_.size(); ++i) {
+    if (!pipelines_[i]) continue;
+    const std::string perr = pipelines_[i]->attach_recording(*recorder_);
+    if (!perr.empty()) return std::string("recording: ") + registry[i].name + ": " + perr;
   }
   runtime::LoopConfig rc;
   rc.name = "recorder";
@@ -169,6 +143,12 @@ std::string RobotSystem::start_devices() {
   rc.cpu = cfg_.housekeeping_loop.cpu;
   recorder_runner_ = std::make_unique<runtime::LoopRunner>(*recorder_, rc);
   return {};
+}
+
+const runtime::LoopRunner* RobotSystem::find_loop(const std::string& name) const {
+  for (const runtime::LoopRunner* l : loops())
+    if (name == l->config().name) return l;
+  return nullptr;
 }
 
 std::vector<const runtime::LoopRunner*> RobotSystem::loops() const {
@@ -190,9 +170,11 @@ std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
   if (hil_runner_) r.push_back(hil_runner_.get());
   for (runtime::LoopRunner* s : sensors_->runners()) r.push_back(s);
   if (imu_runner_) r.push_back(imu_runner_.get());
-  if (tof_runner_) r.push_back(tof_runner_.get());
   r.push_back(base_io_runner_.get());
-  if (fusion_runner_) r.push_back(fusion_runner_.get());
+  // The pipelines read what the device loops have just produced (at equal timestamps).
+  for (const auto& p : pipelines_)
+    if (p)
+      for (runtime::LoopRunner* l : p->runners()) r.push_back(l);
   r.push_back(control_runner_.get());
   if (recorder_runner_) r.push_back(recorder_runner_.get());
   r.push_back(housekeeping_runner_.get());

@@ -11,8 +11,8 @@
 #include "app/robotd/hil_twin_loop.hpp"
 #include "app/robotd/housekeeping_loop.hpp"
 #include "app/robotd/imu_loop.hpp"
-#include "app/robotd/odometry_fusion_loop.hpp"
-#include "app/robotd/tof_pipeline_loop.hpp"
+#include "app/robotd/device_set.hpp"
+#include "app/robotd/pipelines/registry.hpp"
 #include "app/robotd/recorder_loop.hpp"
 #include "app/robotd/robot_devices.hpp"
 #include "app/robotd/sd_notify.hpp"
@@ -89,10 +89,11 @@ class RobotSystem {
   RobotDevices& devices() { return *devices_; }
   const runtime::LoopRunner* imu_runner() const { return imu_runner_.get(); }
   const runtime::LoopRunner* hil_runner() const { return hil_runner_.get(); }
-  const runtime::LoopRunner* tof_runner() const { return tof_runner_.get(); }
-  const runtime::LoopRunner* fusion_runner() const { return fusion_runner_.get(); }
-  // The ToF odometry's latest estimate (initialised == false when it does not run).
-  FusedOdometry tof_odometry() const;
+  // The loop of that name, or null (a pipeline's loop when the pipeline runs).
+  const runtime::LoopRunner* find_loop(const std::string& name) const;
+  // One per pipeline_registry() entry, in its order; null where the pipeline does not run.
+  const std::vector<std::unique_ptr<Pipeline>>& pipelines() const { return pipelines_; }
+  const DeviceSet& device_set() const { return device_set_; }
   const TrajectoryLog& trajectory() const { return trajectory_; }
   sim::SimWorld& world() { return *world_; }
   SimSensorSuite& sensors() { return *sensors_; }
@@ -114,6 +115,7 @@ class RobotSystem {
   std::unique_ptr<sim::SimWorld> world_;
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<SimSensorSuite> sensors_;
+  DeviceSet device_set_;
   std::unique_ptr<runtime::LockstepExecutor> lockstep_;
   hal::Mailbox<hal::WheelState> wheels_;
   hal::Mailbox<hal::BaseCommand> commands_;
@@ -131,17 +133,9 @@ class RobotSystem {
   std::unique_ptr<HilTwinLoop> hil_loop_;
   std::unique_ptr<runtime::LoopRunner> imu_runner_;
   std::unique_ptr<runtime::LoopRunner> hil_runner_;
-  // ToF odometry (when the robot has a ToF camera and an IMU).
-  void build_tof_odometry();
-  std::unique_ptr<ImuQueue> imu_fusion_q_, imu_record_q_;
-  std::unique_ptr<FusionWheelQueue> wheel_fusion_q_;
-  std::unique_ptr<MotionQueue> motion_q_;
-  std::unique_ptr<FusedQueue> fused_record_q_;
-  hal::TofPool tof_record_pool_;
-  mutable hal::Mailbox<FusedOdometry> fused_;
-  std::unique_ptr<TofPipelineLoop> tof_loop_;
-  std::unique_ptr<OdometryFusionLoop> fusion_loop_;
-  std::unique_ptr<runtime::LoopRunner> tof_runner_, fusion_runner_;
+  void build_pipelines();
+  std::unique_ptr<ImuQueue> imu_record_q_;
+  std::vector<std::unique_ptr<Pipeline>> pipelines_;
   std::unique_ptr<runtime::LoopRunner> physics_runner_;
   std::unique_ptr<runtime::LoopRunner> base_io_runner_;
   std::unique_ptr<runtime::LoopRunner> control_runner_;

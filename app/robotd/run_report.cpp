@@ -43,35 +43,24 @@ void loop_section(JsonWriter& j, const char* key, const runtime::LoopRunner& r, 
 }
 
 
-// The ToF odometry as robotd ran it: registrations, and the fused and camera-only estimates
-// distance from ground truth at the end (when the simulator gives one).
-void tof_odometry_section(JsonWriter& j, const RobotSystem& sys, const HousekeepingLoop& hk) {
-  const FusedOdometry f = sys.tof_odometry();
-  if (!f.initialised) {
-    j.null("tof_odometry");
-    return;
+// Each registered pipeline: its loops' sections and its own, null when it does not run.
+void pipeline_sections(JsonWriter& j, const RobotSystem& sys, const HousekeepingLoop& hk) {
+  const auto& registry = pipeline_registry();
+  const ReportView view{hk.has_truth() ? &hk.truth() : nullptr};
+  for (std::size_t i = 0; i < registry.size(); ++i) {
+    const Pipeline* p = sys.pipelines()[i].get();
+    for (const char* loop : registry[i].loop_names) {
+      const std::string key = std::string(loop) + "_loop";
+      const runtime::LoopRunner* r = p ? sys.find_loop(loop) : nullptr;
+      if (r) loop_section(j, key.c_str(), *r, sys.options().mode);
+      else j.null(key.c_str());
+    }
+    if (p) {
+      p->report(j, view);
+    } else {
+      for (const char* key : registry[i].report_keys) j.null(key);
+    }
   }
-  j.begin_object("tof_odometry");
-  j.value("frames", f.counters.frames);
-  j.value("registrations", f.counters.registrations);
-  j.value("invalid_registrations", f.counters.invalid_registrations);
-  j.value("frame_gaps", f.counters.gaps);
-  j.value("fused_registrations", f.counters.fused);
-  j.value("gated_registrations", f.counters.gated);
-  j.value("fused_position_sigma_m", std::sqrt(std::max(0.0, f.cov_xy_yaw[0] + f.cov_xy_yaw[4])));
-  if (hk.has_truth()) {
-    const sim::GroundTruth& gt = hk.truth();
-    j.value("fused_final_error_m", std::hypot(f.x_m - gt.pose.x_m, f.y_m - gt.pose.y_m));
-    j.value("fused_yaw_error_deg", std::abs(std::remainder(f.yaw_rad - gt.pose.yaw_rad, 2 * M_PI)) * 180 / M_PI);
-    j.value("camera_only_final_error_m", std::hypot(f.camera_x_m - gt.pose.x_m, f.camera_y_m - gt.pose.y_m));
-    j.value("camera_only_yaw_error_deg", std::abs(std::remainder(f.camera_yaw_rad - gt.pose.yaw_rad, 2 * M_PI)) * 180 / M_PI);
-  } else {
-    j.null("fused_final_error_m");
-    j.null("fused_yaw_error_deg");
-    j.null("camera_only_final_error_m");
-    j.null("camera_only_yaw_error_deg");
-  }
-  j.end_object();
 }
 
 // A device's own counters under `key`, with the driver's name: the per-driver figures (for the
@@ -142,10 +131,7 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   loop_section(j, "housekeeping_loop", sys.housekeeping_runner(), sys.options().mode);
   if (sys.imu_runner()) loop_section(j, "imu_loop", *sys.imu_runner(), sys.options().mode); else j.null("imu_loop");
   if (sys.hil_runner()) loop_section(j, "hil_twin_loop", *sys.hil_runner(), sys.options().mode); else j.null("hil_twin_loop");
-  if (sys.tof_runner()) loop_section(j, "tof_pipeline_loop", *sys.tof_runner(), sys.options().mode); else j.null("tof_pipeline_loop");
-  if (sys.fusion_runner()) loop_section(j, "odometry_fusion_loop", *sys.fusion_runner(), sys.options().mode);
-  else j.null("odometry_fusion_loop");
-  tof_odometry_section(j, sys, hk);
+  pipeline_sections(j, sys, hk);
   j.value("hil", cfg.drivers.hil);
   device_section(j, "base", &sys.devices().base_device());
   device_section(j, "imu", sys.devices().imu_device());

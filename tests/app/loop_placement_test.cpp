@@ -21,9 +21,9 @@ TEST(LoopPlacement, PipelinesTakeTheirPlacementFromTheRobotFile) {
   app::RobotConfig cfg = app::load_sim_config("");
   cfg.pipelines = {30, 0};
   app::RobotSystem sys(cfg, realtime());
-  ASSERT_NE(sys.tof_runner(), nullptr);
-  ASSERT_NE(sys.fusion_runner(), nullptr);
-  for (const runtime::LoopRunner* r : {sys.tof_runner(), sys.fusion_runner()}) {
+  ASSERT_NE(sys.find_loop("tof_pipeline"), nullptr);
+  ASSERT_NE(sys.find_loop("odometry_fusion"), nullptr);
+  for (const runtime::LoopRunner* r : {sys.find_loop("tof_pipeline"), sys.find_loop("odometry_fusion")}) {
     EXPECT_EQ(r->config().priority, 30) << r->config().name;
     EXPECT_EQ(r->config().cpu, 0) << r->config().name;
   }
@@ -34,8 +34,8 @@ TEST(LoopPlacement, PipelinesTakeTheirPlacementFromTheRobotFile) {
 TEST(LoopPlacement, ByDefaultPipelinesUseTheNormalSchedulerUnderEveryRealtimeLoop) {
   const app::RobotConfig cfg = app::load_sim_config("");
   app::RobotSystem sys(cfg, realtime());
-  EXPECT_EQ(sys.tof_runner()->config().priority, 0);
-  EXPECT_EQ(sys.fusion_runner()->config().priority, 0);
+  EXPECT_EQ(sys.find_loop("tof_pipeline")->config().priority, 0);
+  EXPECT_EQ(sys.find_loop("odometry_fusion")->config().priority, 0);
   EXPECT_GT(sys.control_runner().config().priority, sys.imu_runner()->config().priority);
   EXPECT_GT(sys.base_io_runner().config().priority, sys.imu_runner()->config().priority);
 }

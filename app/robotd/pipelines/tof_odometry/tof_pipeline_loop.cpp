@@ -1,4 +1,4 @@
-#include "app/robotd/tof_pipeline_loop.hpp"
+#include "app/robotd/pipelines/tof_odometry/tof_pipeline_loop.hpp"
 
 #include <cstring>
 

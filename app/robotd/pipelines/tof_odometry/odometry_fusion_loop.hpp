@@ -7,7 +7,7 @@
 // at the filter's current time.
 #include <cstdint>
 
-#include "app/robotd/tof_odometry_messages.hpp"
+#include "app/robotd/pipelines/tof_odometry/tof_odometry_messages.hpp"
 #include "app/runtime/loop_body.hpp"
 #include "drivers/hal/mailbox.hpp"
 #include "estimation/tof_odometry/tof_odometry.hpp"
@@ -16,7 +16,7 @@ namespace robot::app {
 
 class OdometryFusionLoop final : public runtime::LoopBody {
  public:
-  OdometryFusionLoop(const tof::TofOdometryParams& p, const tof::PlanarPose& start, ImuQueue& imu, FusionWheelQueue& wheels,
+  OdometryFusionLoop(const tof::TofOdometryParams& p, const tof::PlanarPose& start, ImuQueue& imu, WheelFeedQueue& wheels,
                      MotionQueue& motions, hal::Mailbox<FusedOdometry>& out);
   void set_recording_feed(FusedQueue* q) { feed_ = q; }  // start-up only
   void step(hal::timestamp_ns now) noexcept override;
@@ -35,7 +35,7 @@ class OdometryFusionLoop final : public runtime::LoopBody {
   tof::TofOdometry odo_;
   tof::PlanarPose start_;
   ImuQueue& imu_;
-  FusionWheelQueue& wheels_;
+  WheelFeedQueue& wheels_;
   MotionQueue& motions_;
   hal::Mailbox<FusedOdometry>& out_;
   FusedQueue* feed_ = nullptr;

@@ -5,7 +5,7 @@
 // Polled at twice the camera's frame rate: a frame waits at most half a frame period.
 #include <cstdint>
 
-#include "app/robotd/tof_odometry_messages.hpp"
+#include "app/robotd/pipelines/tof_odometry/tof_odometry_messages.hpp"
 #include "app/runtime/loop_body.hpp"
 #include "drivers/hal/camera_devices.hpp"
 #include "estimation/tof_odometry/tof_ego_motion.hpp"

@@ -1,4 +1,4 @@
-#include "app/robotd/odometry_fusion_loop.hpp"
+#include "app/robotd/pipelines/tof_odometry/odometry_fusion_loop.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -6,7 +6,7 @@
 namespace robot::app {
 
 OdometryFusionLoop::OdometryFusionLoop(const tof::TofOdometryParams& p, const tof::PlanarPose& start, ImuQueue& imu,
-                                       FusionWheelQueue& wheels, MotionQueue& motions, hal::Mailbox<FusedOdometry>& out)
+                                       WheelFeedQueue& wheels, MotionQueue& motions, hal::Mailbox<FusedOdometry>& out)
     : start_(start), imu_(imu), wheels_(wheels), motions_(motions), out_(out) {
   odo_.configure(p);
 }

@@ -3,9 +3,8 @@
 // queues (DESIGN.md section 3).
 #include <cstdint>
 
-#include "drivers/hal/imu_sample.hpp"
+#include "app/robotd/loop_messages.hpp"
 #include "drivers/hal/spsc_queue.hpp"
-#include "drivers/hal/wheel_state.hpp"
 #include "estimation/tof_odometry/tof_ego_motion.hpp"
 #include "estimation/tof_odometry/tof_odometry.hpp"
 
@@ -22,9 +21,7 @@ struct FusedOdometry {
   bool initialised = false;
 };
 
-using ImuQueue = hal::SpscQueue<hal::ImuSample, 512>;
 using MotionQueue = hal::SpscQueue<tof::PlanarMotion, 64>;
 using FusedQueue = hal::SpscQueue<FusedOdometry, 256>;
-using FusionWheelQueue = hal::SpscQueue<hal::WheelState, 256>;
 
 }  // namespace robot::app

@@ -1,0 +1,81 @@
+#pragma once
+// What an estimator pipeline is to robotd's core (DESIGN.md section 3): its loops, what the
+// watchdog waits on, what it records and its part of report.json. A pipeline lives in its own
+// folder under app/robotd/pipelines/, is registered once (registry.cpp) and switched on by the
+// robot file; the core knows pipelines only through this interface.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/config/robot_config.hpp"
+#include "app/recording/ros_messages.hpp"
+#include "app/report/json_writer.hpp"
+#include "app/robotd/device_set.hpp"
+#include "app/runtime/loop_runner.hpp"
+#include "hal_sim/sim_world.hpp"
+
+namespace robot::app {
+
+class BaseIoLoop;
+class ImuLoop;
+
+// What the core offers a pipeline at start-up.
+struct PipelineContext {
+  const RobotConfig& cfg;
+  const DeviceSet& devices;
+  ImuLoop* imu_loop;    // subscribe to IMU samples (null when the robot has no IMU)
+  BaseIoLoop& base_io;  // subscribe to wheel readings
+};
+
+// The recorder's side of a pipeline's recorded channels (it owns the MCAP file and its buffer).
+class RecordingChannels {
+ public:
+  virtual std::uint16_t add_channel(const recording::RosSchema& schema, const std::string& topic) = 0;
+  virtual std::vector<std::uint8_t>& buffer() = 0;  // encode a message here, then write() it
+  virtual void write(std::uint16_t channel, std::int64_t stamp_ns) = 0;
+
+ protected:
+  ~RecordingChannels() = default;
+};
+
+// A pipeline's recorded output: channels opened once, drained on the recorder's thread.
+class RecordSource {
+ public:
+  virtual ~RecordSource() = default;
+  virtual void open(RecordingChannels& rec) = 0;
+  virtual void drain(RecordingChannels& rec) noexcept = 0;
+};
+
+// When recording, what a pipeline may hand the recorder (start-up only).
+class PipelineRecording {
+ public:
+  virtual void add_source(RecordSource& source) = 0;
+  // A pipeline that is a sensor's only reader passes the recorder copies of its frames.
+  virtual void take_tof_frames_from(hal::TofPool& pool) = 0;
+
+ protected:
+  ~PipelineRecording() = default;
+};
+
+// What report.json knows of the run when a pipeline writes its section.
+struct ReportView {
+  const sim::GroundTruth* truth = nullptr;  // the simulator's, at the end (null on the robot)
+};
+
+class Pipeline {
+ public:
+  virtual ~Pipeline() = default;
+  // Its loops, in the order they step at equal timestamps in lockstep.
+  virtual std::vector<runtime::LoopRunner*> runners() = 0;
+  // The loops the watchdog waits on (a pipeline that stalls stops the watchdog being fed).
+  virtual std::vector<runtime::LoopRunner*> watched() = 0;
+  // Start-up, with a recording only; empty string or what failed.
+  virtual std::string attach_recording(PipelineRecording& rec) = 0;
+  // Its own section(s) of report.json (the core writes each loop's section).
+  virtual void report(JsonWriter& j, const ReportView& view) const = 0;
+};
+
+// A pipeline loop's configuration: at loops.pipelines' priority and CPU.
+runtime::LoopConfig pipeline_loop_config(const RobotConfig& cfg, const char* name, double rate_hz, bool realtime_critical);
+
+}  // namespace robot::app

@@ -1,0 +1,27 @@
+#include "app/robotd/pipelines/registry.hpp"
+
+#include <cmath>
+
+#include "app/robotd/pipelines/tof_odometry/tof_odometry_pipeline.hpp"
+
+namespace robot::app {
+
+const std::vector<PipelineEntry>& pipeline_registry() {
+  static const std::vector<PipelineEntry> entries = {
+      {"tof_odometry", &tof_odometry_wanted, &make_tof_odometry_pipeline, {"tof_pipeline", "odometry_fusion"}, {"tof_odometry"}},
+  };
+  return entries;
+}
+
+runtime::LoopConfig pipeline_loop_config(const RobotConfig& cfg, const char* name, double rate_hz, bool realtime_critical) {
+  runtime::LoopConfig c;
+  c.name = name;
+  c.rate_hz = rate_hz;
+  c.priority = cfg.pipelines.priority;
+  c.cpu = cfg.pipelines.cpu;
+  c.realtime_critical = realtime_critical;
+  c.warmup_cycles = static_cast<std::uint64_t>(std::ceil(rate_hz));  // the first second
+  return c;
+}
+
+}  // namespace robot::app
