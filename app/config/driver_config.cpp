@@ -51,11 +51,32 @@ void read_imu(ConfigMap m, DriverSettings& d) {
   if (!standard) m.fail("baud", "must be one of 9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600");
   x.rate_hz = static_cast<int>(m.integer("rate_hz", x.rate_hz, 1, 400));
   const std::string proto = m.string("protocol", "mtdata2", {"mtdata2", "legacy_mtdata"});
-  x.protocol = proto == "mtdata2" ? drivers::xsens::MtiParams::Protocol::MtData2 : drivers::xsens::MtiParams::Protocol::LegacyMtData;
+  const bool legacy = proto == "legacy_mtdata";
+  x.protocol = legacy ? drivers::xsens::MtiParams::Protocol::LegacyMtData : drivers::xsens::MtiParams::Protocol::MtData2;
+  // The frame and number format the device is asked to output; samples come out in REP-103
+  // either way. The 2008 MTi knows NWU (its default) and NED, and no float64.
+  const std::string frame = m.string("coordinates", legacy ? "nwu" : "enu", {"enu", "ned", "nwu"});
+  x.coordinates = frame == "ned" ? drivers::xsens::CoordinateSystem::Ned
+                  : frame == "nwu" ? drivers::xsens::CoordinateSystem::Nwu : drivers::xsens::CoordinateSystem::Enu;
+  const std::string format = m.string("number_format", "float32", {"float32", "fp1220", "fp1632", "float64"});
+  x.number_format = format == "fp1220" ? drivers::xsens::NumberFormat::Fp1220
+                    : format == "fp1632" ? drivers::xsens::NumberFormat::Fp1632
+                    : format == "float64" ? drivers::xsens::NumberFormat::Float64 : drivers::xsens::NumberFormat::Float32;
+  x.orientation_rate_hz = static_cast<int>(m.integer("orientation_rate_hz", 0, 0, 400));
+  if (legacy) {
+    if (frame == "enu") m.fail("coordinates", "legacy_mtdata devices output nwu or ned");
+    if (format == "float64") m.fail("number_format", "legacy_mtdata devices have float32, fp1220 and fp1632");
+    if (x.orientation_rate_hz != 0 && x.orientation_rate_hz != x.rate_hz)
+      m.fail("orientation_rate_hz", "legacy_mtdata sends everything at rate_hz");
+  } else {
+    // An MTi 100-series outputs at divisors of 400 Hz and lowers any other rate.
+    if (!drivers::xsens::mtdata2_rate_supported(x.rate_hz))
+      m.fail("rate_hz", "mtdata2 devices output at divisors of 400 Hz (1, 2, 4, 5, 8, 10, 16, 20, 25, 40, 50, 80, 100, 200, 400)");
+    const int orientation = x.orientation_rate_hz ? x.orientation_rate_hz : x.rate_hz;
+    if (!drivers::xsens::mtdata2_rate_supported(orientation) || orientation > x.rate_hz)
+      m.fail("orientation_rate_hz", "must be a divisor of 400 Hz and at most rate_hz (0: rate_hz)");
+  }
   x.data_timeout_s = m.number("data_timeout_s", x.data_timeout_s, 0.01, 10);
-  // The legacy SetPeriod is 16 bits of 1/115200 s: 2 Hz is the slowest it can say.
-  if (x.protocol == drivers::xsens::MtiParams::Protocol::LegacyMtData && x.rate_hz < 2)
-    m.fail("rate_hz", "legacy_mtdata streams at 2 Hz or faster (its period is 16 bits of 1/115200 s)");
   if (x.rate_hz * x.data_timeout_s < 2)
     m.fail("data_timeout_s", "must span at least two samples at rate_hz, or every gap between samples is a timeout");
   x.reply_timeout_s = m.number("reply_timeout_s", x.reply_timeout_s, 0.01, 10);

@@ -42,8 +42,11 @@ imu:
   driver: xsens
   port: /dev/ttyUSB0        # FTDI adapter: set its latency_timer to 1 ms (see README.md, "Serial devices")
   baud: 921600
-  rate_hz: 100
+  rate_hz: 100              # mtdata2: a divisor of 400 Hz; legacy_mtdata: 1..400 Hz (skip factor below 100)
   protocol: mtdata2         # legacy_mtdata for the MTi of the 2008 generation
+  coordinates: enu          # what the device outputs (enu|ned|nwu; legacy: nwu|ned); samples are REP-103 anyway
+  number_format: float32    # float32|fp1220|fp1632|float64 (legacy: no float64)
+  orientation_rate_hz: 0    # mtdata2: quaternion rate, a divisor of 400 Hz <= rate_hz; 0: rate_hz
 
 safety_io:
   driver: gpio
