@@ -1,0 +1,53 @@
+#pragma once
+// Per-frame correction of the camera's roll and pitch, which the wheel odometry cannot see (the
+// body rocks on its suspension when it brakes or accelerates, and vibrates). The camera pose is
+// T_world_base(odometry) * R(roll, pitch) * T_base_optical; the two angles of the new frame are
+// found by Gauss-Newton on the Sampson error of the frame-to-frame correspondences, the previous
+// frame's pose held fixed. The translation comes from the odometry and is used only for its
+// direction (the epipolar constraint has no scale), so only the two angles vary. A Huber weight
+// keeps a few mismatches from steering it and a weak prior towards level keeps the angles bounded
+// when the geometry says little (slow driving, few features). Allocation-free.
+#include <span>
+
+#include <Eigen/Geometry>
+
+namespace robot::scene {
+
+struct AttitudeParams {
+  int min_pairs = 15;
+  double min_translation_m = 0.01;
+  double pixel_sigma = 1.0;      // px, of the Sampson residual
+  double huber_px = 1.5;
+  double prior_sigma_rad = 0.02; // about 1.1 degrees: the disturbance is that size
+  double max_correction_rad = 0.06;
+  int iterations = 6;
+};
+
+struct CorrespondencePair {
+  Eigen::Vector2d prev, cur;  // ideal normalised coordinates (x/z, y/z)
+};
+
+struct AttitudeResult {
+  bool valid = false;
+  double roll_rad = 0, pitch_rad = 0;
+  double rms_px_before = 0, rms_px_after = 0;
+  int pairs = 0;
+};
+
+// The camera pose for a base pose and body roll/pitch.
+Eigen::Isometry3d camera_pose(const Eigen::Isometry3d& T_world_base, double roll, double pitch, const Eigen::Isometry3d& T_base_optical);
+
+class AttitudeCorrection {
+ public:
+  void configure(const AttitudeParams& p) { p_ = p; }
+  AttitudeResult estimate(const Eigen::Isometry3d& T_world_cam_prev, const Eigen::Isometry3d& T_world_base,
+                          const Eigen::Isometry3d& T_base_optical, double focal_px, std::span<const CorrespondencePair> pairs) const;
+
+ private:
+  AttitudeParams p_;
+};
+
+// Sampson distance (normalised units) of one correspondence under the relative pose X2 = R X1 + t.
+double sampson(const Eigen::Matrix3d& E, const Eigen::Vector2d& x1, const Eigen::Vector2d& x2);
+
+}  // namespace robot::scene

@@ -1,0 +1,37 @@
+#pragma once
+// The mono camera as the reconstruction sees it: the calibrated lens (distorted pixels, what the
+// detector and the windows see) and the ideal pinhole of the same focal length (undistorted pixels,
+// what the filters and the epipolar geometry use), plus where it sits on the base.
+#include <Eigen/Geometry>
+
+#include "estimation/filters/point_feature_ekf.hpp"
+#include "estimation/render/camera_model.hpp"
+
+namespace robot::scene {
+
+struct CameraRig {
+  render::CameraModel lens;
+  filters::PinholeK ideal;
+  Eigen::Isometry3d base_to_optical = Eigen::Isometry3d::Identity();
+
+  void set(const render::CameraIntrinsics& k, const Eigen::Isometry3d& T_base_optical) {
+    lens = render::CameraModel(k);
+    ideal = {k.fx, k.fy, k.cx, k.cy};
+    base_to_optical = T_base_optical;
+  }
+  // Distorted pixel -> ideal pixel.
+  Eigen::Vector2d ideal_from_pixel(const Eigen::Vector2d& px) const {
+    const Eigen::Vector3d r = lens.ray(px);
+    return {ideal.fx * r.x() + ideal.cx, ideal.fy * r.y() + ideal.cy};
+  }
+  // Distorted pixel -> ray (x, y, 1) in the optical frame.
+  Eigen::Vector3d ray(const Eigen::Vector2d& px) const { return lens.ray(px); }
+  // World point -> distorted pixel in the camera T_world_cam; false behind the camera.
+  bool project(const Eigen::Vector3d& xw, const Eigen::Isometry3d& T_world_cam, Eigen::Vector2d& px) const {
+    return lens.project(T_world_cam.inverse() * xw, px);
+  }
+  int width() const { return lens.intrinsics().width; }
+  int height() const { return lens.intrinsics().height; }
+};
+
+}  // namespace robot::scene

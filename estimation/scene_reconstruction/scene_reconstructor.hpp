@@ -1,0 +1,98 @@
+#pragma once
+// Hybrid monocular scene reconstruction: camera poses from the wheel odometry and the camera's
+// extrinsics (roll and pitch corrected per frame on the Sampson error), FAST corners in every
+// frame, guided matching of the tracked features to them, a multi-baseline correlation search for
+// the depth of each new feature and one 3-state EKF per feature that refines it from then on. The
+// search's outliers are corrected by the filters; the filters' slow convergence from a guessed
+// depth is cured by the search. configure() allocates everything; step() never allocates.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "estimation/render/camera_model.hpp"
+#include "estimation/scene_reconstruction/attitude_correction.hpp"
+#include "estimation/scene_reconstruction/camera_rig.hpp"
+#include "estimation/scene_reconstruction/feature_pool.hpp"
+#include "estimation/scene_reconstruction/frame_history.hpp"
+#include "estimation/scene_reconstruction/guided_matcher.hpp"
+#include "estimation/scene_reconstruction/multi_baseline_depth.hpp"
+#include "estimation/vision/fast_detector.hpp"
+
+namespace robot::scene {
+
+// How a new feature gets its first depth: the method's multi-baseline search, or one of the two
+// baselines its authors compare with (a constant depth, the ground plane).
+enum class DepthInit : std::uint8_t { MultiBaseline, ConstantDepth, GroundPlane };
+
+struct ReconstructionParams {
+  vision::FastParams fast;
+  GuidedMatchParams matching;
+  DepthSearchParams depth;
+  AttitudeParams attitude;
+  filters::PointEkfParams ekf;
+  DepthInit init = DepthInit::MultiBaseline;
+  bool correct_attitude = true;
+  double constant_depth_m = 3.0, constant_depth_sigma_m = 2.0;
+  double ground_plane_sigma_ratio = 0.3;
+  int pool_capacity = 800;
+  int max_new_per_frame = 60;
+  int features_per_cell = 2;     // new features are added where a cell of the FAST grid has fewer
+  int max_lost_frames = 3;       // an inactive feature is retired after this many frames unseen
+  double max_position_sigma_m = 3.0;  // ... and one whose covariance explodes at once
+  int map_min_updates = 6;       // a feature goes to the map after this many updates ...
+  double map_max_sigma_m = 0.05; // ... with its largest standard deviation below this
+};
+
+struct FrameInput {
+  std::int64_t timestamp_ns = 0;
+  const std::uint8_t* pixels = nullptr;
+  int stride = 0;
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();  // odometry at the frame time
+};
+
+struct FrameResult {
+  std::uint32_t frame = 0;
+  int corners = 0, tracked = 0, lost = 0, retired = 0, new_features = 0, depth_refused = 0, gated = 0;
+  AttitudeResult attitude;
+  Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();  // corrected
+  bool healthy = false;  // enough features tracked for the poses and points to be trusted
+};
+
+class SceneReconstructor {
+ public:
+  void configure(const ReconstructionParams& p, const render::CameraIntrinsics& k, const Eigen::Isometry3d& T_base_optical);
+  void reset();
+  FrameResult step(const FrameInput& in);
+
+  std::span<const SceneFeature> features() const { return pool_.all(); }
+  // Features that met the map's convergence test in the last step (indices into features()).
+  std::span<const std::int32_t> newly_converged() const { return {converged_.data(), converged_.size()}; }
+  const CameraRig& rig() const { return rig_; }
+  const ReconstructionParams& params() const { return p_; }
+
+ private:
+  void add_features(std::span<const vision::FastCorner> corners, const std::uint8_t* img, int stride, FrameResult& r);
+  bool initial_position(int x, int y, Eigen::Vector3d& xw, Eigen::Matrix3d& P, FrameResult& r);
+  void store_patch(SceneFeature& f, const std::uint8_t* img, int stride, int x, int y) const;
+
+  ReconstructionParams p_;
+  CameraRig rig_;
+  vision::FastDetector fast_;
+  GuidedMatcher matcher_;
+  MultiBaselineDepth depth_;
+  AttitudeCorrection attitude_;
+  FeaturePool pool_;
+  FrameHistory history_;
+  std::uint32_t frame_ = 0;
+  std::vector<MatchCandidate> candidates_;
+  std::vector<MatchQuery> queries_;
+  std::vector<std::int32_t> query_feature_;
+  std::vector<CorrespondencePair> pairs_;
+  std::vector<std::uint8_t> corner_used_;
+  std::vector<std::int32_t> cell_count_;
+  std::vector<std::int32_t> converged_;
+};
+
+}  // namespace robot::scene

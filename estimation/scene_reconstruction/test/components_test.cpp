@@ -1,0 +1,221 @@
+// The reconstruction's pieces on their own: FAST's cap and spread, the point EKF's analytic
+// Jacobian and convergence, the guided matcher's cost and greedy assignment, the multi-baseline
+// depth search on rendered frames, and the roll/pitch correction on synthetic correspondences.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "estimation/filters/point_feature_ekf.hpp"
+#include "estimation/scene_reconstruction/attitude_correction.hpp"
+#include "estimation/scene_reconstruction/guided_matcher.hpp"
+#include "estimation/scene_reconstruction/multi_baseline_depth.hpp"
+#include "estimation/scene_reconstruction/obstacle_grid.hpp"
+#include "estimation/scene_reconstruction/test/synthetic_corridor.hpp"
+#include "estimation/vision/fast_detector.hpp"
+
+namespace robot::scene {
+namespace {
+
+using test::base_at;
+
+TEST(FastDetector, CapAndSpreadOverTheGrid) {
+  render::Renderer r;
+  const render::CameraIntrinsics k = test::corridor_intrinsics();
+  r.configure(k);
+  const render::Scene s = test::corridor_scene();
+  std::vector<std::uint8_t> img;
+  test::render_grey(r, s, base_at(0) * test::corridor_base_to_optical(), img, 1);
+  vision::FastDetector fast;
+  vision::FastParams p;
+  p.max_corners = 300;
+  fast.configure(k.width, k.height, p);
+  const auto corners = fast.detect(img.data(), k.width);
+  ASSERT_GT(corners.size(), 250u);
+  EXPECT_LE(corners.size(), 300u);
+  std::set<int> cells;
+  std::vector<int> per_cell(static_cast<std::size_t>(p.grid_cols * p.grid_rows), 0);
+  for (const auto& c : corners) {
+    const int cell = (c.y / 40) * p.grid_cols + c.x / 40;
+    cells.insert(cell);
+    ++per_cell[static_cast<std::size_t>(cell)];
+    EXPECT_GE(c.x, p.border_px);
+    EXPECT_LT(c.x, k.width - p.border_px);
+  }
+  EXPECT_GT(cells.size(), static_cast<std::size_t>(0.8 * p.grid_cols * p.grid_rows));  // spread over the view
+  for (int n : per_cell) EXPECT_LE(n, 2);  // ceil(300 / 192)
+}
+
+TEST(FastDetector, FindsTheCornerOfASquare) {
+  std::vector<std::uint8_t> img(64 * 64, 40);
+  for (int y = 32; y < 64; ++y)
+    for (int x = 32; x < 64; ++x) img[static_cast<std::size_t>(y * 64 + x)] = 200;
+  vision::FastDetector fast;
+  vision::FastParams p;
+  p.grid_cols = p.grid_rows = 1;
+  fast.configure(64, 64, p);
+  const auto c = fast.detect(img.data(), 64);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].x, 32, 1);
+  EXPECT_NEAR(c[0].y, 32, 1);
+}
+
+TEST(PointFeatureEkf, AnalyticJacobianMatchesNumeric) {
+  const Eigen::Isometry3d T = base_at(0.3, 0.1, 0.2) * test::corridor_base_to_optical();
+  const filters::PinholeK k{554, 554, 319.5, 239.5};
+  const Eigen::Vector3d x(3.0, 0.4, 0.2);
+  Eigen::Vector2d p0;
+  Eigen::Matrix<double, 2, 3> J;
+  ASSERT_TRUE(filters::PointFeatureEkf::project(x, T, k, p0, &J));
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[i] = 1e-6;
+    Eigen::Vector2d p1;
+    filters::PointFeatureEkf::project(x + d, T, k, p1);
+    EXPECT_NEAR((p1 - p0).x() / 1e-6, J(0, i), 1e-3);
+    EXPECT_NEAR((p1 - p0).y() / 1e-6, J(1, i), 1e-3);
+  }
+}
+
+TEST(PointFeatureEkf, ConvergesFromAWrongDepthAsTheCameraMoves) {
+  const filters::PinholeK k{554, 554, 319.5, 239.5};
+  const Eigen::Vector3d truth(3.0, 0.4, 0.0);
+  filters::PointFeatureEkf ekf;
+  const Eigen::Isometry3d T0 = base_at(0) * test::corridor_base_to_optical();
+  const Eigen::Vector3d dir = (truth - T0.translation()).normalized();
+  ekf.init(T0.translation() + dir * 2.0, Eigen::Matrix3d::Identity() * 1e-4 + dir * dir.transpose() * 1.0);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0, 0.5);
+  filters::PointEkfParams p;
+  p.gate_chi2 = 1e9;
+  for (int i = 1; i <= 40; ++i) {
+    const Eigen::Isometry3d T = base_at(0.04 * i) * test::corridor_base_to_optical();
+    Eigen::Vector2d z;
+    filters::PointFeatureEkf::project(truth, T, k, z);
+    ekf.update(z + Eigen::Vector2d(n(rng), n(rng)), T, k, p);
+  }
+  EXPECT_LT((ekf.position() - truth).norm(), 0.05);
+}
+
+TEST(GuidedMatcher, CheapestHypothesisWinsAndEachCornerOnce) {
+  GuidedMatcher m;
+  GuidedMatchParams p;
+  m.configure(p, 4, 8, 100, 100);
+  std::vector<std::uint8_t> img(100 * 100, 100);
+  Patch flat;
+  flat.fill(100);
+  // Two features predicted near the same two corners; feature 0 sits on corner 0, feature 1 nearer corner 0 too,
+  // but corner 0 goes to the cheaper feature and feature 1 takes corner 1.
+  std::vector<MatchQuery> q(2);
+  q[0] = {{50, 50}, {50, 50}, Eigen::Vector3d::Zero(), &flat};
+  q[1] = {{52, 50}, {51, 50}, Eigen::Vector3d::Zero(), &flat};
+  std::vector<MatchCandidate> c = {{{50, 50}, {50, 50}}, {{58, 50}, {58, 50}}, {{95, 95}, {95, 95}}};
+  const auto a = m.match(q, c, img.data(), 100);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0], 0);
+  EXPECT_EQ(a[1], 1);
+  // The epipolar term: with a line through corner 1 only, it beats a corner nearer the prediction.
+  q.resize(1);
+  q[0] = {{50, 50}, {53, 50}, Eigen::Vector3d(1, 0, -58), &flat};  // x = 58
+  c = {{{50, 50}, {50, 50}}, {{58, 50}, {58, 50}}};
+  EXPECT_EQ(m.match(q, c, img.data(), 100)[0], 1);
+  // Nothing within the maximum image speed: no match.
+  q[0] = {{10, 10}, {10, 10}, Eigen::Vector3d::Zero(), &flat};
+  EXPECT_EQ(m.match(q, c, img.data(), 100)[0], -1);
+}
+
+TEST(MultiBaselineDepth, FindsTheDepthOfFloorAndBoxPoints) {
+  const render::CameraIntrinsics k = test::corridor_intrinsics();
+  render::Renderer r;
+  r.configure(k);
+  const render::Scene s = test::corridor_scene();
+  CameraRig rig;
+  rig.set(k, test::corridor_base_to_optical());
+  DepthSearchParams p;
+  MultiBaselineDepth mbd;
+  mbd.configure(p);
+  FrameHistory h;
+  h.configure(k.width, k.height, 9);
+  std::vector<std::uint8_t> img;
+  std::vector<float> depth;
+  for (int i = 0; i < 9; ++i) {
+    const Eigen::Isometry3d T = base_at(1.0 + 0.04 * i) * rig.base_to_optical;
+    test::render_grey(r, s, T, img, static_cast<std::uint64_t>(i));
+    h.push(img.data(), k.width, i, static_cast<std::uint32_t>(i), T);
+    depth = r.depth_z_m();
+  }
+  int good = 0, tried = 0, valid = 0;
+  for (int y = 60; y < 440; y += 40)
+    for (int x = 60; x < 600; x += 40) {
+      const DepthEstimate d = mbd.search(rig, h, x, y);
+      ++tried;
+      if (!d.valid) continue;
+      ++valid;
+      const double z = depth[static_cast<std::size_t>(y * k.width + x)];
+      if (std::abs(d.depth_m - z) < 0.05 * z) ++good;
+    }
+  EXPECT_GT(valid, tried * 6 / 10);
+  EXPECT_GT(good, valid * 9 / 10) << good << " of " << valid;
+  // No parallax (the camera stood still): refused.
+  FrameHistory still;
+  still.configure(k.width, k.height, 9);
+  for (int i = 0; i < 9; ++i) still.push(img.data(), k.width, i, static_cast<std::uint32_t>(i), base_at(1.32) * rig.base_to_optical);
+  EXPECT_FALSE(mbd.search(rig, still, 320, 300).valid);
+  // A flat image: refused.
+  std::vector<std::uint8_t> grey(img.size(), 128);
+  FrameHistory flat;
+  flat.configure(k.width, k.height, 9);
+  for (int i = 0; i < 9; ++i) flat.push(grey.data(), k.width, i, static_cast<std::uint32_t>(i), base_at(1.0 + 0.04 * i) * rig.base_to_optical);
+  EXPECT_FALSE(mbd.search(rig, flat, 320, 300).valid);
+}
+
+TEST(AttitudeCorrection, RecoversRollAndPitchFromTheSampsonError) {
+  const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  const Eigen::Isometry3d T_prev = camera_pose(base_at(1.0), 0.004, -0.006, T_bo);
+  const double roll = 0.012, pitch = -0.015;  // about 0.7 and 0.9 degrees
+  const Eigen::Isometry3d T_cur = camera_pose(base_at(1.04), roll, pitch, T_bo);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(1.5, 6.0), uy(-1.4, 1.4), uz(0.0, 1.0);
+  std::normal_distribution<double> noise(0, 0.5 / 554);
+  std::vector<CorrespondencePair> pairs;
+  while (pairs.size() < 150) {
+    const Eigen::Vector3d X(ux(rng), uy(rng), uz(rng) < 0.7 ? 0.0 : uz(rng));
+    const Eigen::Vector3d a = T_prev.inverse() * X, b = T_cur.inverse() * X;
+    if (a.z() < 0.5 || b.z() < 0.5 || std::abs(a.x() / a.z()) > 0.55 || std::abs(a.y() / a.z()) > 0.42) continue;
+    pairs.push_back({{a.x() / a.z() + noise(rng), a.y() / a.z() + noise(rng)}, {b.x() / b.z() + noise(rng), b.y() / b.z() + noise(rng)}});
+  }
+  for (int i = 0; i < 10; ++i) pairs[static_cast<std::size_t>(i)].cur += Eigen::Vector2d(0.02, -0.01);  // mismatches
+  AttitudeCorrection ac;
+  AttitudeParams p;
+  ac.configure(p);
+  const AttitudeResult res = ac.estimate(T_prev, base_at(1.04), T_bo, 554, pairs);
+  ASSERT_TRUE(res.valid);
+  EXPECT_NEAR(res.roll_rad, roll, 0.002);
+  EXPECT_NEAR(res.pitch_rad, pitch, 0.0015);
+  EXPECT_LT(res.rms_px_after, res.rms_px_before);
+}
+
+TEST(ObstacleGrid, PointsAboveTheThresholdAreObstaclesAndTheNearestInTheCorridorIsFound) {
+  ObstacleGrid g;
+  ObstacleGridParams p;
+  g.configure(p);
+  for (int i = 0; i < 3; ++i) {
+    g.add_point({2.05, 0.05, 0.3});
+    g.add_point({3.05, 1.55, 0.5});  // beside the corridor
+    g.add_point({1.05, 0.05, 0.1});  // floor
+  }
+  int c = 0, r = 0;
+  ASSERT_TRUE(g.cell_of(2.05, 0.05, c, r));
+  EXPECT_TRUE(g.is_obstacle(c, r));
+  ASSERT_TRUE(g.cell_of(1.05, 0.05, c, r));
+  EXPECT_FALSE(g.is_obstacle(c, r));
+  EXPECT_TRUE(g.is_seen(c, r));
+  const NearestObstacle n = g.nearest_in_corridor(base_at(0.5), 0.4, 4.0);
+  ASSERT_TRUE(n.found);
+  EXPECT_NEAR(n.distance_m, 1.55, 1e-6);
+  EXPECT_FALSE(g.nearest_in_corridor(base_at(0.5, 0, M_PI), 0.4, 4.0).found);  // behind
+}
+
+}  // namespace
+}  // namespace robot::scene

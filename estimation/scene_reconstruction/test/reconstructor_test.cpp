@@ -1,0 +1,100 @@
+// The whole reconstruction on a rendered drive down a corridor, the camera rocking by up to a
+// degree that the odometry does not see: the hybrid's initial 3D error is well under the
+// constant-depth baseline's, the filters bring it to a few centimetres, the roll/pitch correction
+// matters, and step() allocates nothing after warm-up.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "app/runtime/alloc_counter.hpp"
+#include "estimation/scene_reconstruction/scene_reconstructor.hpp"
+#include "estimation/scene_reconstruction/test/synthetic_corridor.hpp"
+#include "tests/support/allocation_counting.hpp"
+
+namespace robot::scene {
+namespace {
+
+using test::base_at;
+
+struct DriveRun {
+  std::vector<double> err_sum, err_n;  // by filter iteration
+  double mean(int i) const { return err_n[static_cast<std::size_t>(i)] > 0 ? err_sum[static_cast<std::size_t>(i)] / err_n[static_cast<std::size_t>(i)] : NAN; }
+  int tracked_last = 0;
+  std::uint64_t allocations_after_warmup = 0;
+};
+
+double roll_at(int i) { return 0.012 * std::sin(0.9 * i); }
+double pitch_at(int i) { return 0.015 * std::sin(1.7 * i + 0.5); }
+
+DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames = 60) {
+  const render::CameraIntrinsics k = test::corridor_intrinsics();
+  render::Renderer r;
+  r.configure(k);
+  const render::Scene s = test::corridor_scene();
+  const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  ReconstructionParams p;
+  p.init = init;
+  p.correct_attitude = correct_attitude;
+  SceneReconstructor rec;
+  rec.configure(p, k, T_bo);
+  DriveRun run;
+  run.err_sum.assign(21, 0);
+  run.err_n.assign(21, 0);
+  std::map<std::uint32_t, Eigen::Vector3d> truth;
+  std::vector<std::uint8_t> img;
+  for (int i = 0; i < frames; ++i) {
+    const Eigen::Isometry3d T_wb = base_at(0.04 * i, 0.002 * i, 0.001 * i);
+    const Eigen::Isometry3d T_true = camera_pose(T_wb, vibrate ? roll_at(i) : 0, vibrate ? pitch_at(i) : 0, T_bo);
+    test::render_grey(r, s, T_true, img, static_cast<std::uint64_t>(i + 1));
+    const std::vector<float> depth = r.depth_z_m();
+    FrameInput in{i * 66'666'667LL, img.data(), k.width, T_wb};
+    const std::uint64_t before = runtime::thread_allocations();
+    const FrameResult fr = rec.step(in);
+    if (i >= 20) run.allocations_after_warmup += runtime::thread_allocations() - before;
+    run.tracked_last = fr.tracked;
+    for (const SceneFeature& f : rec.features()) {
+      if (f.state == FeatureState::Free) continue;
+      if (f.born_this_frame) {
+        const int u = static_cast<int>(f.born_px.x()), v = static_cast<int>(f.born_px.y());
+        const double z = depth[static_cast<std::size_t>(v * k.width + u)];
+        if (std::isfinite(z) && z < 5.0) truth[f.id] = T_true * (rec.rig().ray(f.born_px.cast<double>()) * z);
+      }
+      auto it = truth.find(f.id);
+      if (it == truth.end() || !(f.born_this_frame || f.updated_this_frame) || f.updates > 20) continue;
+      run.err_sum[static_cast<std::size_t>(f.updates)] += (f.ekf.position() - it->second).norm();
+      run.err_n[static_cast<std::size_t>(f.updates)] += 1;
+    }
+  }
+  return run;
+}
+
+TEST(SceneReconstructor, HybridBeatsTheConstantDepthBaselineAndConverges) {
+  const DriveRun hybrid = drive(DepthInit::MultiBaseline, true, true);
+  const DriveRun constant = drive(DepthInit::ConstantDepth, true, true);
+  const DriveRun ground = drive(DepthInit::GroundPlane, true, true);
+  for (int i : {0, 1, 2, 5, 10, 15, 20})
+    std::printf("iteration %2d: hybrid %.3f m (%g), constant %.3f m, ground plane %.3f m\n", i, hybrid.mean(i),
+                hybrid.err_n[static_cast<std::size_t>(i)], constant.mean(i), ground.mean(i));
+  EXPECT_GT(hybrid.err_n[10], 100);
+  EXPECT_LE(hybrid.mean(0), 0.5 * constant.mean(0));
+  EXPECT_LT(hybrid.mean(10), 0.06);
+  EXPECT_LT(hybrid.mean(10), constant.mean(10));
+  EXPECT_GT(hybrid.tracked_last, 100);
+}
+
+TEST(SceneReconstructor, RollPitchCorrectionReducesTheErrorUnderVibration) {
+  const DriveRun corrected = drive(DepthInit::MultiBaseline, true, true);
+  const DriveRun raw = drive(DepthInit::MultiBaseline, false, true);
+  std::printf("iteration 10: corrected %.3f m, uncorrected %.3f m\n", corrected.mean(10), raw.mean(10));
+  EXPECT_LT(corrected.mean(10), 0.8 * raw.mean(10));
+}
+
+TEST(SceneReconstructor, StepAllocatesNothingAfterWarmUp) {
+  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
+  const DriveRun run = drive(DepthInit::MultiBaseline, true, true, 30);
+  EXPECT_EQ(run.allocations_after_warmup, 0u);
+}
+
+}  // namespace
+}  // namespace robot::scene
