@@ -10,12 +10,12 @@ robot_library(robotd_core
   SOURCES robotd/control_loop.cpp robotd/base_io_loop.cpp robotd/housekeeping_loop.cpp robotd/robot_system.cpp
           robotd/run_report.cpp robotd/trajectory_plot.cpp robotd/sd_notify.cpp robotd/data_paths.cpp
           robotd/stop_signals.cpp robotd/sim_sensor_suite.cpp robotd/sim_config.cpp robotd/recorder_loop.cpp
-          robotd/robot_devices.cpp robotd/device_set.cpp robotd/pipelines/registry.cpp
+          robotd/robot_devices.cpp robotd/device_set.cpp robotd/replay_provider.cpp robotd/pipelines/registry.cpp
           robotd/pipelines/tof_odometry/tof_pipeline_loop.cpp robotd/pipelines/tof_odometry/odometry_fusion_loop.cpp
           robotd/pipelines/tof_odometry/tof_odometry_pipeline.cpp
           robotd/operator_reset_server.cpp robotd/status_writer.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
-       robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof)
+       robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::replay_log)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOT_WITH_GPIOD=$<BOOL:${ROBOT_WITH_GPIOD}>)
 

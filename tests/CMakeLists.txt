@@ -4,7 +4,7 @@ robot_set_warnings(robot_test_support)
 
 robot_test(app_test
   SOURCES app/config_test.cpp app/json_writer_test.cpp app/canvas_test.cpp app/sd_notify_test.cpp app/watchdog_test.cpp
-          app/estop_edge_test.cpp app/crc32_test.cpp app/hardware_wiring_test.cpp app/imu_config_test.cpp app/loop_placement_test.cpp app/operator_reset_test.cpp app/status_writer_test.cpp
+          app/estop_edge_test.cpp app/crc32_test.cpp app/hardware_wiring_test.cpp app/imu_config_test.cpp app/loop_placement_test.cpp app/replay_channels_test.cpp app/operator_reset_test.cpp app/status_writer_test.cpp
   DEPS robot::robotd_core robot_test_support)
 target_compile_definitions(app_test PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOTD_BIN="$<TARGET_FILE:robotd>" ROBOT_BIN="$<TARGET_FILE:robot>")
@@ -15,7 +15,7 @@ robot_test(robotd_integration_test
           integration/robotd_realtime_test.cpp integration/robot_tool_test.cpp integration/robotd_hil_test.cpp
           integration/tof_odometry_test.cpp integration/robotd_failsafe_test.cpp integration/robotd_reset_test.cpp integration/robotd_signals_test.cpp
           integration/robotd_drive_protocol_test.cpp
-          integration/mcap_damage_test.cpp
+          integration/mcap_damage_test.cpp integration/robotd_replay_test.cpp
   DEPS robot_test_support
   LABELS integration TIMEOUT 300)
 target_compile_definitions(robotd_integration_test PRIVATE

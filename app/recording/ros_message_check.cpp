@@ -92,6 +92,12 @@ MessageCheck check_message(const std::string& schema, const std::string& encodin
     return result(ok);
   }
   if (schema == kCameraInfoSchema.name) return result(camera_info(d, n, stamp));
+  if (schema == kRunInfoSchema.name) {
+    RunInfo info;
+    const bool ok = decode_run_info(d, n, t, info);
+    if (ok && stamp) *stamp = t;
+    return result(ok);
+  }
   return MessageCheck::Unknown;
 }
 

@@ -55,6 +55,10 @@ const RosSchema kCameraInfoSchema{
     "float64[12] p\nuint32 binning_x\nuint32 binning_y\nsensor_msgs/RegionOfInterest roi\n" ROBOT_HEADER_DEPS ROBOT_SEP
     "MSG: sensor_msgs/RegionOfInterest\nuint32 x_offset\nuint32 y_offset\nuint32 height\nuint32 width\nbool do_rectify\n"};
 
+const RosSchema kRunInfoSchema{"robotd_msgs/msg/RunInfo",
+                               "# What robotd ran: enough for a replay to rebuild the same robot.\n"
+                               "std_msgs/Header header\nstring robot\nstring scenario\nuint64 seed\nbool simulated\n" ROBOT_HEADER_DEPS};
+
 namespace {
 void header(CdrWriter& w, std::int64_t stamp_ns, const char* frame) {
   w.stamp(stamp_ns);
@@ -143,6 +147,25 @@ void encode_base_command(std::vector<std::uint8_t>& out, const hal::BaseCommand&
   w.put<double>(c.wheel_rate_radps[0]);
   w.put<double>(c.wheel_rate_radps[1]);
   w.put<std::uint8_t>(c.enable ? 1 : 0);
+}
+
+void encode_run_info(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const RunInfo& info) {
+  CdrWriter w(out);
+  header(w, stamp_ns, "");
+  w.str(info.robot);
+  w.str(info.scenario);
+  w.put<std::uint64_t>(info.seed);
+  w.put<std::uint8_t>(info.simulated ? 1 : 0);
+}
+
+bool decode_run_info(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, RunInfo& info) {
+  CdrReader r(data, n);
+  std::string frame;
+  std::uint8_t simulated = 2;
+  if (!r.stamp(stamp_ns) || !r.str(frame) || !r.str(info.robot) || !r.str(info.scenario) || !r.get(info.seed) || !r.get(simulated))
+    return false;
+  info.simulated = simulated == 1;
+  return r.ok() && simulated <= 1 && r.left() < 4;
 }
 
 bool decode_joint_state(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::vector<double>& position,

@@ -23,6 +23,7 @@ extern const RosSchema kPoseStampedSchema;  // geometry_msgs/msg/PoseStamped
 extern const RosSchema kJointStateSchema;   // sensor_msgs/msg/JointState
 extern const RosSchema kBaseCommandSchema;  // robotd_msgs/msg/BaseCommand
 extern const RosSchema kCameraInfoSchema;   // sensor_msgs/msg/CameraInfo
+extern const RosSchema kRunInfoSchema;      // robotd_msgs/msg/RunInfo
 
 struct Pose3 {
   double position[3] = {0, 0, 0};
@@ -64,6 +65,16 @@ bool decode_image(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_n
                   std::string& encoding, std::uint32_t& step, const std::uint8_t*& pixels);
 
 bool decode_base_command(const std::uint8_t* data, std::size_t n, hal::BaseCommand& c);
+
+// What robotd ran, once at the start of a recording: enough for a replay to rebuild the same robot.
+struct RunInfo {
+  std::string robot;
+  std::string scenario;
+  std::uint64_t seed = 0;
+  bool simulated = false;  // the simulator ran (a scenario), not a robot
+};
+void encode_run_info(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const RunInfo& info);
+bool decode_run_info(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, RunInfo& info);
 
 Pose3 planar_pose(double x, double y, double yaw);
 

@@ -9,7 +9,7 @@
 
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
-#include "app/replay/replay_run.hpp"
+#include "app/replay/replay_recording.hpp"
 #include "app/robotd/sim_config.hpp"
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/run_report.hpp"
@@ -115,32 +115,65 @@ Args parse_args(int argc, char** argv) {
   return a;
 }
 
-int run_replay(const Args& args) {
-  robot::app::ReplayLog log;
-  const std::string err = robot::app::load_replay_log(args.replay_file, log);
+// A recording's sensors through every loop and pipeline that would have read them, on the lockstep
+// clock, with the robot the recording names (/robotd/run_info: its scenario and seed), so that a
+// simulated run replays bit for bit. The recording cannot be steered: the controller holds still.
+int run_replay(const Args& args, const std::atomic<bool>& stop) {
+  robot::app::ReplayRecording recording;
+  std::string err = recording.open(args.replay_file);
   if (!err.empty()) {
     std::fprintf(stderr, "robotd: replay: %s\n", err.c_str());
     return kExitConfig;
   }
-  robot::app::RobotConfig cfg;
-  try {
-    cfg = robot::app::load_sim_config("");
-  } catch (const robot::app::ConfigError& e) {
-    std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
+  if (!args.record_file.empty() || args.realtime) {
+    std::fprintf(stderr, "robotd: replay: --record and --realtime are not supported with --replay\n");
     return kExitConfig;
   }
-  const robot::app::ReplayResult r = robot::app::replay(cfg, log);
-  std::fprintf(stderr, "robotd: replayed %.1f s of %s: odometry final error %.3f m, ATE %.3f m\n", r.duration_s,
-               args.replay_file.c_str(), r.odometry_final_error_m, r.odometry_ate_m);
-  if (!args.report_dir.empty()) {
-    ::mkdir(args.report_dir.c_str(), 0755);
-    std::FILE* f = std::fopen((args.report_dir + "/report.json").c_str(), "w");
-    if (!f) {
-      std::fprintf(stderr, "robotd: cannot write %s/report.json\n", args.report_dir.c_str());
-      return kExitRuntime;
+  const robot::recording::RunInfo& info = recording.run_info();
+  const bool same_robot = recording.has_run_info() && info.simulated;
+  robot::app::RobotConfig cfg;
+  try {
+    cfg = robot::app::load_sim_config(same_robot ? info.scenario : "");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "robotd: replay: %s names scenario '%s': %s\n", args.replay_file.c_str(), info.scenario.c_str(), e.what());
+    return kExitConfig;
+  }
+  if (same_robot) cfg.sim.seed = info.seed;
+  cfg.waypoints.clear();
+  const auto& truth = recording.log().truth;
+  if (!same_robot && !truth.empty()) cfg.sim.base.start = {truth.front().x_m, truth.front().y_m, truth.front().yaw_rad};
+  robot::app::RunOptions opt;
+  opt.mode = robot::app::ExecutionMode::Lockstep;
+  opt.duration_s = robot::hal::to_seconds(recording.end_ns());
+  opt.print_status = !args.quiet;
+  opt.replay = &recording;
+  try {
+    robot::app::RobotSystem sys(cfg, opt);
+    const std::string missing = sys.replay_missing_channel();
+    if (!missing.empty()) {
+      std::fprintf(stderr, "robotd: replay: %s\n", missing.c_str());
+      return kExitConfig;
     }
-    std::fprintf(f, "%s\n", robot::app::replay_json(log, r).c_str());
-    std::fclose(f);
+    err = sys.start_devices();
+    if (!err.empty()) {
+      std::fprintf(stderr, "robotd: replay: %s\n", err.c_str());
+      return kExitConfig;
+    }
+    std::fprintf(stderr, "robotd: replaying %s (%s%s, %.1f s)%s\n", args.replay_file.c_str(), same_robot ? "scenario " : "robot ",
+                 same_robot ? info.scenario.c_str() : (recording.has_run_info() ? info.robot.c_str() : "unknown"), opt.duration_s,
+                 recording.log().truncated ? ", cut off: up to its last complete chunk" : "");
+    const robot::app::RunOutcome out = sys.run(stop);
+    std::fprintf(stderr, "robotd: replayed %.1f s of %s in %.2f s wall\n", out.sim_time_s, args.replay_file.c_str(), out.wall_time_s);
+    if (!args.report_dir.empty()) {
+      err = robot::app::write_run_report(args.report_dir, sys, out);
+      if (!err.empty()) {
+        std::fprintf(stderr, "robotd: report: %s\n", err.c_str());
+        return kExitRuntime;
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "robotd: replay: %s\n", e.what());
+    return kExitRuntime;
   }
   return kExitOk;
 }
@@ -151,7 +184,7 @@ int main(int argc, char** argv) {
   // First, so that a stop request during start-up is honoured rather than killing the process.
   const std::atomic<bool>& stop = robot::app::install_stop_signals();
   const Args args = parse_args(argc, argv);
-  if (!args.replay_file.empty()) return run_replay(args);
+  if (!args.replay_file.empty()) return run_replay(args, stop);
   robot::app::RobotConfig cfg;
   try {
     if (args.sim) {

@@ -118,6 +118,10 @@ rec::Pose3 pose_of(const Eigen::Isometry3d& T) {
 void RecorderLoop::record_calibration(hal::timestamp_ns now) {
   // Once, at the start: what the robot knows of its sensors (intrinsics, where they sit in base_link).
   calibration_written_ = true;
+  if (run_info_ch_ != 0) {
+    rec::encode_run_info(buf_, now, run_info_);
+    write(run_info_ch_, now);
+  }
   if (sim::SimTof* tof = sensors_.tof()) {
     const render::CameraIntrinsics k = tof->intrinsics();
     rec::CameraInfo ci;
@@ -136,6 +140,11 @@ void RecorderLoop::record_calibration(hal::timestamp_ns now) {
     rec::encode_pose_stamped(buf_, now, "base_link", pose_of(imu->spec().mount.base_to_link()));
     write(imu_mount_, now);
   }
+}
+
+void RecorderLoop::set_run_info(const recording::RunInfo& info) {
+  run_info_ = info;
+  if (run_info_ch_ == 0) run_info_ch_ = channel(writer_, rec::kRunInfoSchema, "/robotd/run_info");
 }
 
 void RecorderLoop::add_source(RecordSource& source) {

@@ -36,6 +36,8 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   // Start-up only. When a loop already reads a device, the recorder takes its copy from that loop:
   // IMU samples from the IMU loop, ToF frames from the pipeline that reads the ToF camera.
   void set_imu_source(ImuQueue* q) { imu_source_ = q; }
+  // Start-up only: written once, first, on /robotd/run_info (what a replay rebuilds the robot from).
+  void set_run_info(const recording::RunInfo& info);
   void take_tof_frames_from(hal::TofPool& pool) override { tof_source_ = &pool; }
   // Start-up only: a pipeline's channels, opened now, drained every cycle.
   void add_source(RecordSource& source) override;
@@ -73,6 +75,8 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   ImuQueue* imu_source_ = nullptr;
   hal::TofPool* tof_source_ = nullptr;
   std::vector<RecordSource*> sources_;
+  recording::RunInfo run_info_;
+  std::uint16_t run_info_ch_ = 0;
   std::vector<std::uint16_t> people_ch_, arm_ch_;
 };
 

@@ -45,16 +45,26 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   world_ = std::make_unique<sim::SimWorld>(cfg_.sim.base);
   world_->set_estop_events(cfg_.sim.estop_events);
   world_->set_reset_events(cfg_.sim.reset_events);
-  sensors_ = std::make_unique<SimSensorSuite>(cfg_, *world_);
+  // A replay's sensors are the recording's: the simulator renders nothing.
+  RobotConfig rendered = cfg_;
+  if (opt_.replay) {
+    rendered.sensors.mono.enabled = rendered.sensors.forward.enabled = rendered.sensors.stereo.enabled = false;
+    rendered.sensors.tof.enabled = rendered.sensors.imu.enabled = false;
+  }
+  sensors_ = std::make_unique<SimSensorSuite>(rendered, *world_);
 
   // Drivers read time through a Clock: the simulated one in lockstep, the monotonic one otherwise.
   const hal::Clock& driver_clock = opt_.mode == ExecutionMode::Lockstep ? static_cast<const hal::Clock&>(sim_clock_) : mono_clock_;
   devices_ = std::make_unique<RobotDevices>(cfg_, *world_, driver_clock);
   device_set_ = assemble_devices(cfg_, *devices_, *sensors_);
+  if (opt_.replay) {
+    replay_ = std::make_unique<ReplayProvider>(*opt_.replay, cfg_, sim_clock_);
+    replay_->fill(device_set_);
+  }
 
   physics_ = std::make_unique<SimPhysicsLoop>(*world_);
-  base_io_ = std::make_unique<BaseIoLoop>(devices_->base(), wheels_, commands_, cfg_.safety.command_timeout_s);
-  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, &devices_->inputs(), &operator_reset_requests());
+  base_io_ = std::make_unique<BaseIoLoop>(*device_set_.base, wheels_, commands_, cfg_.safety.command_timeout_s);
+  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, device_set_.inputs, &operator_reset_requests());
   HousekeepingOptions hk;
   hk.print_status = opt_.print_status;
   hk.status_is_tty = isatty(STDOUT_FILENO) != 0;
@@ -65,9 +75,14 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   }
   // On the real robot the simulator does not run: no physics loop, no ground truth. Nor is there
   // a truth when the drives run in another process (they move a base of their own).
-  const bool simulated = !runs_on_hardware(cfg_);
-  const bool has_truth = simulated && !(cfg_.drivers.hil && cfg_.base.driver == "cia402" && bus_is_unix_socket(cfg_.drivers.can_interface));
-  housekeeping_ = std::make_unique<HousekeepingLoop>(hk, snapshots_, has_truth ? &world_->ground_truth() : nullptr, trajectory_, notifier_);
+  // A replay has the recording's truth, if it has one, and moves no simulated base.
+  const bool simulated = !runs_on_hardware(cfg_) && !opt_.replay;
+  const bool has_truth = opt_.replay ? replay_->has_truth()
+                                     : simulated && !(cfg_.drivers.hil && cfg_.base.driver == "cia402" && bus_is_unix_socket(cfg_.drivers.can_interface));
+  hal::Mailbox<sim::GroundTruth>* truth = opt_.replay ? &replay_->truth() : &world_->ground_truth();
+  housekeeping_ = std::make_unique<HousekeepingLoop>(hk, snapshots_, has_truth ? truth : nullptr, trajectory_, notifier_);
+  if (opt_.replay)
+    replay_truth_runner_ = std::make_unique<runtime::LoopRunner>(replay_->truth_loop(), loop_config("replay_truth", cfg_.control_loop, false));
 
   LoopSettings physics_settings{cfg_.sim.physics_rate_hz, cfg_.base_io_loop.priority, -1};
   if (simulated) physics_runner_ = std::make_unique<runtime::LoopRunner>(*physics_, loop_config("sim_physics", physics_settings, false));
@@ -84,7 +99,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   housekeeping_->watch(*control_runner_);
   // The IMU loop: the MTi driver (HIL, robot) or the simulated IMU, read in one place.
   if (device_set_.imu.device) {
-    imu_loop_ = std::make_unique<ImuLoop>(*device_set_.imu.device, devices_->imu(), imu_samples_);
+    imu_loop_ = std::make_unique<ImuLoop>(*device_set_.imu.device, opt_.replay ? nullptr : devices_->imu(), imu_samples_);
     LoopSettings imu{2.0 * device_set_.imu.rate_hz, imu_loop_priority(cfg_.base_io_loop), cfg_.base_io_loop.cpu};
     imu_runner_ = std::make_unique<runtime::LoopRunner>(*imu_loop_, loop_config("imu", imu, true));
     housekeeping_->watch(*imu_runner_);
@@ -113,6 +128,10 @@ void RobotSystem::build_pipelines() {
 std::string RobotSystem::start_devices() {
   const std::string dev_err = devices_->start();
   if (!dev_err.empty()) return dev_err;
+  if (replay_) {
+    const std::string err = replay_->start();
+    if (!err.empty()) return err;
+  }
   const std::string sensors = sensors_->start();
   if (!sensors.empty() || opt_.record_path.empty()) return sensors;
   writer_ = std::make_unique<recording::McapWriter>();
@@ -123,6 +142,7 @@ std::string RobotSystem::start_devices() {
   base_io_->set_recording_feed(wheel_feed_.get());
   control_->set_recording_feed(snapshot_feed_.get());
   recorder_ = std::make_unique<RecorderLoop>(*writer_, *sensors_, *wheel_feed_, *snapshot_feed_, world_->add_truth_subscriber());
+  recorder_->set_run_info({cfg_.robot_name, cfg_.scenario, cfg_.sim.seed, !runs_on_hardware(cfg_)});
   if (imu_loop_ && sensors_->imu()) {
     imu_record_q_ = std::make_unique<ImuQueue>();
     imu_loop_->set_recording_feed(imu_record_q_.get());
@@ -167,6 +187,7 @@ std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
   // Order = order at equal timestamps in lockstep: the world moves, sensors see it, the robot reacts.
   std::vector<runtime::LoopRunner*> r;
   if (physics_runner_) r.push_back(physics_runner_.get());
+  if (replay_truth_runner_) r.push_back(replay_truth_runner_.get());
   if (hil_runner_) r.push_back(hil_runner_.get());
   for (runtime::LoopRunner* s : sensors_->runners()) r.push_back(s);
   if (imu_runner_) r.push_back(imu_runner_.get());

@@ -12,6 +12,7 @@
 #include "app/robotd/housekeeping_loop.hpp"
 #include "app/robotd/imu_loop.hpp"
 #include "app/robotd/device_set.hpp"
+#include "app/robotd/replay_provider.hpp"
 #include "app/robotd/pipelines/registry.hpp"
 #include "app/robotd/recorder_loop.hpp"
 #include "app/robotd/robot_devices.hpp"
@@ -37,6 +38,9 @@ struct RunOptions {
   bool lock_memory = false;     // mlockall before the loops start
   std::string record_path;      // MCAP file to record to (empty: no recording)
   double record_rate_hz = 100;
+  // Replay (lockstep only): the recording whose sensors stand in for the simulated ones; kept alive
+  // by the caller for the system's lifetime.
+  const ReplayRecording* replay = nullptr;
 };
 
 struct RunOutcome {
@@ -94,6 +98,8 @@ class RobotSystem {
   // One per pipeline_registry() entry, in its order; null where the pipeline does not run.
   const std::vector<std::unique_ptr<Pipeline>>& pipelines() const { return pipelines_; }
   const DeviceSet& device_set() const { return device_set_; }
+  // Replay: the recorded channel a pipeline of this robot needs and the recording lacks, or empty.
+  std::string replay_missing_channel() const { return replay_ ? replay_->missing_channel(cfg_) : std::string(); }
   const TrajectoryLog& trajectory() const { return trajectory_; }
   sim::SimWorld& world() { return *world_; }
   SimSensorSuite& sensors() { return *sensors_; }
@@ -116,6 +122,8 @@ class RobotSystem {
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<SimSensorSuite> sensors_;
   DeviceSet device_set_;
+  std::unique_ptr<ReplayProvider> replay_;
+  std::unique_ptr<runtime::LoopRunner> replay_truth_runner_;
   std::unique_ptr<runtime::LockstepExecutor> lockstep_;
   hal::Mailbox<hal::WheelState> wheels_;
   hal::Mailbox<hal::BaseCommand> commands_;

@@ -94,6 +94,7 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   j.value("stopped_by_signal", outcome.stopped_by_signal);
 
   j.value("hardware", runs_on_hardware(cfg));
+  if (sys.options().replay) j.value("replay", sys.options().replay->path()); else j.null("replay");
   // Every figure with "truth" in it needs the simulator; on the robot they are null and the
   // odometry's own figures stand in (distance_travelled_m, final_goal_error_odom_m).
   j.value("ground_truth", hk.has_truth());

@@ -1,5 +1,6 @@
 #pragma once
 // Simulated sensors, configured like their real counterparts.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,13 @@ struct TofSpec {
   Mount mount;
   std::vector<TofEpisode> episodes;
   std::uint16_t device_id = 30;
+
+  // Square pixels are not assumed: the vertical field of view sets fy.
+  render::CameraIntrinsics intrinsics() const {
+    render::CameraIntrinsics k = render::CameraIntrinsics::from_hfov(width, height, hfov_rad);
+    k.fy = 0.5 * height / std::tan(0.5 * vfov_rad);
+    return k;
+  }
 };
 
 struct ImuSpec {

@@ -10,11 +10,7 @@ namespace robot::sim {
 
 SimTof::SimTof(const TofSpec& spec, const SimContext& ctx) : spec_(spec), ctx_(ctx), rng_(ctx.seed ^ 0x70F70F70FULL) {}
 
-render::CameraIntrinsics SimTof::intrinsics() const {
-  render::CameraIntrinsics k = render::CameraIntrinsics::from_hfov(spec_.width, spec_.height, spec_.hfov_rad);
-  k.fy = 0.5 * spec_.height / std::tan(0.5 * spec_.vfov_rad);
-  return k;
-}
+render::CameraIntrinsics SimTof::intrinsics() const { return spec_.intrinsics(); }
 
 hal::Status SimTof::configure() noexcept {
   if (!ctx_.scene || !ctx_.actors || spec_.modulation_hz <= 0) return hal::Status::InvalidArgument;

@@ -68,6 +68,10 @@ TEST(RobotTool, RecordingCutOffBySigkillStaysReadable) {
   EXPECT_LE(j["bytes_readable"].num, j["bytes"].num);
   const auto text = run_args({ROBOT_BIN, "info", out});
   EXPECT_NE(text.out.find("TRUNCATED"), std::string::npos) << text.out;
+  // robotd replays it up to its last complete chunk, and says so.
+  const auto replay = run_args({ROBOTD_BIN, "--replay", out, "--quiet"});
+  EXPECT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_NE(replay.err.find("cut off: up to its last complete chunk"), std::string::npos) << replay.err;
 }
 
 TEST(RobotTool, InfoOnGarbageOrMissingFilesExitsTwo) {

@@ -1,0 +1,55 @@
+#pragma once
+// A recording's sensors as HAL devices: each read() hands out what was recorded up to the replay
+// clock's now, in time order, exactly once — as the device delivered it when the run was live.
+// Nothing is allocated after configure(): ToF frames are decoded from the mapped file into the
+// device's own pool.
+#include <span>
+#include <vector>
+
+#include "app/replay/replay_recording.hpp"
+#include "drivers/hal/camera_devices.hpp"
+#include "drivers/hal/clock.hpp"
+#include "drivers/hal/counters.hpp"
+#include "drivers/hal/device_base.hpp"
+
+namespace robot::app {
+
+class ReplayImuDevice final : public hal::DeviceBase<hal::ImuDevice> {
+ public:
+  ReplayImuDevice(const std::vector<hal::ImuSample>& samples, const hal::Clock& clock) : samples_(samples), clock_(clock) {}
+  const char* name() const noexcept override { return "replay_imu"; }
+  hal::Status configure() noexcept override { return configured(); }
+  std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
+  hal::Status read(hal::ImuSample& out) noexcept override;
+
+ private:
+  const std::vector<hal::ImuSample>& samples_;
+  const hal::Clock& clock_;
+  std::size_t next_ = 0;
+  hal::CounterSet<1> counters_{{"samples"}};
+};
+
+class ReplayTofDevice final : public hal::DeviceBase<hal::TofDevice> {
+ public:
+  // modulation_hz: the camera's (not in the recording; from the robot file the run used).
+  ReplayTofDevice(const ReplayRecording& recording, const hal::Clock& clock, double modulation_hz)
+      : frames_(recording.tof_frames()), cal_(recording.tof_calibration()), clock_(clock), modulation_hz_(modulation_hz) {}
+  const char* name() const noexcept override { return "replay_tof"; }
+  hal::Status configure() noexcept override;
+  std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
+  hal::Status read(hal::TofPool::Lease& out) noexcept override;
+
+ private:
+  bool decode(const RecordedTofFrame& f, hal::TofPool::Lease& slot) noexcept;
+
+  const std::vector<RecordedTofFrame>& frames_;
+  const RecordedCalibration& cal_;
+  const hal::Clock& clock_;
+  double modulation_hz_;
+  hal::TofPool pool_;
+  std::size_t next_ = 0;
+  std::uint32_t sequence_ = 0;
+  hal::CounterSet<3> counters_{{"frames", "malformed", "dropped"}};
+};
+
+}  // namespace robot::app

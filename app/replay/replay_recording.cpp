@@ -1,0 +1,73 @@
+#include "app/replay/replay_recording.hpp"
+
+#include <algorithm>
+
+namespace robot::app {
+
+namespace rec = robot::recording;
+
+namespace {
+Eigen::Isometry3d to_isometry(const rec::Pose3& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(p.position[0], p.position[1], p.position[2]);
+  T.linear() = Eigen::Quaterniond(p.orientation_xyzw[3], p.orientation_xyzw[0], p.orientation_xyzw[1], p.orientation_xyzw[2])
+                   .normalized()
+                   .toRotationMatrix();
+  return T;
+}
+}  // namespace
+
+std::string ReplayRecording::open(const std::string& path) {
+  std::string err = load_replay_log(path, log_);
+  if (!err.empty()) return err;
+  err = reader_.open(path);
+  if (!err.empty()) return err;
+  std::vector<RecordedImage> depth, amplitude;
+  err = reader_.read([&](const rec::McapMessageView& m) {
+    const std::string& topic = m.channel->topic;
+    topics_.insert(topic);
+    end_ns_ = std::max(end_ns_, static_cast<std::int64_t>(m.log_time_ns));
+    std::int64_t stamp = 0;
+    if (topic == "/tof/depth" || topic == "/tof/amplitude") {
+      std::uint32_t w = 0, h = 0;
+      std::string enc;
+      if (!rec::decode_image_header(m.data, m.size, stamp, w, h, enc)) {
+        ++log_.malformed;
+        return true;
+      }
+      (topic == "/tof/depth" ? depth : amplitude).push_back({stamp, m.data, m.size});
+    } else if (topic == "/tof/camera_info") {
+      if (rec::decode_camera_info(m.data, m.size, stamp, tof_cal_.info)) tof_cal_.have = true;
+      else ++log_.malformed;
+    } else if (topic == "/calibration/tof_optical" || topic == "/calibration/imu_link") {
+      rec::Pose3 p;
+      if (!rec::decode_pose_stamped(m.data, m.size, stamp, p)) {
+        ++log_.malformed;
+        return true;
+      }
+      if (topic == "/calibration/imu_link") {
+        base_to_imu_ = to_isometry(p);
+        have_imu_mount_ = true;
+      } else {
+        tof_cal_.base_to_optical = to_isometry(p);
+      }
+    } else if (topic == "/robotd/run_info") {
+      if (rec::decode_run_info(m.data, m.size, stamp, run_info_)) have_run_info_ = true;
+      else ++log_.malformed;
+    }
+    return true;
+  });
+  if (!err.empty()) return err;
+  // A ToF frame is its depth and amplitude images of the same stamp; a half pair (cut-off file) is dropped.
+  auto by_time = [](const RecordedImage& a, const RecordedImage& b) { return a.timestamp_ns < b.timestamp_ns; };
+  std::stable_sort(depth.begin(), depth.end(), by_time);
+  std::stable_sort(amplitude.begin(), amplitude.end(), by_time);
+  std::size_t j = 0;
+  for (const RecordedImage& d : depth) {
+    while (j < amplitude.size() && amplitude[j].timestamp_ns < d.timestamp_ns) ++j;
+    if (j < amplitude.size() && amplitude[j].timestamp_ns == d.timestamp_ns) tof_.push_back({d, amplitude[j++]});
+  }
+  return {};
+}
+
+}  // namespace robot::app

@@ -1,0 +1,65 @@
+#pragma once
+// A recording opened for replay through robotd's own loops: the streams ReplayLog decodes (wheels,
+// IMU, ground truth), the ToF frames left in the mapped file until a device hands them out, the
+// calibration channels, and what robotd said it ran (/robotd/run_info). The file stays mapped for
+// the replay's lifetime.
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "app/recording/mcap_reader.hpp"
+#include "app/recording/ros_messages.hpp"
+#include "app/replay/replay_log.hpp"
+
+namespace robot::app {
+
+struct RecordedImage {
+  std::int64_t timestamp_ns = 0;
+  const std::uint8_t* message = nullptr;  // the CDR message, in the mapping
+  std::size_t size = 0;
+};
+
+struct RecordedTofFrame {
+  RecordedImage depth, amplitude;
+};
+
+struct RecordedCalibration {
+  bool have = false;
+  recording::CameraInfo info;
+  Eigen::Isometry3d base_to_optical = Eigen::Isometry3d::Identity();
+};
+
+class ReplayRecording {
+ public:
+  // Empty string or what is wrong with the file (naming it).
+  std::string open(const std::string& path);
+
+  const ReplayLog& log() const { return log_; }
+  const std::vector<RecordedTofFrame>& tof_frames() const { return tof_; }
+  const RecordedCalibration& tof_calibration() const { return tof_cal_; }
+  bool has_imu_mount() const { return have_imu_mount_; }
+  const Eigen::Isometry3d& base_to_imu() const { return base_to_imu_; }
+  bool has_run_info() const { return have_run_info_; }
+  const recording::RunInfo& run_info() const { return run_info_; }
+  bool has_topic(const std::string& topic) const { return topics_.count(topic) != 0; }
+  const std::string& path() const { return log_.path; }
+  // The last message's log time: where the recorded run ended.
+  std::int64_t end_ns() const { return end_ns_; }
+
+ private:
+  recording::McapReader reader_;
+  ReplayLog log_;
+  std::vector<RecordedTofFrame> tof_;
+  RecordedCalibration tof_cal_;
+  Eigen::Isometry3d base_to_imu_ = Eigen::Isometry3d::Identity();
+  bool have_imu_mount_ = false;
+  recording::RunInfo run_info_;
+  bool have_run_info_ = false;
+  std::int64_t end_ns_ = 0;
+  std::set<std::string> topics_;
+};
+
+}  // namespace robot::app

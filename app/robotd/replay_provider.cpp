@@ -1,0 +1,94 @@
+#include "app/robotd/replay_provider.hpp"
+
+#include <cmath>
+
+namespace robot::app {
+
+namespace {
+// Publishes each recorded ground-truth pose once its time has come, with the distance travelled
+// integrated from the poses (the recording does not carry it).
+class ReplayTruthLoop final : public runtime::LoopBody {
+ public:
+  ReplayTruthLoop(const std::vector<TruthPose>& truth, hal::Mailbox<sim::GroundTruth>& out) : truth_(truth), out_(out) {}
+  void step(hal::timestamp_ns now) noexcept override {
+    bool any = false;
+    while (next_ < truth_.size() && truth_[next_].timestamp_ns <= now) {
+      const TruthPose& t = truth_[next_++];
+      if (gt_.timestamp_ns != 0 || next_ > 1) gt_.distance_m += std::hypot(t.x_m - gt_.pose.x_m, t.y_m - gt_.pose.y_m);
+      gt_.timestamp_ns = t.timestamp_ns;
+      gt_.pose = {t.x_m, t.y_m, t.yaw_rad};
+      any = true;
+    }
+    if (any) out_.publish(gt_);
+  }
+
+ private:
+  const std::vector<TruthPose>& truth_;
+  hal::Mailbox<sim::GroundTruth>& out_;
+  sim::GroundTruth gt_{};
+  std::size_t next_ = 0;
+};
+}  // namespace
+
+ReplayProvider::ReplayProvider(const ReplayRecording& recording, const RobotConfig& cfg, const hal::Clock& clock)
+    : recording_(recording), cfg_(cfg), base_(recording.log().wheels, clock) {
+  if (!recording.log().imu.empty()) imu_ = std::make_unique<ReplayImuDevice>(recording.log().imu, clock);
+  if (!recording.tof_frames().empty()) tof_ = std::make_unique<ReplayTofDevice>(recording, clock, cfg.sensors.tof.modulation_hz);
+  truth_loop_ = std::make_unique<ReplayTruthLoop>(recording.log().truth, truth_);
+}
+
+void ReplayProvider::fill(DeviceSet& d) const {
+  const bool same_robot = recording_.has_run_info() && recording_.run_info().simulated;
+  d.base = const_cast<ReplayBaseDevice*>(&base_);
+  d.imu = {};
+  if (imu_) {
+    d.imu.device = imu_.get();
+    d.imu.rate_hz = cfg_.sensors.imu.rate_hz;
+    d.imu.base_to_imu = same_robot || !recording_.has_imu_mount() ? cfg_.sensors.imu.mount.base_to_link() : recording_.base_to_imu();
+  }
+  d.tof = {};
+  if (tof_) {
+    const sim::TofSpec& spec = cfg_.sensors.tof;
+    const RecordedCalibration& rec = recording_.tof_calibration();
+    d.tof.device = tof_.get();
+    d.tof.rate_hz = spec.rate_hz;
+    if (same_robot) {
+      d.tof.calibration = {spec.intrinsics(), spec.mount.base_to_optical()};
+    } else {
+      render::CameraIntrinsics k;
+      k.width = static_cast<int>(rec.info.width);
+      k.height = static_cast<int>(rec.info.height);
+      k.fx = rec.info.fx;
+      k.fy = rec.info.fy;
+      k.cx = rec.info.cx;
+      k.cy = rec.info.cy;
+      d.tof.calibration = {k, rec.base_to_optical};
+    }
+  }
+  d.mono = {};
+  d.forward = {};
+  d.stereo = {};
+}
+
+std::string ReplayProvider::start() {
+  base_.configure();
+  base_.activate();
+  for (hal::Device* dev : {static_cast<hal::Device*>(imu_.get()), static_cast<hal::Device*>(tof_.get())}) {
+    if (!dev) continue;
+    if (dev->configure() != hal::Status::Ok || dev->activate() != hal::Status::Ok)
+      return std::string(dev->name()) + ": cannot start on " + recording_.path() + " (its calibration channel is missing or malformed)";
+  }
+  return {};
+}
+
+std::string ReplayProvider::missing_channel(const RobotConfig& cfg) const {
+  // The ToF odometry ran live when the robot had a ToF camera and an IMU: replayed, it needs them.
+  if (cfg.tof_odometry && cfg.sensors.tof.enabled && cfg.sensors.imu.enabled) {
+    for (const char* topic : {"/tof/depth", "/tof/amplitude", "/tof/camera_info", "/imu"})
+      if (!recording_.has_topic(topic))
+        return std::string("the tof_odometry pipeline needs ") + topic + ", which " + recording_.path() + " does not have";
+  }
+  return {};
+}
+
+}  // namespace robot::app

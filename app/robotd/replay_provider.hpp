@@ -1,0 +1,44 @@
+#pragma once
+// The third device provider (beside the simulated world and the drivers): a recording's wheels,
+// IMU and ToF camera as HAL devices on the lockstep clock, and its ground truth published as the
+// simulator would have. Calibration: the robot file the run used when the recording names a
+// simulated run (exactly what the live pipelines used), else the recording's calibration channels.
+#include <memory>
+#include <string>
+
+#include "app/config/robot_config.hpp"
+#include "app/replay/replay_base_device.hpp"
+#include "app/replay/replay_devices.hpp"
+#include "app/replay/replay_recording.hpp"
+#include "app/robotd/device_set.hpp"
+#include "app/runtime/loop_body.hpp"
+#include "drivers/hal/clock.hpp"
+#include "drivers/hal/mailbox.hpp"
+#include "hal_sim/sim_world.hpp"
+
+namespace robot::app {
+
+class ReplayProvider {
+ public:
+  ReplayProvider(const ReplayRecording& recording, const RobotConfig& cfg, const hal::Clock& clock);
+  // Puts the recorded devices into their slots (the base, the IMU and the ToF camera when recorded).
+  void fill(DeviceSet& devices) const;
+  // configure + activate; empty string or what failed.
+  std::string start();
+  bool has_truth() const { return !recording_.log().truth.empty(); }
+  hal::Mailbox<sim::GroundTruth>& truth() { return truth_; }
+  runtime::LoopBody& truth_loop() { return *truth_loop_; }
+  // The recorded channel a pipeline needs and the recording lacks, or empty (checked after fill).
+  std::string missing_channel(const RobotConfig& cfg) const;
+
+ private:
+  const ReplayRecording& recording_;
+  const RobotConfig& cfg_;
+  ReplayBaseDevice base_;
+  std::unique_ptr<ReplayImuDevice> imu_;
+  std::unique_ptr<ReplayTofDevice> tof_;
+  hal::Mailbox<sim::GroundTruth> truth_;
+  std::unique_ptr<runtime::LoopBody> truth_loop_;
+};
+
+}  // namespace robot::app

@@ -1,0 +1,42 @@
+// Replay as a device provider: a recorded simulated run goes back through robotd's own loops and
+// pipelines, and the pipelines' outputs come out bit for bit as they did live.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/support/mini_json.hpp"
+#include "tests/support/run_process.hpp"
+
+using robot::test::run_args;
+
+namespace {
+// The text of report.json's object under `key` (the writer's number formatting is exact, so equal
+// text is equal numbers).
+std::string section(const std::string& report, const std::string& key) {
+  const std::size_t at = report.find("\"" + key + "\": {");
+  if (at == std::string::npos) return {};
+  const std::size_t end = report.find('}', at);
+  return report.substr(at, end - at + 1);
+}
+}  // namespace
+
+TEST(RobotdReplay, TheToFOdometryOfAReplayedRunEqualsTheLiveOneBitForBit) {
+  const std::string dir = robot::test::make_temp_dir("replay");
+  const auto live = run_args({ROBOTD_BIN, "--sim", "tof_square", "--duration", "12", "--seed", "3", "--record", dir + "/a.mcap",
+                              "--report", dir + "/live", "--quiet"});
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/a.mcap", "--report", dir + "/rep", "--quiet"});
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const std::string a = robot::test::read_file(dir + "/live/report.json");
+  const std::string b = robot::test::read_file(dir + "/rep/report.json");
+  const std::string tof_live = section(a, "tof_odometry");
+  ASSERT_NE(tof_live.find("\"registrations\""), std::string::npos) << a;
+  EXPECT_EQ(tof_live, section(b, "tof_odometry"));
+  const auto j = robot::test::JsonParser::parse(b);
+  EXPECT_EQ(j["replay"].str, dir + "/a.mcap");
+  EXPECT_TRUE(j["ground_truth"].b);
+  // The pipeline's loops ran through the whole recording, not only its ToF section.
+  const auto k = robot::test::JsonParser::parse(a);
+  EXPECT_EQ(j["tof_pipeline_loop"]["cycles"].num, k["tof_pipeline_loop"]["cycles"].num);
+  EXPECT_EQ(j["odometry_fusion_loop"]["cycles"].num, k["odometry_fusion_loop"]["cycles"].num);
+}
