@@ -20,6 +20,7 @@
 #include "app/robot/hil_twins_command.hpp"
 #include "app/robot/reset_command.hpp"
 #include "app/robot/rt_check_command.hpp"
+#include "app/robot/diff_command.hpp"
 #include "app/tof/tof_plot.hpp"
 #include "hal_sim/world/world_builder.hpp"
 
@@ -41,6 +42,8 @@ const char* kUsage =
     "  hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
     "                      CiA 402 drive twins in their own process on a CAN bus over a UNIX socket\n"
     "  reset [--socket PATH] operator reset of the running robotd (latched e-stop or drive fault)\n"
+    "  diff A.mcap B.mcap [--channel TOPIC] [--plot OUT.png]\n"
+    "                      two recordings compared channel by channel (exit 0 same, 1 different)\n"
     "  rt-check [SCENARIO | --config HIL.yaml] [--seconds S] [--load quiet|busy|both]\n"
     "                      robotd's loop lateness beside a bare clock_nanosleep loop, quiet and loaded\n"
     "With --json the last line of stdout is one JSON object.\n";
@@ -191,6 +194,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "hil-twins") return robot::app::hil_twins_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "reset") return robot::app::reset_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "rt-check") return robot::app::rt_check_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "diff") return robot::app::diff_command(argc - 1, argv + 1);
   bool json = false;
   std::string sub;
   std::string positional;

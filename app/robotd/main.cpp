@@ -125,8 +125,8 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
     std::fprintf(stderr, "robotd: replay: %s\n", err.c_str());
     return kExitConfig;
   }
-  if (!args.record_file.empty() || args.realtime) {
-    std::fprintf(stderr, "robotd: replay: --record and --realtime are not supported with --replay\n");
+  if (args.realtime) {
+    std::fprintf(stderr, "robotd: replay: --realtime is not supported with --replay (replay runs on the lockstep clock)\n");
     return kExitConfig;
   }
   const robot::recording::RunInfo& info = recording.run_info();
@@ -147,6 +147,7 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
   opt.duration_s = robot::hal::to_seconds(recording.end_ns());
   opt.print_status = !args.quiet;
   opt.replay = &recording;
+  opt.record_path = args.record_file;  // the pipelines' outputs (and the replayed wheels, odometry, truth)
   try {
     robot::app::RobotSystem sys(cfg, opt);
     const std::string missing = sys.replay_missing_channel();
@@ -164,6 +165,10 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
                  recording.log().truncated ? ", cut off: up to its last complete chunk" : "");
     const robot::app::RunOutcome out = sys.run(stop);
     std::fprintf(stderr, "robotd: replayed %.1f s of %s in %.2f s wall\n", out.sim_time_s, args.replay_file.c_str(), out.wall_time_s);
+    if (!args.record_file.empty() && !out.recording_error.empty()) {
+      std::fprintf(stderr, "robotd: recording: %s\n", out.recording_error.c_str());
+      return kExitRuntime;
+    }
     if (!args.report_dir.empty()) {
       err = robot::app::write_run_report(args.report_dir, sys, out);
       if (!err.empty()) {

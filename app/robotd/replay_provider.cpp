@@ -9,7 +9,8 @@ namespace {
 // integrated from the poses (the recording does not carry it).
 class ReplayTruthLoop final : public runtime::LoopBody {
  public:
-  ReplayTruthLoop(const std::vector<TruthPose>& truth, hal::Mailbox<sim::GroundTruth>& out) : truth_(truth), out_(out) {}
+  ReplayTruthLoop(const std::vector<TruthPose>& truth, hal::Mailbox<sim::GroundTruth>& out, hal::Mailbox<sim::GroundTruth>& out2)
+      : truth_(truth), out_(out), out2_(out2) {}
   void step(hal::timestamp_ns now) noexcept override {
     bool any = false;
     while (next_ < truth_.size() && truth_[next_].timestamp_ns <= now) {
@@ -19,12 +20,16 @@ class ReplayTruthLoop final : public runtime::LoopBody {
       gt_.pose = {t.x_m, t.y_m, t.yaw_rad};
       any = true;
     }
-    if (any) out_.publish(gt_);
+    if (any) {
+      out_.publish(gt_);
+      out2_.publish(gt_);
+    }
   }
 
  private:
   const std::vector<TruthPose>& truth_;
   hal::Mailbox<sim::GroundTruth>& out_;
+  hal::Mailbox<sim::GroundTruth>& out2_;
   sim::GroundTruth gt_{};
   std::size_t next_ = 0;
 };
@@ -34,7 +39,7 @@ ReplayProvider::ReplayProvider(const ReplayRecording& recording, const RobotConf
     : recording_(recording), cfg_(cfg), base_(recording.log().wheels, clock) {
   if (!recording.log().imu.empty()) imu_ = std::make_unique<ReplayImuDevice>(recording.log().imu, clock);
   if (!recording.tof_frames().empty()) tof_ = std::make_unique<ReplayTofDevice>(recording, clock, cfg.sensors.tof.modulation_hz);
-  truth_loop_ = std::make_unique<ReplayTruthLoop>(recording.log().truth, truth_);
+  truth_loop_ = std::make_unique<ReplayTruthLoop>(recording.log().truth, truth_, recorder_truth_);
 }
 
 void ReplayProvider::fill(DeviceSet& d) const {

@@ -27,6 +27,7 @@ class ReplayProvider {
   std::string start();
   bool has_truth() const { return !recording_.log().truth.empty(); }
   hal::Mailbox<sim::GroundTruth>& truth() { return truth_; }
+  hal::Mailbox<sim::GroundTruth>& recorder_truth() { return recorder_truth_; }  // a mailbox has one reader
   runtime::LoopBody& truth_loop() { return *truth_loop_; }
   // The recorded channel a pipeline needs and the recording lacks, or empty (checked after fill).
   std::string missing_channel(const RobotConfig& cfg) const;
@@ -37,7 +38,7 @@ class ReplayProvider {
   ReplayBaseDevice base_;
   std::unique_ptr<ReplayImuDevice> imu_;
   std::unique_ptr<ReplayTofDevice> tof_;
-  hal::Mailbox<sim::GroundTruth> truth_;
+  hal::Mailbox<sim::GroundTruth> truth_, recorder_truth_;
   std::unique_ptr<runtime::LoopBody> truth_loop_;
 };
 

@@ -141,7 +141,8 @@ std::string RobotSystem::start_devices() {
   snapshot_feed_ = std::make_unique<SnapshotQueue>();
   base_io_->set_recording_feed(wheel_feed_.get());
   control_->set_recording_feed(snapshot_feed_.get());
-  recorder_ = std::make_unique<RecorderLoop>(*writer_, *sensors_, *wheel_feed_, *snapshot_feed_, world_->add_truth_subscriber());
+  recorder_ = std::make_unique<RecorderLoop>(*writer_, *sensors_, *wheel_feed_, *snapshot_feed_,
+                                             replay_ ? replay_->recorder_truth() : world_->add_truth_subscriber());
   recorder_->set_run_info({cfg_.robot_name, cfg_.scenario, cfg_.sim.seed, !runs_on_hardware(cfg_)});
   if (imu_loop_ && sensors_->imu()) {
     imu_record_q_ = std::make_unique<ImuQueue>();

@@ -40,3 +40,30 @@ TEST(RobotdReplay, TheToFOdometryOfAReplayedRunEqualsTheLiveOneBitForBit) {
   EXPECT_EQ(j["tof_pipeline_loop"]["cycles"].num, k["tof_pipeline_loop"]["cycles"].num);
   EXPECT_EQ(j["odometry_fusion_loop"]["cycles"].num, k["odometry_fusion_loop"]["cycles"].num);
 }
+
+TEST(RobotdReplay, RobotDiffFindsNoDifferenceInTheReplayedOutputAndTheDifferenceOfAnotherSeed) {
+  const std::string dir = robot::test::make_temp_dir("rdiff");
+  for (const char* seed : {"3", "4"}) {
+    const auto live = run_args({ROBOTD_BIN, "--sim", "tof_square", "--duration", "8", "--seed", seed, "--record",
+                                dir + "/live" + seed + ".mcap", "--quiet"});
+    ASSERT_EQ(live.exit_code, 0) << live.err;
+  }
+  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/live3.mcap", "--record", dir + "/rep3.mcap", "--quiet"});
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const auto same = run_args({ROBOT_BIN, "diff", dir + "/live3.mcap", dir + "/rep3.mcap", "--channel", "/tof_odometry/odom", "--json"});
+  EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
+  const auto js = robot::test::JsonParser::parse(robot::test::last_line(same.out));
+  ASSERT_EQ(js["channels"].arr.size(), 1u);
+  EXPECT_GT(js["channels"].arr[0]["messages_a"].num, 700);  // 8 s at 100 Hz
+  EXPECT_EQ(js["channels"].arr[0]["differing_messages"].num, 0);
+  // Another seed is another drive: robot diff says where it starts to differ and by how much.
+  const auto other = run_args({ROBOT_BIN, "diff", dir + "/live3.mcap", dir + "/live4.mcap", "--channel", "/tof_odometry/odom", "--json",
+                               "--plot", dir + "/d.png"});
+  EXPECT_EQ(other.exit_code, 1) << other.err;
+  const auto jo = robot::test::JsonParser::parse(robot::test::last_line(other.out));
+  EXPECT_GT(jo["channels"].arr[0]["max_position_difference_m"].num, 0.0);
+  EXPECT_GE(jo["channels"].arr[0]["first_difference_index"].num, 0);
+  EXPECT_EQ(robot::test::read_file(dir + "/d.png").substr(1, 3), "PNG");
+  EXPECT_EQ(run_args({ROBOT_BIN, "diff", dir + "/live3.mcap"}).exit_code, 2);
+  EXPECT_EQ(run_args({ROBOT_BIN, "diff", dir + "/live3.mcap", dir + "/missing.mcap"}).exit_code, 2);
+}
