@@ -49,7 +49,10 @@ AttitudeResult AttitudeCorrection::estimate(const Eigen::Isometry3d& T_wc_prev, 
   };
   res.rms_px_before = rms(th);
   constexpr double kEps = 1e-6;
-  for (int it = 0; it < p_.iterations; ++it) {
+  // Huber first (the residuals start at the size of the disturbance itself), then the same with the
+  // pairs beyond trim_px dropped: a mismatch a dozen pixels off otherwise still leans on roll.
+  for (int it = 0; it < 2 * p_.iterations; ++it) {
+    const bool trimming = it >= p_.iterations;
     const Eigen::Matrix3d E0 = essential(T_wc_prev, camera_pose(T_wb, th.x(), th.y(), T_bo));
     const Eigen::Matrix3d Er = essential(T_wc_prev, camera_pose(T_wb, th.x() + kEps, th.y(), T_bo));
     const Eigen::Matrix3d Ep = essential(T_wc_prev, camera_pose(T_wb, th.x(), th.y() + kEps, T_bo));
@@ -58,13 +61,14 @@ AttitudeResult AttitudeCorrection::estimate(const Eigen::Isometry3d& T_wc_prev, 
     for (const CorrespondencePair& c : pairs) {
       const double r = f * sampson(E0, c.prev, c.cur);
       const Eigen::Vector2d J((f * sampson(Er, c.prev, c.cur) - r) / kEps, (f * sampson(Ep, c.prev, c.cur) - r) / kEps);
+      if (trimming && std::abs(r) > p_.trim_px) continue;
       const double w = std::abs(r) <= p_.huber_px ? 1.0 : p_.huber_px / std::abs(r);
       H += w * J * J.transpose() / s2;
       g += w * J * r / s2;
     }
     const Eigen::Vector2d dx = -H.ldlt().solve(g);
     th += dx;
-    if (dx.norm() < 1e-7) break;
+    if (dx.norm() < 1e-7 && trimming) break;
   }
   if (!th.allFinite() || th.cwiseAbs().maxCoeff() > p_.max_correction_rad) return res;
   res.rms_px_after = rms(th);

@@ -6,7 +6,7 @@
 // frame's pose held fixed. The translation comes from the odometry and is used only for its
 // direction (the epipolar constraint has no scale), so only the two angles vary. A Huber weight
 // keeps a few mismatches from steering it and a weak prior towards level keeps the angles bounded
-// when the geometry says little (slow driving, few features). Allocation-free.
+// when the geometry says little; a second pass drops the pairs the first leaves far off (slow driving, few features). Allocation-free.
 #include <span>
 
 #include <Eigen/Geometry>
@@ -18,8 +18,13 @@ struct AttitudeParams {
   double min_translation_m = 0.01;
   double pixel_sigma = 1.0;      // px, of the Sampson residual
   double huber_px = 1.5;
+  double trim_px = 2.5;           // second pass: residuals beyond this are mismatches
   double prior_sigma_rad = 0.02; // about 1.1 degrees: the disturbance is that size
   double max_correction_rad = 0.06;
+  // The epipolar constraint only fixes each frame's attitude relative to the previous one; the
+  // chain would keep any offset (and random-walk). The disturbance has zero mean, so the chained
+  // estimate leaks towards level by this fraction per frame.
+  double level_leak = 0.05;
   int iterations = 6;
 };
 

@@ -96,11 +96,24 @@ DepthEstimate MultiBaselineDepth::search(const CameraRig& rig, const FrameHistor
     out.refusal = DepthEstimate::Refusal::OutOfView;
     return out;
   }
+  // The width of the basin says how well the depth is determined: the inverse-depth interval
+  // around the minimum where the cost stays within basin_fraction of the way up to the median.
+  // A narrow minimum on a wide, shallow valley (little parallax) is no depth at all.
+  const double level = fbest + p_.basin_fraction * (median - fbest);
+  int lo = best, hi = best;
+  while (lo > 0 && cost_[static_cast<std::size_t>(lo - 1)] < level) --lo;
+  while (hi < n - 1 && cost_[static_cast<std::size_t>(hi + 1)] < level) ++hi;
+  const double half_width_inv = std::max(0.5 * (hi - lo) * step, fstep);
+  const double depth = 1.0 / fbest_i;
+  const double sigma = depth * depth * half_width_inv;
+  if (sigma > p_.max_relative_sigma * depth) {
+    out.refusal = DepthEstimate::Refusal::Flat;
+    return out;
+  }
   out.valid = true;
-  out.depth_m = 1.0 / fbest_i;
+  out.depth_m = depth;
   out.cost = fbest;
-  // One fine step of inverse depth as the 1-sigma: the SAD is sampled at whole pixels.
-  out.sigma_depth_m = std::max(0.02 * out.depth_m, out.depth_m * out.depth_m * 2.0 * fstep);
+  out.sigma_depth_m = std::max(0.01 * depth, sigma);
   return out;
 }
 

@@ -26,6 +26,8 @@ struct DepthSearchParams {
   double flat_ratio = 0.25;                      // refuse when (median - min) / median is below
   double ambiguity_ratio = 0.8;                  // refuse when another minimum is within this of the best
   int ambiguity_exclusion = 3;                   // hypotheses either side of the best that do not count
+  double basin_fraction = 0.15;                  // the basin: costs within this of the way to the median
+  double max_relative_sigma = 0.08;              // refuse when the basin is wider than this (sigma / depth)
 };
 
 struct DepthEstimate {

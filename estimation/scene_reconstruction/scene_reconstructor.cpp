@@ -44,6 +44,7 @@ void SceneReconstructor::reset() {
   pool_.reset();
   history_.reset();
   frame_ = 0;
+  roll_ = pitch_ = 0;
 }
 
 void SceneReconstructor::store_patch(SceneFeature& f, const std::uint8_t* img, int stride, int x, int y) const {
@@ -57,7 +58,8 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
   FrameResult r;
   r.frame = ++frame_;
   converged_.clear();
-  const Eigen::Isometry3d T_pred = camera_pose(in.T_world_base, 0, 0, rig_.base_to_optical);
+  // The prediction keeps the last frame's tilt: vibration is fast, but pitching under braking is not.
+  const Eigen::Isometry3d T_pred = camera_pose(in.T_world_base, roll_, pitch_, rig_.base_to_optical);
   const bool have_prev = history_.size() > 0;
   const Eigen::Isometry3d T_prev = have_prev ? history_.at(0).T_world_cam : T_pred;
   const std::span<const vision::FastCorner> corners = fast_.detect(in.pixels, in.stride);
@@ -112,7 +114,16 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
   Eigen::Isometry3d T_cur = T_pred;
   if (p_.correct_attitude && have_prev) {
     r.attitude = attitude_.estimate(T_prev, in.T_world_base, rig_.base_to_optical, K.fx, pairs_);
-    if (r.attitude.valid) T_cur = camera_pose(in.T_world_base, r.attitude.roll_rad, r.attitude.pitch_rad, rig_.base_to_optical);
+    // Without a valid estimate the last attitude is kept (the body is still tilted as it was).
+    if (r.attitude.valid) {
+      roll_ = r.attitude.roll_rad;
+      pitch_ = r.attitude.pitch_rad;
+    }
+    roll_ *= 1.0 - p_.attitude.level_leak;
+    pitch_ *= 1.0 - p_.attitude.level_leak;
+    r.attitude.roll_rad = roll_;
+    r.attitude.pitch_rad = pitch_;
+    T_cur = camera_pose(in.T_world_base, roll_, pitch_, rig_.base_to_optical);
   }
   r.T_world_cam = T_cur;
   history_.push(in.pixels, in.stride, in.timestamp_ns, frame_, T_cur);
@@ -178,7 +189,7 @@ bool SceneReconstructor::initial_position(int x, int y, Eigen::Vector3d& xw, Eig
         return false;
       }
       depth = d.depth_m;
-      sigma = d.sigma_depth_m;
+      sigma = std::max(d.sigma_depth_m, p_.search_min_sigma_ratio * d.depth_m);
       break;
     }
     case DepthInit::ConstantDepth:

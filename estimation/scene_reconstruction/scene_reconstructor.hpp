@@ -36,6 +36,9 @@ struct ReconstructionParams {
   bool correct_attitude = true;
   double constant_depth_m = 3.0, constant_depth_sigma_m = 2.0;
   double ground_plane_sigma_ratio = 0.3;
+  // The search's own sigma (its basin's width) is optimistic where the poses are a little off; the
+  // filter starts no tighter than this fraction of the depth so that it can still move.
+  double search_min_sigma_ratio = 0.1;
   int pool_capacity = 800;
   int max_new_per_frame = 60;
   int features_per_cell = 2;     // new features are added where a cell of the FAST grid has fewer
@@ -86,6 +89,7 @@ class SceneReconstructor {
   FeaturePool pool_;
   FrameHistory history_;
   std::uint32_t frame_ = 0;
+  double roll_ = 0, pitch_ = 0;  // the last frame's corrected attitude
   std::vector<MatchCandidate> candidates_;
   std::vector<MatchQuery> queries_;
   std::vector<std::int32_t> query_feature_;

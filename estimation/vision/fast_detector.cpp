@@ -20,22 +20,21 @@ int fast9_score(const std::uint8_t* p, const int* off, int t) {
   if (!(b0 || b8) || !(b4 || b12)) return 0;
   int d[16];
   for (int i = 0; i < 16; ++i) d[i] = static_cast<int>(p[off[i]]) - c;
+  // Score: the sum over the longest contiguous arc (at least 9), so the tip of a corner, whose arc
+  // is longest, beats the pixels beside it even on an ideal step.
   int best = 0;
   for (int sign = -1; sign <= 1; sign += 2) {
-    int run = 0;
-    // Walk the circle twice so an arc may wrap around.
-    for (int k = 0; k < 16 + 9; ++k) {
+    int run = 0, sum = 0;
+    // Walk the circle twice so an arc may wrap around; a run is capped at the 16 pixels.
+    for (int k = 0; k < 32; ++k) {
       const int v = sign * d[k & 15] - t;
-      if (v > 0) {
+      if (v > 0 && run < 16) {
         ++run;
-        if (run >= 9) {
-          // Sum over the last 9 only.
-          int s = 0;
-          for (int j = 0; j < 9; ++j) s += sign * d[(k - j) & 15] - t;
-          best = std::max(best, s);
-        }
+        sum += v;
+        if (run >= 9) best = std::max(best, sum);
       } else {
-        run = 0;
+        run = v > 0 ? 1 : 0;
+        sum = v > 0 ? v : 0;
       }
     }
   }

@@ -11,7 +11,7 @@ namespace robot::vision {
 
 struct FastCorner {
   std::int16_t x = 0, y = 0;
-  std::int16_t score = 0;  // sum of |I(p) - I(c)| - threshold over the contiguous arc
+  std::int16_t score = 0;  // sum of |I(p) - I(c)| - threshold over the longest contiguous arc
 };
 
 struct FastParams {

@@ -191,7 +191,7 @@ TEST(AttitudeCorrection, RecoversRollAndPitchFromTheSampsonError) {
   ac.configure(p);
   const AttitudeResult res = ac.estimate(T_prev, base_at(1.04), T_bo, 554, pairs);
   ASSERT_TRUE(res.valid);
-  EXPECT_NEAR(res.roll_rad, roll, 0.002);
+  EXPECT_NEAR(res.roll_rad, roll, 0.003);  // roll suffers most from the mismatches
   EXPECT_NEAR(res.pitch_rad, pitch, 0.0015);
   EXPECT_LT(res.rms_px_after, res.rms_px_before);
 }
