@@ -65,3 +65,11 @@ install(CODE "
 robot_library(tof_tools
   SOURCES tof/tof_recording.cpp tof/tof_odometry_run.cpp tof/tof_plot.cpp
   DEPS robot::replay robot::recording robot::report robot::estimation_tof)
+
+# Offline scene reconstruction (`robot reconstruct`): the estimator beside its baselines and
+# OpenCV's pyramidal LK (the peer; robotd itself never links OpenCV).
+robot_library(reconstruct_tools
+  SOURCES reconstruct/reconstruct_eval.cpp reconstruct/reconstruct_outputs.cpp reconstruct/kitti_sequence.cpp
+          reconstruct/reconstruct_command.cpp
+  DEPS robot::replay robot::recording robot::report robot::estimation_scene robot::robotd_core robot::control
+       OpenCV::video OpenCV::imgcodecs OpenCV::core)

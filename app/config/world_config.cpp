@@ -62,6 +62,9 @@ void read_camera(ConfigMap m, sim::CameraSpec& c) {
   c.noise_std = m.number("noise_std", c.noise_std, 0, 50);
   c.exposure_s = m.number("exposure_s", c.exposure_s, 1e-5, 1);
   c.motion_blur_samples = static_cast<int>(m.integer("motion_blur_samples", c.motion_blur_samples, 1, 32));
+  c.vibration_deg = m.number("vibration_deg", c.vibration_deg, 0, 10);
+  c.vibration_full_speed_mps = m.number("vibration_full_speed_mps", c.vibration_full_speed_mps, 0.01, 10);
+  c.pitch_per_accel_deg_per_mps2 = m.number("pitch_per_accel_deg_per_mps2", c.pitch_per_accel_deg_per_mps2, 0, 10);
   const auto d = m.numbers("distortion_k1_k2_p1_p2_k3", 5, {c.k1, c.k2, c.p1, c.p2, c.k3}, -5, 5);
   c.k1 = d[0]; c.k2 = d[1]; c.p1 = d[2]; c.p2 = d[3]; c.k3 = d[4];
   c.mount = read_mount_fields(m, c.mount);

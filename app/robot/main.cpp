@@ -17,6 +17,7 @@
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/sim_config.hpp"
 #include "app/tof/tof_odometry_run.hpp"
+#include "app/reconstruct/reconstruct_command.hpp"
 #include "app/robot/hil_twins_command.hpp"
 #include "app/robot/reset_command.hpp"
 #include "app/robot/rt_check_command.hpp"
@@ -39,6 +40,10 @@ const char* kUsage =
     "                      [--no-wheels] [--no-camera]\n"
     "                      ToF ego-motion on a recording, camera only and fused with the IMU (and the\n"
     "                      wheels), against ground truth\n"
+    "  reconstruct FILE.mcap [--map MAP.png] [--cloud POINTS.ply] [--scenario NAME]\n"
+    "  reconstruct --images DIR --poses FILE --calib FILE [--cloud POINTS.ply]\n"
+    "                      hybrid monocular scene reconstruction and obstacle map on the mono camera,\n"
+    "                      beside its baselines and OpenCV's pyramidal LK; or on a KITTI-format folder\n"
     "  hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
     "                      CiA 402 drive twins in their own process on a CAN bus over a UNIX socket\n"
     "  reset [--socket PATH] operator reset of the running robotd (latched e-stop or drive fault)\n"
@@ -195,6 +200,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "reset") return robot::app::reset_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "rt-check") return robot::app::rt_check_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "diff") return robot::app::diff_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "reconstruct") return robot::app::reconstruct_command(argc - 1, argv + 1);
   bool json = false;
   std::string sub;
   std::string positional;

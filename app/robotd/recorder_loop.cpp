@@ -32,6 +32,8 @@ RecorderLoop::RecorderLoop(rec::McapWriter& writer, SimSensorSuite& sensors, Whe
   if (sensors.mono()) {
     mono_ = channel(writer, rec::kImageSchema, "/camera/mono/image");
     mono_pose_ = channel(writer, rec::kPoseStampedSchema, "/ground_truth/camera/mono/pose");
+    mono_info_ = channel(writer, rec::kCameraInfoSchema, "/camera/mono/camera_info");
+    mono_mount_ = channel(writer, rec::kPoseStampedSchema, "/calibration/mono_optical");
   }
   if (sensors.forward()) {
     fwd_ = channel(writer, rec::kImageSchema, "/camera/forward/image");
@@ -135,6 +137,23 @@ void RecorderLoop::record_calibration(hal::timestamp_ns now) {
     write(tof_info_, now);
     rec::encode_pose_stamped(buf_, now, "base_link", pose_of(tof->spec().mount.base_to_optical()));
     write(tof_mount_, now);
+  }
+  if (sim::SimCamera* mono = sensors_.mono()) {
+    const render::CameraIntrinsics k = mono->spec().intrinsics();
+    rec::CameraInfo ci;
+    ci.width = static_cast<std::uint32_t>(k.width);
+    ci.height = static_cast<std::uint32_t>(k.height);
+    ci.fx = k.fx;
+    ci.fy = k.fy;
+    ci.cx = k.cx;
+    ci.cy = k.cy;
+    const double d[5] = {k.k1, k.k2, k.p1, k.p2, k.k3};
+    for (int i = 0; i < 5; ++i) ci.d[i] = d[i];
+    rec::encode_camera_info(buf_, now, "mono_optical", ci);
+    write(mono_info_, now);
+    // The nominal mount: the body's rocking is not part of the calibration.
+    rec::encode_pose_stamped(buf_, now, "base_link", pose_of(mono->spec().mount.base_to_optical()));
+    write(mono_mount_, now);
   }
   if (sim::SimImu* imu = sensors_.imu()) {
     rec::encode_pose_stamped(buf_, now, "base_link", pose_of(imu->spec().mount.base_to_link()));

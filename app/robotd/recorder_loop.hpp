@@ -71,6 +71,7 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   std::uint16_t mono_ = 0, mono_pose_ = 0, fwd_ = 0, fwd_pose_ = 0, left_ = 0, right_ = 0, stereo_pose_ = 0;
   std::uint16_t tof_depth_ = 0, tof_amp_ = 0, tof_pose_ = 0, imu_ = 0, wheels_ch_ = 0, odom_ = 0, gt_odom_ = 0;
   std::uint16_t tof_info_ = 0, tof_mount_ = 0, imu_mount_ = 0;
+  std::uint16_t mono_info_ = 0, mono_mount_ = 0;
   bool calibration_written_ = false;
   ImuQueue* imu_source_ = nullptr;
   hal::TofPool* tof_source_ = nullptr;

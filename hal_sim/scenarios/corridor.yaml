@@ -11,7 +11,8 @@ mission:
 sim:
   start_pose: [0.0, 0.0, 0.0]
 sensors:
-  mono_camera: {enabled: true}
+  # the body vibrates by about 1 degree in roll and pitch and pitches under acceleration and braking
+  mono_camera: {enabled: true, vibration_deg: 1.0, pitch_per_accel_deg_per_mps2: 1.5}
   imu: {enabled: true}
 world:
   textures:

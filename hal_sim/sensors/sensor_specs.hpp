@@ -19,6 +19,12 @@ struct CameraSpec {
   double noise_std = 1.5;   // grey levels
   double exposure_s = 0.008;
   int motion_blur_samples = 1;  // > 1: average this many renders across the exposure
+  // The body's roll and pitch that the wheel odometry never sees: vibration (two seeded sinusoids
+  // per axis, this amplitude at and above vibration_full_speed_mps, less when slower, none at
+  // rest) and pitching under acceleration and braking (nose up when accelerating).
+  double vibration_deg = 0;
+  double vibration_full_speed_mps = 0.3;
+  double pitch_per_accel_deg_per_mps2 = 0;
   Mount mount;
   std::uint16_t device_id = 10;
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "hal_sim/sim_rng.hpp"
 
 namespace robot::sim {
 
@@ -18,7 +21,25 @@ SensorTruth make_sensor_truth(hal::timestamp_ns t, std::uint32_t seq, const Eige
   return s;
 }
 
-SimCamera::SimCamera(const CameraSpec& spec, const SimContext& ctx) : spec_(spec), ctx_(ctx) {}
+SimCamera::SimCamera(const CameraSpec& spec, const SimContext& ctx) : spec_(spec), ctx_(ctx) {
+  SimRng rng(ctx.seed * 0x2545F4914F6CDD1DULL + spec.device_id * 7919ULL + 17);
+  for (double& p : vib_phase_) p = 2 * std::numbers::pi * rng.uniform();
+}
+
+Eigen::Vector2d SimCamera::disturbance(double t, const GroundTruth& truth) noexcept {
+  // The suspension answers acceleration with a lag (0.15 s), so a step in speed pitches the body
+  // over a few frames rather than at once.
+  const double dt = last_t_ < 0 ? 0.0 : std::max(0.0, t - last_t_);
+  last_t_ = t;
+  accel_filtered_ += (1.0 - std::exp(-dt / 0.15)) * (truth.linear_accel_mps2 - accel_filtered_);
+  constexpr double kDeg = std::numbers::pi / 180;
+  const double a = spec_.vibration_deg * kDeg * std::min(1.0, std::abs(truth.linear_mps) / spec_.vibration_full_speed_mps);
+  const double w = 2 * std::numbers::pi;
+  const double roll = a * (0.6 * std::sin(w * 2.3 * t + vib_phase_[0]) + 0.4 * std::sin(w * 5.9 * t + vib_phase_[1]));
+  const double pitch = a * (0.6 * std::sin(w * 3.1 * t + vib_phase_[2]) + 0.4 * std::sin(w * 7.3 * t + vib_phase_[3])) -
+                       spec_.pitch_per_accel_deg_per_mps2 * kDeg * accel_filtered_;
+  return {roll, pitch};
+}
 
 hal::Status SimCamera::configure() noexcept {
   if (!ctx_.scene || !ctx_.actors || spec_.width <= 0 || spec_.height <= 0) return hal::Status::InvalidArgument;
@@ -44,7 +65,12 @@ hal::Status SimCamera::read(hal::ImagePool::Lease& out) noexcept {
 void SimCamera::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
   if (!active()) return;
   const double t = ctx_.scenario_time_s(now);
-  const Eigen::Isometry3d T_world_cam = world_to_base(truth.pose) * spec_.mount.base_to_optical();
+  // The body rocks (roll/pitch about base_link) where the odometry says it is level.
+  const Eigen::Vector2d rp = disturbance(t, truth);
+  Eigen::Isometry3d T_rock = Eigen::Isometry3d::Identity();
+  T_rock.linear() = (Eigen::AngleAxisd(rp.y(), Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(rp.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Isometry3d T_mount = T_rock * spec_.mount.base_to_optical();
+  const Eigen::Isometry3d T_world_cam = world_to_base(truth.pose) * T_mount;
   const int n = std::max(1, spec_.motion_blur_samples);
   if (n > 1) std::fill(blur_.begin(), blur_.end(), 0.0F);
   for (int k = 0; k < n; ++k) {
@@ -57,7 +83,7 @@ void SimCamera::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcep
     p.y_m -= truth.linear_mps * std::sin(p.yaw_rad) * back;
     dynamic_.clear();
     ctx_.actors->rects_at(t - back, dynamic_);
-    renderer_.render(*ctx_.scene, dynamic_, world_to_base(p) * spec_.mount.base_to_optical());
+    renderer_.render(*ctx_.scene, dynamic_, world_to_base(p) * T_mount);
     if (n > 1) {
       const std::vector<float>& a = renderer_.albedo();
       const float w = 1.0F / static_cast<float>(n);

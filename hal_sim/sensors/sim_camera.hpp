@@ -40,6 +40,10 @@ class SimCamera final : public hal::DeviceBase<hal::CameraDevice> {
   std::vector<render::TexturedRect> dynamic_;
   std::vector<float> blur_;  // exposure-averaged albedo when motion blur is on
   hal::SpscQueue<SensorTruth, 64> truth_out_;
+  // Body roll/pitch disturbance at scenario time t (rad), and its state.
+  Eigen::Vector2d disturbance(double t, const GroundTruth& truth) noexcept;
+  double vib_phase_[4] = {0, 0, 0, 0};
+  double accel_filtered_ = 0, last_t_ = -1;
   std::uint32_t seq_ = 0;
   std::uint64_t dropped_seen_ = 0;
   hal::CounterSet<static_cast<std::size_t>(Counter::kCount)> counters_{{"frames", "dropped_frames"}};
