@@ -17,3 +17,17 @@ target_sources(robot_hal_sim_twins PRIVATE twins/drive_twin_objects.cpp twins/dr
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)
 endif()
+
+# hal_sim's fake libmesasr.so: Mesa's SR3000 C API on the simulated ToF sensor, which
+# drivers/sr3000 loads by path with dlopen exactly as it loads Mesa's (lib/fake_mesasr/libmesasr.so).
+# Only its SR_* entry points and mesasr_fake_plug are exported; the simulator inside stays private.
+add_library(robot_fake_mesasr SHARED mesasr_fake/fake_mesasr.cpp)
+robot_set_warnings(robot_fake_mesasr)
+# The static archives robotd prefers (cmake/StaticDeps.cmake) are not position independent: the
+# shared libpng/libjpeg come first (kept: --no-as-needed) so that the photo loader resolves against them.
+find_library(ROBOT_FAKE_MESASR_PNG NAMES libpng16.so png16 png)
+find_library(ROBOT_FAKE_MESASR_JPEG NAMES libjpeg.so jpeg)
+target_link_libraries(robot_fake_mesasr PRIVATE ${ROBOT_FAKE_MESASR_PNG} ${ROBOT_FAKE_MESASR_JPEG} robot::hal_sim)
+set_target_properties(robot_fake_mesasr PROPERTIES OUTPUT_NAME mesasr CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fake_mesasr)
+target_link_options(robot_fake_mesasr PRIVATE -Wl,--no-as-needed -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
