@@ -8,12 +8,28 @@ set(ROBOT_HARDWARE_LIBS "")
 macro(robot_hardware_option opt pcname desc)
   set(_found OFF)
   if(PKG_CONFIG_FOUND)
+    # FindPkgConfig remembers a check and never repeats it: forget one that found nothing, so a
+    # library installed since is seen.
+    if(NOT ${opt}_PC_FOUND)
+      unset(__pkg_config_checked_${opt}_PC CACHE)
+    endif()
     pkg_check_modules(${opt}_PC QUIET IMPORTED_TARGET ${pcname})
     if(${opt}_PC_FOUND)
       set(_found ON)
     endif()
   endif()
+  # An auto-detected option follows the detection, so a library installed after the first configure
+  # (scripts/dev setup) turns its driver on in an existing build directory; a value given with -D
+  # that differs from the detection stays. (A cache from before this rule has no _AUTO entry: its
+  # OFF was the detection's.)
+  if(DEFINED CACHE{${opt}} AND NOT "${${opt}}" STREQUAL "${_found}")
+    if((DEFINED CACHE{${opt}_AUTO} AND "${${opt}}" STREQUAL "${${opt}_AUTO}") OR
+       (NOT DEFINED CACHE{${opt}_AUTO} AND NOT ${opt}))
+      set(${opt} ${_found} CACHE BOOL "${desc}" FORCE)
+    endif()
+  endif()
   option(${opt} "${desc}" ${_found})
+  set(${opt}_AUTO ${_found} CACHE INTERNAL "what detection found for ${opt}")
   if(${opt} AND NOT ${opt}_PC_FOUND)
     message(FATAL_ERROR "${opt} is ON but ${pcname} was not found (install its -dev package or pass -D${opt}=OFF)")
   endif()
