@@ -14,6 +14,9 @@ target_sources(robot_hal_sim_twins PRIVATE twins/mti_twin_messages.cpp twins/mti
 target_sources(robot_hal_sim_twins PRIVATE twins/drive_twin_objects.cpp twins/drive_twin_sdo.cpp twins/drive_twin_pdo.cpp
   twins/drive_twin_power.cpp)
 
+# A V4L2 capture device behind the V4L2 driver's open/ioctl/mmap/poll seam.
+robot_library(hal_sim_v4l2 SOURCES twins/v4l2_emulation.cpp DEPS robot::driver_v4l2)
+
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)
 endif()
