@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "estimation/vision/subpixel_refine.hpp"
+
 namespace robot::scene {
 
 namespace {
@@ -32,6 +34,7 @@ void SceneReconstructor::configure(const ReconstructionParams& p, const render::
   history_.configure(k.width, k.height, p.depth.max_frames * p.depth.frame_stride + 1);
   candidates_.reserve(static_cast<std::size_t>(max_c));
   queries_.reserve(static_cast<std::size_t>(p.pool_capacity));
+  refined_.reserve(static_cast<std::size_t>(p.pool_capacity));
   query_feature_.reserve(static_cast<std::size_t>(p.pool_capacity));
   pairs_.reserve(static_cast<std::size_t>(p.pool_capacity));
   corner_used_.reserve(static_cast<std::size_t>(max_c));
@@ -104,12 +107,24 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
   }
   const std::span<const std::int32_t> match = matcher_.match(queries_, candidates_, in.pixels, in.stride);
 
+  // Sub-pixel positions: each match of a feature seen in the last frame refined against that frame.
+  refined_.clear();
+  for (std::size_t q = 0; q < match.size(); ++q) {
+    Eigen::Vector2f p(-1, -1);
+    if (match[q] >= 0) {
+      p = candidates_[static_cast<std::size_t>(match[q])].px;
+      const SceneFeature& f = feats[static_cast<std::size_t>(query_feature_[q])];
+      if (p_.subpixel && have_prev && f.state == FeatureState::Active && f.last_seen_frame + 1 == frame_)
+        vision::refine_translation(history_.at(0).pixels, rig_.width(), in.pixels, in.stride, rig_.width(), rig_.height(), f.px, p);
+    }
+    refined_.push_back(p);
+  }
   // Roll and pitch of this frame from the correspondences of the features seen in the last one.
   pairs_.clear();
   for (std::size_t q = 0; q < match.size(); ++q) {
     if (match[q] < 0 || queries_[q].epipolar_line.squaredNorm() == 0) continue;
     const SceneFeature& f = feats[static_cast<std::size_t>(query_feature_[q])];
-    pairs_.push_back({normalised(rig_, f.px), normalised(rig_, candidates_[static_cast<std::size_t>(match[q])].px)});
+    pairs_.push_back({normalised(rig_, f.px), normalised(rig_, refined_[q])});
   }
   Eigen::Isometry3d T_cur = T_pred;
   if (p_.correct_attitude && have_prev) {
@@ -138,12 +153,13 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
     if (match[q] < 0) continue;
     const MatchCandidate& c = candidates_[static_cast<std::size_t>(match[q])];
     corner_used_[static_cast<std::size_t>(match[q])] = 1;
-    if (!f.ekf.update(c.ideal.cast<double>(), T_cur, K, p_.ekf)) {
+    const Eigen::Vector2f px = refined_[q];
+    if (!f.ekf.update(rig_.ideal_from_pixel(px.cast<double>()), T_cur, K, p_.ekf)) {
       ++r.gated;
       continue;
     }
     f.state = FeatureState::Active;
-    f.px = c.px;
+    f.px = px;
     f.last_seen_frame = frame_;
     f.lost_frames = 0;
     ++f.updates;

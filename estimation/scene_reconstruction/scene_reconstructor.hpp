@@ -34,6 +34,7 @@ struct ReconstructionParams {
   filters::PointEkfParams ekf;
   DepthInit init = DepthInit::MultiBaseline;
   bool correct_attitude = true;
+  bool subpixel = true;          // matches refined to sub-pixel against the previous frame
   double constant_depth_m = 3.0, constant_depth_sigma_m = 2.0;
   double ground_plane_sigma_ratio = 0.3;
   // The search's own sigma (its basin's width) is optimistic where the poses are a little off; the
@@ -92,6 +93,7 @@ class SceneReconstructor {
   double roll_ = 0, pitch_ = 0;  // the last frame's corrected attitude
   std::vector<MatchCandidate> candidates_;
   std::vector<MatchQuery> queries_;
+  std::vector<Eigen::Vector2f> refined_;  // per query: the sub-pixel position of its match
   std::vector<std::int32_t> query_feature_;
   std::vector<CorrespondencePair> pairs_;
   std::vector<std::uint8_t> corner_used_;

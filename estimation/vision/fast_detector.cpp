@@ -10,34 +10,42 @@ namespace {
 constexpr int kCircle[16][2] = {{0, -3}, {1, -3}, {2, -2}, {3, -1}, {3, 0}, {3, 1}, {2, 2}, {1, 3},
                                 {0, 3}, {-1, 3}, {-2, 2}, {-3, 1}, {-3, 0}, {-3, -1}, {-2, -2}, {-1, -3}};
 
-// Score of a FAST-9 corner at p (0 if none): the best sum over any 9 contiguous brighter or darker pixels.
+// Score of a FAST-9 corner at p (0 if none).
 int fast9_score(const std::uint8_t* p, const int* off, int t) {
   const int c = p[0];
-  // Quick rejection: any 9-arc of the 16 contains pixel 0 or 8, and pixel 4 or 12.
-  const int a0 = p[off[0]], a8 = p[off[8]], a4 = p[off[4]], a12 = p[off[12]];
-  const bool b0 = a0 > c + t || a0 < c - t, b8 = a8 > c + t || a8 < c - t;
-  const bool b4 = a4 > c + t || a4 < c - t, b12 = a12 > c + t || a12 < c - t;
-  if (!(b0 || b8) || !(b4 || b12)) return 0;
+  // Quick rejection: any 9-arc of the 16 spans two neighbouring compass points (0-4, 4-8, 8-12,
+  // 12-0), so two neighbours must be brighter, or two darker, than the centre by more than t.
+  const int a0 = p[off[0]], a4 = p[off[4]], a8 = p[off[8]], a12 = p[off[12]];
+  const int hi = c + t, lo = c - t;
+  const unsigned bright = (a0 > hi ? 1U : 0U) | (a4 > hi ? 2U : 0U) | (a8 > hi ? 4U : 0U) | (a12 > hi ? 8U : 0U);
+  const unsigned dark = (a0 < lo ? 1U : 0U) | (a4 < lo ? 2U : 0U) | (a8 < lo ? 4U : 0U) | (a12 < lo ? 8U : 0U);
+  auto adjacent = [](unsigned m) { return (m & ((m >> 1) | (m << 3))) & 15U; };
+  if (!adjacent(bright) && !adjacent(dark)) return 0;
   int d[16];
-  for (int i = 0; i < 16; ++i) d[i] = static_cast<int>(p[off[i]]) - c;
-  // Score: the sum over the longest contiguous arc (at least 9), so the tip of a corner, whose arc
-  // is longest, beats the pixels beside it even on an ideal step.
-  int best = 0;
-  for (int sign = -1; sign <= 1; sign += 2) {
-    int run = 0, sum = 0;
-    // Walk the circle twice so an arc may wrap around; a run is capped at the 16 pixels.
-    for (int k = 0; k < 32; ++k) {
-      const int v = sign * d[k & 15] - t;
-      if (v > 0 && run < 16) {
-        ++run;
-        sum += v;
-        if (run >= 9) best = std::max(best, sum);
-      } else {
-        run = v > 0 ? 1 : 0;
-        sum = v > 0 ? v : 0;
-      }
-    }
+  std::uint32_t mb = 0, md = 0;
+  for (int i = 0; i < 16; ++i) {
+    d[i] = static_cast<int>(p[off[i]]) - c;
+    mb |= (d[i] > t ? 1U : 0U) << i;
+    md |= (d[i] < -t ? 1U : 0U) << i;
   }
+  // The segment test on bit masks (the circle doubled so a run may wrap): 9 contiguous set bits.
+  auto has_run9 = [](std::uint32_t m) {
+    m |= m << 16;
+    std::uint32_t r = m & (m >> 1);
+    r &= r >> 2;
+    r &= r >> 4;
+    r &= m >> 8;
+    return r != 0;
+  };
+  if (!has_run9(mb) && !has_run9(md)) return 0;
+  // Score (Rosten & Drummond's V): the larger of the sums of |d| - t over the brighter and over the
+  // darker pixels, so the tip of a corner, with the most of them, beats the pixels beside it.
+  int sb = 0, sd = 0;
+  for (int i = 0; i < 16; ++i) {
+    sb += d[i] > t ? d[i] - t : 0;
+    sd += d[i] < -t ? -d[i] - t : 0;
+  }
+  const int best = std::max(has_run9(mb) ? sb : 0, has_run9(md) ? sd : 0);
   return best;
 }
 }  // namespace
@@ -49,6 +57,7 @@ void FastDetector::configure(int width, int height, const FastParams& p) {
   const int cells = p.grid_cols * p.grid_rows;
   per_cell_ = std::max(1, (p.max_corners + cells - 1) / cells);
   score_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+  cand_.assign(static_cast<std::size_t>(width), 0);
   cell_best_.assign(static_cast<std::size_t>(cells * per_cell_), FastCorner{});
   cell_count_.assign(static_cast<std::size_t>(cells), 0);
   out_.reserve(static_cast<std::size_t>(cells * per_cell_));
@@ -61,8 +70,24 @@ std::span<const FastCorner> FastDetector::detect(const std::uint8_t* img, int st
   std::fill(score_.begin(), score_.end(), 0);
   for (int y = b; y < height_ - b; ++y) {
     const std::uint8_t* row = img + static_cast<std::ptrdiff_t>(y) * stride;
+    const std::uint8_t* up = row - 3 * stride;
+    const std::uint8_t* down = row + 3 * stride;
     std::int16_t* srow = score_.data() + static_cast<std::ptrdiff_t>(y) * width_;
-    for (int x = b; x < width_ - b; ++x) srow[x] = static_cast<std::int16_t>(std::min(32767, fast9_score(row + x, off, p_.threshold)));
+    // The compass test for the whole row first, branch-free so that it vectorises; the full test
+    // and the score only where it passes.
+    std::uint8_t* cand = cand_.data();
+    const int t = p_.threshold;
+    for (int x = b; x < width_ - b; ++x) {
+      const int c = row[x], hi = c + t, lo = c - t;
+      const int a0 = up[x], a4 = row[x + 3], a8 = down[x], a12 = row[x - 3];
+      const unsigned bright = static_cast<unsigned>(a0 > hi) | static_cast<unsigned>(a4 > hi) << 1 |
+                              static_cast<unsigned>(a8 > hi) << 2 | static_cast<unsigned>(a12 > hi) << 3;
+      const unsigned dark = static_cast<unsigned>(a0 < lo) | static_cast<unsigned>(a4 < lo) << 1 |
+                            static_cast<unsigned>(a8 < lo) << 2 | static_cast<unsigned>(a12 < lo) << 3;
+      cand[x] = static_cast<std::uint8_t>(((bright & ((bright >> 1) | (bright << 3))) | (dark & ((dark >> 1) | (dark << 3)))) & 15U);
+    }
+    for (int x = b; x < width_ - b; ++x)
+      if (cand[x]) srow[x] = static_cast<std::int16_t>(std::min(32767, fast9_score(row + x, off, t)));
   }
   std::fill(cell_count_.begin(), cell_count_.end(), 0);
   const int cw = (width_ + p_.grid_cols - 1) / p_.grid_cols, ch = (height_ + p_.grid_rows - 1) / p_.grid_rows;

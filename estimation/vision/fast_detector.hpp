@@ -11,7 +11,7 @@ namespace robot::vision {
 
 struct FastCorner {
   std::int16_t x = 0, y = 0;
-  std::int16_t score = 0;  // sum of |I(p) - I(c)| - threshold over the longest contiguous arc
+  std::int16_t score = 0;  // V: the larger sum of |I(p) - I(c)| - threshold, brighter or darker
 };
 
 struct FastParams {
@@ -33,6 +33,7 @@ class FastDetector {
   FastParams p_;
   int width_ = 0, height_ = 0, per_cell_ = 1;
   std::vector<std::int16_t> score_;      // per pixel, 0 = not a corner
+  std::vector<std::uint8_t> cand_;       // one row: passed the compass test
   std::vector<FastCorner> cell_best_;    // grid cells x per_cell_, sorted by score within a cell
   std::vector<std::int32_t> cell_count_;
   std::vector<FastCorner> out_;
