@@ -232,6 +232,9 @@ int hil_twins_command(int argc, char** argv) {
       if (first_connection < 0) first_connection = clock.now();
     }
     const hal::timestamp_ns now = clock.now();
+    // Woken far beyond its 1 ms tick, this process was not running (see skip_unobserved()).
+    constexpr hal::duration_ns kOwnStall = 20 * hal::kNsPerMs;
+    if (now - next > kOwnStall) twins.skip_unobserved(now - next);
     if (fault != Fault::Done && first_connection >= 0) {
       const double t = hal::to_seconds(now - first_connection);
       const auto node = static_cast<std::uint8_t>(fault_node);
@@ -268,7 +271,8 @@ int hil_twins_command(int argc, char** argv) {
   if (::stat(socket_path.c_str(), &now_there) == 0 && now_there.st_ino == own.st_ino && now_there.st_dev == own.st_dev)
     ::unlink(socket_path.c_str());  // ours, still: remove it (never another's that replaced it)
   if (log) std::fclose(log);
-  std::fprintf(stderr, "robot hil-twins: stopped after %d connection(s)\n", connections);
+  std::fprintf(stderr, "robot hil-twins: stopped after %d connection(s); descheduled beyond 20 ms %llu time(s)\n", connections,
+               static_cast<unsigned long long>(twins.own_stalls()));
   return 0;
 }
 

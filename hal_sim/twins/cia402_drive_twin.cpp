@@ -173,6 +173,15 @@ void Cia402DriveTwin::step(hal::timestamp_ns now) {
   }
 }
 
+void Cia402DriveTwin::skip_unobserved(hal::duration_ns unseen) {
+  for (Node& n : nodes_) {
+    if (n.last_master_heartbeat >= 0) n.last_master_heartbeat += unseen;
+    for (Pdo& r : n.rpdo)
+      if (r.last_rx >= 0) r.last_rx += unseen;
+  }
+  ++own_stalls_;
+}
+
 void Cia402DriveTwin::supervise_master(Node& n, hal::timestamp_ns now) {
   // CiA 301: heartbeat consumption starts with the first heartbeat heard; an RPDO deadline with
   // the first RPDO, and only while operational (PDOs flow only then).

@@ -59,6 +59,12 @@ class Cia402DriveTwin {
   void set_powered(std::uint8_t node, bool on);
   // How often the node lost its master (heartbeat or RPDO deadline) and reacted by itself.
   int communication_losses(std::uint8_t node) const;
+  // A drive's firmware runs on its own processor and never misses its tick; a twin process shares
+  // the robot PC and may be descheduled (a loaded or frozen machine). Time it was not running for
+  // is time it could not watch the bus: its owner moves the master's deadlines on by it, so that
+  // only silence the twin was awake for counts as a lost master.
+  void skip_unobserved(hal::duration_ns unseen);
+  std::uint64_t own_stalls() const { return own_stalls_; }
   std::int32_t velocity(std::uint8_t node) const;  // counts/s, actual
   // The speed the drive's profile asks of its motor (counts/s): the target, ramped, or the
   // quick-stop ramp to zero. What drives the simulated base in a HIL run.
@@ -134,6 +140,7 @@ class Cia402DriveTwin {
   bool bus_off_ = false;
   std::vector<Node> nodes_;
   hal::timestamp_ns last_ = -1;
+  std::uint64_t own_stalls_ = 0;
 };
 
 }  // namespace robot::sim

@@ -164,3 +164,42 @@ TEST(Cia402DriveTwin, SilentMasterStopsTheMotorOnlyWithTheFailSafeObjects) {
     EXPECT_EQ(b.twin->communication_losses(1), failsafe ? 1 : 0);
   }
 }
+
+// A twin process that was itself not running (a loaded or frozen PC) could not watch the bus: the
+// time it skipped does not count as the master's silence; silence it was awake for still does.
+TEST(Cia402DriveTwin, TimeTheTwinWasNotRunningIsNotTheMastersSilence) {
+  Bus b;
+  canopen::SdoClient sdo(b.master, 1);
+  auto write = [&](std::uint16_t index, std::uint8_t sub, std::uint32_t v, std::uint8_t size) {
+    ASSERT_EQ(sdo.write(index, sub, v, size, b.clock.now()), hal::Status::Ok);
+    b.cycle(&sdo);
+    ASSERT_EQ(sdo.state(), canopen::SdoClient::State::Done) << std::hex << index;
+  };
+  write(0x6060, 0, 3, 1);
+  write(0x1016, 1, 0x007F0000u | 150, 4);
+  write(0x1403, 5, 100, 2);
+  write(0x6007, 0, 3, 2);
+  write(0x605A, 0, 6, 2);
+  b.frame(0x000, {0x01, 0x01});
+  canopen::PowerStateMachine psm;
+  for (int i = 0; i < 50; ++i) {
+    b.frame(0x77F, {0x05});
+    b.cycle();
+    b.rpdo(1, psm.next(canopen::decode_statusword(b.statusword), canopen::PowerStateMachine::Target::Enabled), 20000);
+  }
+  ASSERT_EQ(b.twin->velocity(1), 20000);
+  // Descheduled for half a second right after the master's last frames: forgiven.
+  b.clock.advance_to(b.clock.now() + 500 * hal::kNsPerMs);
+  b.twin->skip_unobserved(499 * hal::kNsPerMs);
+  b.twin->step(b.clock.now());
+  EXPECT_EQ(b.twin->communication_losses(1), 0);
+  EXPECT_EQ(b.twin->velocity(1), 20000);
+  EXPECT_EQ(b.twin->own_stalls(), 1u);
+  // Awake, and the master silent beyond its heartbeat and RPDO deadlines: lost.
+  for (int i = 0; i < 30; ++i) {
+    b.clock.advance_to(b.clock.now() + 10 * hal::kNsPerMs);
+    b.twin->step(b.clock.now());
+  }
+  EXPECT_EQ(b.twin->communication_losses(1), 1);
+  EXPECT_EQ(b.twin->velocity(1), 0);
+}
