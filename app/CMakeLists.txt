@@ -73,3 +73,6 @@ robot_library(reconstruct_tools
           reconstruct/reconstruct_command.cpp
   DEPS robot::replay robot::recording robot::report robot::estimation_scene robot::robotd_core robot::control
        OpenCV::video OpenCV::imgcodecs OpenCV::core)
+if(ROBOT_BUILD_TESTS)
+  add_subdirectory(reconstruct/test)
+endif()

@@ -131,6 +131,11 @@ std::string run_kitti_sequence(const std::string& dir, const std::string& poses_
   p.fast.grid_rows = 8;
   p.fast.threshold = 20;
   p.attitude.min_translation_m = 0.2;
+  if (!opt.multi_baseline) {
+    p.init = scene::DepthInit::ConstantDepth;
+    p.constant_depth_m = 10.0;
+    p.constant_depth_sigma_m = 8.0;
+  }
   scene::SceneReconstructor rec;
   rec.configure(p, k, T_bo);
 

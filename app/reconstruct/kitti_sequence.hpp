@@ -18,6 +18,7 @@ struct KittiRunOptions {
   std::uint64_t seed = 1;
   int compare_at_update = 5;     // the filter iteration at which depths are compared
   double compare_max_depth_m = 20;
+  bool multi_baseline = true;    // false: the constant-depth baseline's start, for comparison
 };
 
 struct KittiRunResult {

@@ -170,7 +170,7 @@ double median(std::vector<double> v) {
 }
 }  // namespace
 
-void ReconstructEval::score_map(int& phantom, int& free_seen, int& detected, int& in_scene) const {
+void ReconstructEval::score_map(int& phantom, int& free_seen, int& detected, int& in_scene, std::vector<bool>* hits) const {
   constexpr double kMargin = 0.15;  // the grid's resolution and the points' own error
   phantom = free_seen = detected = in_scene = 0;
   const scene::ObstacleGridParams& g = world_map_.params();
@@ -196,7 +196,7 @@ void ReconstructEval::score_map(int& phantom, int& free_seen, int& detected, int
       ++in_scene;
       if (hit[i]) ++detected;
     }
-  (void)median;
+  if (hits) *hits = hit;
 }
 
 std::string ReconstructEval::json() const {
@@ -229,7 +229,8 @@ std::string ReconstructEval::json() const {
   j.value("depth_refused", depth_refused_);
   j.value("mean_tracked_per_frame", frames_ ? tracked_sum_ / static_cast<double>(frames_) : 0.0);
   int phantom = 0, free_seen = 0, detected = 0, in_scene = 0;
-  score_map(phantom, free_seen, detected, in_scene);
+  std::vector<bool> hits;
+  score_map(phantom, free_seen, detected, in_scene, &hits);
   j.value("obstacles_detected", detected);
   j.value("obstacles_in_scene", in_scene);
   j.value("phantom_obstacle_cells", phantom);
@@ -237,8 +238,10 @@ std::string ReconstructEval::json() const {
   j.value("phantom_fraction", free_seen ? static_cast<double>(phantom) / free_seen : 0.0);
   j.value("map_points", static_cast<std::uint64_t>(cloud_.size()));
   j.begin_array("boxes");
-  for (const EvalBox& b : boxes_) {
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const EvalBox& b = boxes_[i];
     j.begin_object();
+    j.value("detected", static_cast<bool>(hits[i]));
     j.value("x_m", b.centre.x()).value("y_m", b.centre.y()).value("height_m", b.height_m).value("in_scene", b.in_scene);
     j.value("nearest_seen_m", b.nearest_m < 1e8 ? b.nearest_m : NAN);
     j.end_object();

@@ -65,7 +65,7 @@ class ReconstructEval {
   // Converged points of the hybrid, in the odom frame (the cloud) and their heights.
   const std::vector<Eigen::Vector3d>& cloud() const { return cloud_; }
   // Evaluation of the map against the boxes and walls (called by json()).
-  void score_map(int& phantom, int& free_seen, int& detected, int& in_scene) const;
+  void score_map(int& phantom, int& free_seen, int& detected, int& in_scene, std::vector<bool>* hits = nullptr) const;
 
  private:
   struct Run {
