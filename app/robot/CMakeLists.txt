@@ -1,3 +1,19 @@
 add_executable(robot main.cpp sim_preview.cpp mcap_info.cpp hil_twins_command.cpp reset_command.cpp rt_check_command.cpp cpu_load.cpp diff_command.cpp)
 robot_set_warnings(robot)
 target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::reconstruct_tools)
+
+# robot calibrate (app/calibrate/): chessboard calibration with OpenCV calib3d. Only the offline
+# tool links it; robotd never links OpenCV (start-up time).
+if(TARGET OpenCV::calib3d)
+  robot_library(calibrate_tools
+    SOURCES ${PROJECT_SOURCE_DIR}/app/calibrate/chessboard_calibration.cpp ${PROJECT_SOURCE_DIR}/app/calibrate/calibration_yaml.cpp
+            ${PROJECT_SOURCE_DIR}/app/calibrate/calibrate_command.cpp
+    DEPS robot::report PRIVATE_DEPS OpenCV::calib3d OpenCV::imgcodecs OpenCV::imgproc OpenCV::core)
+  target_link_libraries(robot PRIVATE robot::calibrate_tools)
+  target_compile_definitions(robot PRIVATE ROBOT_WITH_CALIBRATE=1)
+  if(ROBOT_BUILD_TESTS)
+    add_subdirectory(${PROJECT_SOURCE_DIR}/app/calibrate/test ${PROJECT_BINARY_DIR}/app/calibrate/test)
+  endif()
+else()
+  message(WARNING "OpenCV calib3d not found (libopencv-calib3d-dev, ./scripts/dev setup): robot calibrate is left out")
+endif()

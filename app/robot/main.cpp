@@ -23,6 +23,9 @@
 #include "app/robot/rt_check_command.hpp"
 #include "app/robot/diff_command.hpp"
 #include "app/tof/tof_plot.hpp"
+#if ROBOT_WITH_CALIBRATE
+#include "app/calibrate/calibrate_command.hpp"
+#endif
 #include "hal_sim/world/world_builder.hpp"
 
 namespace {
@@ -51,6 +54,8 @@ const char* kUsage =
     "                      two recordings compared channel by channel (exit 0 same, 1 different)\n"
     "  rt-check [SCENARIO | --config HIL.yaml] [--seconds S] [--load quiet|busy|both]\n"
     "                      robotd's loop lateness beside a bare clock_nanosleep loop, quiet and loaded\n"
+    "  calibrate --images 'GLOB' [--right 'GLOB'] --board 9x6 --square M [--out FILE.yaml] [--corners P.png]\n"
+    "                      chessboard calibration of a camera or a stereo pair (OpenCV calib3d)\n"
     "With --json the last line of stdout is one JSON object.\n";
 
 int check_config(const std::string& file, bool json) {
@@ -201,6 +206,9 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "rt-check") return robot::app::rt_check_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "diff") return robot::app::diff_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "reconstruct") return robot::app::reconstruct_command(argc - 1, argv + 1);
+#if ROBOT_WITH_CALIBRATE
+  if (argc > 1 && std::string(argv[1]) == "calibrate") return robot::app::calibrate_command(argc - 1, argv + 1);
+#endif
   bool json = false;
   std::string sub;
   std::string positional;
