@@ -6,8 +6,7 @@ namespace robot::app {
 
 namespace rec = robot::recording;
 
-namespace {
-Eigen::Isometry3d to_isometry(const rec::Pose3& p) {
+Eigen::Isometry3d isometry_of(const rec::Pose3& p) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(p.position[0], p.position[1], p.position[2]);
   T.linear() = Eigen::Quaterniond(p.orientation_xyzw[3], p.orientation_xyzw[0], p.orientation_xyzw[1], p.orientation_xyzw[2])
@@ -15,7 +14,6 @@ Eigen::Isometry3d to_isometry(const rec::Pose3& p) {
                    .toRotationMatrix();
   return T;
 }
-}  // namespace
 
 std::string ReplayRecording::open(const std::string& path) {
   std::string err = load_replay_log(path, log_);
@@ -46,10 +44,10 @@ std::string ReplayRecording::open(const std::string& path) {
         return true;
       }
       if (topic == "/calibration/imu_link") {
-        base_to_imu_ = to_isometry(p);
+        base_to_imu_ = isometry_of(p);
         have_imu_mount_ = true;
       } else {
-        tof_cal_.base_to_optical = to_isometry(p);
+        tof_cal_.base_to_optical = isometry_of(p);
       }
     } else if (topic == "/robotd/run_info") {
       if (rec::decode_run_info(m.data, m.size, stamp, run_info_)) have_run_info_ = true;

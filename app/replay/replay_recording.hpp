@@ -16,6 +16,9 @@
 
 namespace robot::app {
 
+// A recorded pose (position and unit quaternion) as a rigid transform.
+Eigen::Isometry3d isometry_of(const recording::Pose3& p);
+
 struct RecordedImage {
   std::int64_t timestamp_ns = 0;
   const std::uint8_t* message = nullptr;  // the CDR message, in the mapping

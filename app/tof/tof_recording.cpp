@@ -5,21 +5,12 @@
 
 #include "app/recording/mcap_reader.hpp"
 #include "app/recording/ros_messages.hpp"
+#include "app/replay/replay_recording.hpp"
 
 namespace robot::app {
 
 namespace rec = robot::recording;
 
-namespace {
-Eigen::Isometry3d to_isometry(const rec::Pose3& p) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(p.position[0], p.position[1], p.position[2]);
-  T.linear() = Eigen::Quaterniond(p.orientation_xyzw[3], p.orientation_xyzw[0], p.orientation_xyzw[1], p.orientation_xyzw[2])
-                   .normalized()
-                   .toRotationMatrix();
-  return T;
-}
-}  // namespace
 
 std::string load_tof_recording(const std::string& path, TofRecording& out) {
   out = TofRecording{};
@@ -54,10 +45,10 @@ std::string load_tof_recording(const std::string& path, TofRecording& out) {
         return true;
       }
       if (topic == "/calibration/tof_optical") {
-        out.base_to_tof = to_isometry(p);
+        out.base_to_tof = isometry_of(p);
         out.have_tof_mount = true;
       } else {
-        out.base_to_imu = to_isometry(p);
+        out.base_to_imu = isometry_of(p);
       }
     } else if (topic == "/tof/depth") {
       ++out.depth_frames;

@@ -132,29 +132,38 @@ TEST(Cia402DriveTwin, SilencedHeartbeatStopsArriving) {
 // The twin's own supervision of its master: without the fail-safe objects a silent master leaves
 // the motor running at its last target (what a real drive with factory settings does); with a
 // heartbeat consumer, an RPDO deadline and 0x6007 = quick stop it stops by itself.
+namespace {
+// Node 1 in profile velocity, started and driven at 20000 by a master that sends its heartbeat;
+// with `failsafe` its heartbeat consumer, RPDO deadline and quick stop on communication loss set.
+void drive_with_master(Bus& b, bool failsafe) {
+  canopen::SdoClient sdo(b.master, 1);
+  auto write = [&](std::uint16_t index, std::uint8_t sub, std::uint32_t v, std::uint8_t size) {
+    ASSERT_EQ(sdo.write(index, sub, v, size, b.clock.now()), hal::Status::Ok);
+    b.cycle(&sdo);
+    ASSERT_EQ(sdo.state(), canopen::SdoClient::State::Done) << std::hex << index;
+  };
+  write(0x6060, 0, 3, 1);  // profile velocity: without a mode the drive does not move
+  if (failsafe) {
+    write(0x1016, 1, 0x007F0000u | 150, 4);  // consume node 127's heartbeat, 150 ms
+    write(0x1403, 5, 100, 2);                // RPDO4's deadline 100 ms
+    write(0x6007, 0, 3, 2);                  // communication loss: quick stop
+    write(0x605A, 0, 6, 2);                  // and stay in quick stop active
+  }
+  b.frame(0x000, {0x01, 0x01});
+  canopen::PowerStateMachine psm;
+  for (int i = 0; i < 50; ++i) {
+    b.frame(0x77F, {0x05});  // the master's heartbeat
+    b.cycle();
+    b.rpdo(1, psm.next(canopen::decode_statusword(b.statusword), canopen::PowerStateMachine::Target::Enabled), 20000);
+  }
+}
+}  // namespace
+
 TEST(Cia402DriveTwin, SilentMasterStopsTheMotorOnlyWithTheFailSafeObjects) {
   for (bool failsafe : {false, true}) {
     Bus b;
-    canopen::SdoClient sdo(b.master, 1);
-    auto write = [&](std::uint16_t index, std::uint8_t sub, std::uint32_t v, std::uint8_t size) {
-      ASSERT_EQ(sdo.write(index, sub, v, size, b.clock.now()), hal::Status::Ok);
-      b.cycle(&sdo);
-      ASSERT_EQ(sdo.state(), canopen::SdoClient::State::Done) << std::hex << index;
-    };
-    write(0x6060, 0, 3, 1);  // profile velocity: without a mode the drive does not move
-    if (failsafe) {
-      write(0x1016, 1, 0x007F0000u | 150, 4);  // consume node 127's heartbeat, 150 ms
-      write(0x1403, 5, 100, 2);                // RPDO4's deadline 100 ms
-      write(0x6007, 0, 3, 2);                  // communication loss: quick stop
-      write(0x605A, 0, 6, 2);                  // and stay in quick stop active
-    }
-    b.frame(0x000, {0x01, 0x01});
-    canopen::PowerStateMachine psm;
-    for (int i = 0; i < 50; ++i) {
-      b.frame(0x77F, {0x05});  // the master's heartbeat
-      b.cycle();
-      b.rpdo(1, psm.next(canopen::decode_statusword(b.statusword), canopen::PowerStateMachine::Target::Enabled), 20000);
-    }
+    drive_with_master(b, failsafe);
+    if (HasFatalFailure()) return;
     ASSERT_EQ(b.twin->velocity(1), 20000);
     for (int i = 0; i < 100; ++i) {  // the master is gone for a second
       b.clock.advance_to(b.clock.now() + 10 * hal::kNsPerMs);
@@ -169,24 +178,8 @@ TEST(Cia402DriveTwin, SilentMasterStopsTheMotorOnlyWithTheFailSafeObjects) {
 // time it skipped does not count as the master's silence; silence it was awake for still does.
 TEST(Cia402DriveTwin, TimeTheTwinWasNotRunningIsNotTheMastersSilence) {
   Bus b;
-  canopen::SdoClient sdo(b.master, 1);
-  auto write = [&](std::uint16_t index, std::uint8_t sub, std::uint32_t v, std::uint8_t size) {
-    ASSERT_EQ(sdo.write(index, sub, v, size, b.clock.now()), hal::Status::Ok);
-    b.cycle(&sdo);
-    ASSERT_EQ(sdo.state(), canopen::SdoClient::State::Done) << std::hex << index;
-  };
-  write(0x6060, 0, 3, 1);
-  write(0x1016, 1, 0x007F0000u | 150, 4);
-  write(0x1403, 5, 100, 2);
-  write(0x6007, 0, 3, 2);
-  write(0x605A, 0, 6, 2);
-  b.frame(0x000, {0x01, 0x01});
-  canopen::PowerStateMachine psm;
-  for (int i = 0; i < 50; ++i) {
-    b.frame(0x77F, {0x05});
-    b.cycle();
-    b.rpdo(1, psm.next(canopen::decode_statusword(b.statusword), canopen::PowerStateMachine::Target::Enabled), 20000);
-  }
+  drive_with_master(b, /*failsafe=*/true);
+  if (HasFatalFailure()) return;
   ASSERT_EQ(b.twin->velocity(1), 20000);
   // Descheduled for half a second right after the master's last frames: forgiven.
   b.clock.advance_to(b.clock.now() + 500 * hal::kNsPerMs);
