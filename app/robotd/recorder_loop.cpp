@@ -115,6 +115,19 @@ rec::Pose3 pose_of(const Eigen::Isometry3d& T) {
   p.orientation_xyzw[3] = q.w();
   return p;
 }
+
+rec::CameraInfo camera_info_of(const render::CameraIntrinsics& k) {
+  rec::CameraInfo ci;
+  ci.width = static_cast<std::uint32_t>(k.width);
+  ci.height = static_cast<std::uint32_t>(k.height);
+  ci.fx = k.fx;
+  ci.fy = k.fy;
+  ci.cx = k.cx;
+  ci.cy = k.cy;
+  const double d[5] = {k.k1, k.k2, k.p1, k.p2, k.k3};
+  for (int i = 0; i < 5; ++i) ci.d[i] = d[i];
+  return ci;
+}
 }  // namespace
 
 void RecorderLoop::record_calibration(hal::timestamp_ns now) {
@@ -125,31 +138,13 @@ void RecorderLoop::record_calibration(hal::timestamp_ns now) {
     write(run_info_ch_, now);
   }
   if (sim::SimTof* tof = sensors_.tof()) {
-    const render::CameraIntrinsics k = tof->intrinsics();
-    rec::CameraInfo ci;
-    ci.width = static_cast<std::uint32_t>(k.width);
-    ci.height = static_cast<std::uint32_t>(k.height);
-    ci.fx = k.fx;
-    ci.fy = k.fy;
-    ci.cx = k.cx;
-    ci.cy = k.cy;
-    rec::encode_camera_info(buf_, now, "tof_optical", ci);
+    rec::encode_camera_info(buf_, now, "tof_optical", camera_info_of(tof->intrinsics()));
     write(tof_info_, now);
     rec::encode_pose_stamped(buf_, now, "base_link", pose_of(tof->spec().mount.base_to_optical()));
     write(tof_mount_, now);
   }
   if (sim::SimCamera* mono = sensors_.mono()) {
-    const render::CameraIntrinsics k = mono->spec().intrinsics();
-    rec::CameraInfo ci;
-    ci.width = static_cast<std::uint32_t>(k.width);
-    ci.height = static_cast<std::uint32_t>(k.height);
-    ci.fx = k.fx;
-    ci.fy = k.fy;
-    ci.cx = k.cx;
-    ci.cy = k.cy;
-    const double d[5] = {k.k1, k.k2, k.p1, k.p2, k.k3};
-    for (int i = 0; i < 5; ++i) ci.d[i] = d[i];
-    rec::encode_camera_info(buf_, now, "mono_optical", ci);
+    rec::encode_camera_info(buf_, now, "mono_optical", camera_info_of(mono->spec().intrinsics()));
     write(mono_info_, now);
     // The nominal mount: the body's rocking is not part of the calibration.
     rec::encode_pose_stamped(buf_, now, "base_link", pose_of(mono->spec().mount.base_to_optical()));
