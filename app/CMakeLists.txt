@@ -13,9 +13,11 @@ robot_library(robotd_core
           robotd/robot_devices.cpp robotd/device_set.cpp robotd/replay_provider.cpp robotd/pipelines/registry.cpp
           robotd/pipelines/tof_odometry/tof_pipeline_loop.cpp robotd/pipelines/tof_odometry/odometry_fusion_loop.cpp
           robotd/pipelines/tof_odometry/tof_odometry_pipeline.cpp
+          robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.cpp
+          robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.cpp
           robotd/operator_reset_server.cpp robotd/status_writer.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
-       robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::replay_log)
+       robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::estimation_scene robot::replay_log)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOT_WITH_GPIOD=$<BOOL:${ROBOT_WITH_GPIOD}>)
 

@@ -324,6 +324,7 @@ RobotConfig load_robot_config(const std::string& file) {
   {
     ConfigMap m = root.map("estimators");
     cfg.tof_odometry = m.boolean("tof_odometry", cfg.tof_odometry);
+    cfg.scene_reconstruction = m.boolean("scene_reconstruction", cfg.scene_reconstruction);
     m.finish();
   }
   root.finish();

@@ -69,6 +69,7 @@ struct RobotConfig {
   SimSettings sim;
   DriverSettings drivers;    // real drivers (base.driver cia402, imu, safety_io) and HIL
   bool tof_odometry = true;  // estimators.tof_odometry: runs when the robot has a ToF camera and an IMU
+  bool scene_reconstruction = false;  // estimators.scene_reconstruction: runs when the robot has a mono camera
   sim::SensorSpecs sensors;  // simulated sensors (robot file, overridden by the scenario)
   sim::WorldSpec world;      // from the scenario
 };

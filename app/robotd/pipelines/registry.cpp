@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.hpp"
 #include "app/robotd/pipelines/tof_odometry/tof_odometry_pipeline.hpp"
 
 namespace robot::app {
@@ -9,6 +10,8 @@ namespace robot::app {
 const std::vector<PipelineEntry>& pipeline_registry() {
   static const std::vector<PipelineEntry> entries = {
       {"tof_odometry", &tof_odometry_wanted, &make_tof_odometry_pipeline, {"tof_pipeline", "odometry_fusion"}, {"tof_odometry"}},
+      {"scene_reconstruction", &scene_reconstruction_wanted, &make_scene_reconstruction_pipeline, {"scene_reconstruction"},
+       {"scene_reconstruction"}},
   };
   return entries;
 }

@@ -1,0 +1,91 @@
+#include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.hpp"
+
+#include <cmath>
+
+namespace robot::app {
+
+namespace {
+Eigen::Isometry3d planar(const control::Pose2d& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(p.x_m, p.y_m, 0);
+  T.linear() = Eigen::AngleAxisd(p.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return T;
+}
+}  // namespace
+
+SceneReconstructionLoop::SceneReconstructionLoop(hal::CameraDevice& camera, const render::CameraIntrinsics& k,
+                                                 const Eigen::Isometry3d& base_to_optical, const SceneLoopParams& p,
+                                                 WheelFeedQueue& wheels, hal::Mailbox<ObstacleReport>& out)
+    : camera_(camera), p_(p), wheels_(wheels), out_(out) {
+  rec_.configure(p.reconstruction, k, base_to_optical);
+  map_.configure(p.grid);
+  odometry_.configure(p.odometry);
+  odometry_.reset(p.start);
+}
+
+bool SceneReconstructionLoop::base_pose_at(std::int64_t t, Eigen::Isometry3d& T) const {
+  if (ring_n_ == 0) return false;
+  // Newest first: the two readings around t (a frame newer than every reading takes the newest).
+  const std::size_t cap = ring_.size();
+  const Stamped* newer = &ring_[ring_head_];
+  if (t >= newer->t) {
+    T = planar(newer->pose);
+    return true;
+  }
+  for (std::size_t i = 1; i < ring_n_; ++i) {
+    const Stamped& older = ring_[(ring_head_ + cap - i) % cap];
+    if (older.t <= t) {
+      const double f = static_cast<double>(t - older.t) / static_cast<double>(std::max<std::int64_t>(1, newer->t - older.t));
+      control::Pose2d p;
+      p.x_m = older.pose.x_m + f * (newer->pose.x_m - older.pose.x_m);
+      p.y_m = older.pose.y_m + f * (newer->pose.y_m - older.pose.y_m);
+      p.yaw_rad = older.pose.yaw_rad + f * std::remainder(newer->pose.yaw_rad - older.pose.yaw_rad, 2 * M_PI);
+      T = planar(p);
+      return true;
+    }
+    newer = &older;
+  }
+  return false;  // older than the ring: the frame is too late to place
+}
+
+void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
+  hal::WheelState w;
+  while (wheels_.try_pop(w)) {
+    const double dt = last_wheel_ns_ < 0 ? 0.0 : 1e-9 * static_cast<double>(w.timestamp_ns - last_wheel_ns_);
+    last_wheel_ns_ = w.timestamp_ns;
+    const control::OdometryEstimate& e = odometry_.update(w.position_rad[hal::kLeft], w.position_rad[hal::kRight], dt);
+    ring_head_ = (ring_head_ + 1) % ring_.size();
+    ring_[ring_head_] = {w.timestamp_ns, e.pose};
+    if (ring_n_ < ring_.size()) ++ring_n_;
+  }
+  hal::ImagePool::Lease lease;
+  while (camera_.read(lease) == hal::Status::Ok) {
+    const hal::ImageFrame& f = lease.meta();
+    ++frames_;
+    Eigen::Isometry3d T_base;
+    if (f.image.format != hal::PixelFormat::Mono8 || !base_pose_at(f.timestamp_ns, T_base)) {
+      ++no_odometry_;
+      continue;
+    }
+    last_base_ = T_base;
+    const scene::FrameResult r = rec_.step({f.timestamp_ns, f.image.data, f.image.stride_bytes, T_base});
+    for (std::int32_t idx : rec_.newly_converged()) {
+      map_.add_point(rec_.features()[static_cast<std::size_t>(idx)].ekf.position());
+      ++map_points_;
+    }
+    tracked_sum_ += r.tracked;
+    if (!r.healthy) ++unhealthy_;
+    ObstacleReport o;
+    o.timestamp_ns = f.timestamp_ns;
+    o.nearest = map_.nearest_in_corridor(T_base, p_.corridor_half_width_m, p_.look_ahead_m);
+    o.frames = frames_;
+    o.map_points = map_points_;
+    o.tracked = r.tracked;
+    o.healthy = r.healthy;
+    o.mean_tracked = tracked_sum_ / static_cast<double>(frames_);
+    o.unhealthy_frames = unhealthy_;
+    out_.publish(o);
+  }
+}
+
+}  // namespace robot::app

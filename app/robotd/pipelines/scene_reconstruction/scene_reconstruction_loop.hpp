@@ -1,0 +1,72 @@
+#pragma once
+// The scene reconstruction loop: the mono camera's reader. Wheel readings are integrated into an
+// odometry of its own (the nominal geometry, as the control loop's) kept in a short ring, so that
+// each frame gets the base pose at its own timestamp; the frame then goes through the
+// reconstruction, its converged points into the obstacle map (odom frame), and the nearest obstacle
+// in the driving corridor into a mailbox (for the safety supervisor). Frame-driven: polled at twice
+// the frame rate. Everything is allocated in the constructor; step() never allocates.
+#include <array>
+#include <cstdint>
+
+#include "app/robotd/loop_messages.hpp"
+#include "app/runtime/loop_body.hpp"
+#include "control/wheel_odometry.hpp"
+#include "drivers/hal/camera_devices.hpp"
+#include "drivers/hal/mailbox.hpp"
+#include "estimation/scene_reconstruction/obstacle_grid.hpp"
+#include "estimation/scene_reconstruction/scene_reconstructor.hpp"
+
+namespace robot::app {
+
+struct ObstacleReport {
+  std::int64_t timestamp_ns = 0;
+  scene::NearestObstacle nearest;
+  std::uint64_t frames = 0, map_points = 0;
+  int tracked = 0;
+  double mean_tracked = 0;
+  std::uint64_t unhealthy_frames = 0;
+  bool healthy = false;
+};
+
+struct SceneLoopParams {
+  scene::ReconstructionParams reconstruction;
+  scene::ObstacleGridParams grid;
+  control::WheelOdometryParams odometry;
+  control::Pose2d start;
+  double corridor_half_width_m = 0.35;
+  double look_ahead_m = 4.0;
+};
+
+class SceneReconstructionLoop final : public runtime::LoopBody {
+ public:
+  SceneReconstructionLoop(hal::CameraDevice& camera, const render::CameraIntrinsics& k, const Eigen::Isometry3d& base_to_optical,
+                          const SceneLoopParams& p, WheelFeedQueue& wheels, hal::Mailbox<ObstacleReport>& out);
+  void step(hal::timestamp_ns now) noexcept override;
+
+  std::uint64_t frames() const { return frames_; }
+  std::uint64_t frames_without_odometry() const { return no_odometry_; }
+  const scene::ObstacleGrid& map() const { return map_; }
+
+ private:
+  bool base_pose_at(std::int64_t t, Eigen::Isometry3d& T) const;
+
+  hal::CameraDevice& camera_;
+  SceneLoopParams p_;
+  WheelFeedQueue& wheels_;
+  hal::Mailbox<ObstacleReport>& out_;
+  scene::SceneReconstructor rec_;
+  scene::ObstacleGrid map_;
+  control::WheelOdometry odometry_;
+  struct Stamped {
+    std::int64_t t = 0;
+    control::Pose2d pose;
+  };
+  std::array<Stamped, 128> ring_{};  // about a second of wheel readings at 100 Hz
+  std::size_t ring_n_ = 0, ring_head_ = 0;
+  std::int64_t last_wheel_ns_ = -1;
+  std::uint64_t frames_ = 0, no_odometry_ = 0, map_points_ = 0, unhealthy_ = 0;
+  double tracked_sum_ = 0;
+  Eigen::Isometry3d last_base_ = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace robot::app

@@ -1,0 +1,59 @@
+#include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.hpp"
+
+#include <stdexcept>
+
+#include "app/robotd/base_io_loop.hpp"
+
+namespace robot::app {
+
+bool scene_reconstruction_wanted(const RobotConfig& cfg, const DeviceSet& devices) {
+  return cfg.scene_reconstruction && devices.mono.device;
+}
+
+std::unique_ptr<Pipeline> make_scene_reconstruction_pipeline(const PipelineContext& ctx) {
+  return std::make_unique<SceneReconstructionPipeline>(ctx);
+}
+
+SceneReconstructionPipeline::SceneReconstructionPipeline(const PipelineContext& ctx) {
+  const CameraSlot& mono = ctx.devices.mono;
+  SceneLoopParams p;
+  p.odometry.wheel_radius_m = ctx.cfg.base.wheel_radius_m;
+  p.odometry.wheel_separation_m = ctx.cfg.base.wheel_separation_m;
+  const auto& start = ctx.cfg.sim.base.start;
+  p.start = {start.x_m, start.y_m, start.yaw_rad};
+  // The map around the start: 60 m x 12 m at 0.1 m.
+  p.grid.min_x_m = start.x_m - 10;
+  p.grid.min_y_m = start.y_m - 6;
+  p.grid.cols = 600;
+  p.grid.rows = 120;
+  if (!ctx.base_io.add_wheel_feed(&wheel_q_)) throw std::runtime_error("scene_reconstruction: cannot subscribe to the wheels");
+  loop_ = std::make_unique<SceneReconstructionLoop>(*mono.device, mono.calibration.intrinsics, mono.calibration.base_to_optical, p,
+                                                     wheel_q_, obstacles_);
+  // Frame-driven: polled at twice the frame rate, so that a frame waits at most half a period.
+  runner_ = std::make_unique<runtime::LoopRunner>(*loop_, pipeline_loop_config(ctx.cfg, "scene_reconstruction", 2.0 * mono.rate_hz, false));
+}
+
+std::string SceneReconstructionPipeline::attach_recording(PipelineRecording&) {
+  return "scene_reconstruction: recording while the pipeline reads the mono camera is not supported yet (the recorder would "
+         "take half of its frames); run without --record, or set estimators.scene_reconstruction: false";
+}
+
+void SceneReconstructionPipeline::report(JsonWriter& j, const ReportView&) const {
+  ObstacleReport o;
+  if (!obstacles_.read(o) && o.frames == 0) {
+    j.null("scene_reconstruction");
+    return;
+  }
+  j.begin_object("scene_reconstruction");
+  j.value("frames", o.frames);
+  j.value("map_points", o.map_points);
+  j.value("tracked_last_frame", o.tracked);
+  j.value("healthy", o.healthy);
+  j.value("mean_tracked_per_frame", o.mean_tracked);
+  j.value("unhealthy_frames", o.unhealthy_frames);
+  if (o.nearest.found) j.value("nearest_obstacle_m", o.nearest.distance_m);
+  else j.null("nearest_obstacle_m");
+  j.end_object();
+}
+
+}  // namespace robot::app

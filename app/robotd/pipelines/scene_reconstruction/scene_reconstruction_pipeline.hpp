@@ -1,0 +1,33 @@
+#pragma once
+// The scene reconstruction pipeline (estimators.scene_reconstruction): the hybrid monocular
+// reconstruction on every mono camera frame (its own loop, frame-driven) and the obstacle map from
+// its points. Runs when the robot file asks for it and the robot has a mono camera. Reports
+// "scene_reconstruction" (frames, points, the nearest obstacle in the corridor at the end).
+// Not yet: recording (the recorder reads the simulated camera itself, and two readers would split
+// its frames, so robotd refuses to record with this pipeline on) and the safety supervisor's stop.
+#include <memory>
+
+#include "app/robotd/pipelines/pipeline.hpp"
+#include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.hpp"
+
+namespace robot::app {
+
+bool scene_reconstruction_wanted(const RobotConfig& cfg, const DeviceSet& devices);
+std::unique_ptr<Pipeline> make_scene_reconstruction_pipeline(const PipelineContext& ctx);
+
+class SceneReconstructionPipeline final : public Pipeline {
+ public:
+  explicit SceneReconstructionPipeline(const PipelineContext& ctx);
+  std::vector<runtime::LoopRunner*> runners() override { return {runner_.get()}; }
+  std::vector<runtime::LoopRunner*> watched() override { return {runner_.get()}; }
+  std::string attach_recording(PipelineRecording& rec) override;
+  void report(JsonWriter& j, const ReportView& view) const override;
+
+ private:
+  WheelFeedQueue wheel_q_;
+  mutable hal::Mailbox<ObstacleReport> obstacles_;
+  std::unique_ptr<SceneReconstructionLoop> loop_;
+  std::unique_ptr<runtime::LoopRunner> runner_;
+};
+
+}  // namespace robot::app
