@@ -372,7 +372,7 @@ TEST(RobotConfigSemantics, ScenarioSpeedBeyondTheWheelsIsNamedInTheScenario) {
 TEST(RobotConfigSemantics, EveryShippedFileLoads) {
   EXPECT_NO_THROW(load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/hil.yaml"));
   for (const char* name : {"arm", "corridor", "estop", "follow", "patrol", "square", "teach_repeat", "teach_repeat_repeat", "tof_square",
-                           "tof_square_blackout", "tof_square_clean"})
+                           "tof_square_blackout", "tof_square_clean", "corridor_clean"})
     EXPECT_NO_THROW(robot::app::load_sim_config(name)) << name;
 }
 
