@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <map>
 
 #include "app/runtime/alloc_counter.hpp"
@@ -14,7 +13,7 @@
 #include "tests/support/allocation_counting.hpp"
 
 namespace robot::scene {
-namespace detail_test {
+namespace {
 
 using test::base_at;
 
@@ -56,7 +55,6 @@ DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames =
     const FrameResult fr = rec.step(in);
     if (i >= 20) run.allocations_after_warmup += runtime::thread_allocations() - before;
     run.tracked_last = fr.tracked;
-    if (std::getenv("SCENE_DEBUG_ATT") && vibrate && correct_attitude && init == DepthInit::MultiBaseline) std::printf("f%d roll %.4f/%.4f pitch %.4f/%.4f valid %d pairs %d rms %.2f->%.2f tracked %d new %d\n", i, fr.attitude.roll_rad, roll_at(i), fr.attitude.pitch_rad, pitch_at(i), fr.attitude.valid, fr.attitude.pairs, fr.attitude.rms_px_before, fr.attitude.rms_px_after, fr.tracked, fr.new_features);
     for (const SceneFeature& f : rec.features()) {
       if (f.state == FeatureState::Free) continue;
       if (f.born_this_frame) {
@@ -67,12 +65,6 @@ DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames =
       auto it = truth.find(f.id);
       if (it == truth.end() || !(f.born_this_frame || f.updated_this_frame) || f.updates > 20) continue;
       run.err_sum[static_cast<std::size_t>(f.updates)] += (f.ekf.position() - it->second).norm();
-      if (std::getenv("SCENE_DEBUG_PX") && f.updated_this_frame && f.updates == 5) {
-        Eigen::Vector2d tp;
-        rec.rig().project(it->second, T_true, tp);
-        const Eigen::Vector3d pc = T_true.inverse() * it->second;
-        std::printf("feat %u err %.3f m px err %.2f z %.2f born %d born_px %.0f %.0f\n", f.id, (f.ekf.position() - it->second).norm(), (tp - f.px.cast<double>()).norm(), pc.z(), f.born_frame, f.born_px.x(), f.born_px.y());
-      }
       run.err_n[static_cast<std::size_t>(f.updates)] += 1;
     }
   }
@@ -108,16 +100,5 @@ TEST(SceneReconstructor, StepAllocatesNothingAfterWarmUp) {
   EXPECT_EQ(run.allocations_after_warmup, 0u);
 }
 
-}  // namespace detail_test
+}  // namespace
 }  // namespace robot::scene
-namespace robot::scene {
-using namespace detail_test;
-TEST(SceneDebug, NoVibration) {
-  if (!std::getenv("SCENE_DEBUG")) GTEST_SKIP();
-  for (bool vib : {false, true})
-    for (bool corr : {false, true}) {
-      const auto h = drive(DepthInit::MultiBaseline, corr, vib);
-      std::printf("vib %d corr %d: it0 %.3f it1 %.3f it5 %.3f it10 %.3f it20 %.3f  n0 %g n10 %g\n", vib, corr, h.mean(0), h.mean(1), h.mean(5), h.mean(10), h.mean(20), h.err_n[0], h.err_n[10]);
-    }
-}
-}
