@@ -1,6 +1,16 @@
-add_executable(robot main.cpp sim_preview.cpp mcap_info.cpp hil_twins_command.cpp reset_command.cpp rt_check_command.cpp cpu_load.cpp diff_command.cpp)
+# What `robot devices` finds (sysfs, and Aravis's GigE discovery where it is built).
+robot_library(device_discovery SOURCES device_discovery.cpp)
+if(ROBOT_WITH_ARAVIS)
+  target_link_libraries(robot_device_discovery PRIVATE PkgConfig::ROBOT_WITH_ARAVIS_PC)
+  target_compile_definitions(robot_device_discovery PRIVATE ROBOT_WITH_ARAVIS=1)
+else()
+  target_compile_definitions(robot_device_discovery PRIVATE ROBOT_WITH_ARAVIS=0)
+endif()
+
+add_executable(robot main.cpp sim_preview.cpp mcap_info.cpp hil_twins_command.cpp reset_command.cpp rt_check_command.cpp cpu_load.cpp
+                     diff_command.cpp devices_command.cpp)
 robot_set_warnings(robot)
-target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::reconstruct_tools)
+target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::reconstruct_tools robot::device_discovery)
 
 # robot calibrate (app/calibrate/): chessboard calibration with OpenCV calib3d. Only the offline
 # tool links it; robotd never links OpenCV (start-up time).

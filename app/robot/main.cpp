@@ -22,6 +22,7 @@
 #include "app/robot/reset_command.hpp"
 #include "app/robot/rt_check_command.hpp"
 #include "app/robot/diff_command.hpp"
+#include "app/robot/devices_command.hpp"
 #include "app/tof/tof_plot.hpp"
 #if ROBOT_WITH_CALIBRATE
 #include "app/calibrate/calibrate_command.hpp"
@@ -50,6 +51,8 @@ const char* kUsage =
     "  hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
     "                      CiA 402 drive twins in their own process on a CAN bus over a UNIX socket\n"
     "  reset [--socket PATH] operator reset of the running robotd (latched e-stop or drive fault)\n"
+    "  devices [--json]    cameras, ToF camera, serial ports and CAN interfaces on this machine, with\n"
+    "                      the robot-file lines for each\n"
     "  diff A.mcap B.mcap [--channel TOPIC] [--plot OUT.png]\n"
     "                      two recordings compared channel by channel (exit 0 same, 1 different)\n"
     "  rt-check [SCENARIO | --config HIL.yaml] [--seconds S] [--load quiet|busy|both]\n"
@@ -205,6 +208,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "reset") return robot::app::reset_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "rt-check") return robot::app::rt_check_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "diff") return robot::app::diff_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "devices") return robot::app::devices_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "reconstruct") return robot::app::reconstruct_command(argc - 1, argv + 1);
 #if ROBOT_WITH_CALIBRATE
   if (argc > 1 && std::string(argv[1]) == "calibrate") return robot::app::calibrate_command(argc - 1, argv + 1);
