@@ -32,6 +32,7 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 include(RobotOpenCV)
 include(StaticDeps)
+include(SharedData)
 
 option(ROBOT_BUILD_TESTS "Build the test suite" ON)
 option(ROBOT_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
