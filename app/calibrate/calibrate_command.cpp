@@ -183,8 +183,7 @@ int calibrate_command(int argc, char** argv) {
     }
     j.end_object();
     if (json) {
-      std::string s = j.str();
-      for (char& c : s) if (c == '\n') c = ' ';
+      std::string s = j.line();
       std::printf("%s\n", s.c_str());
     }
     return 0;

@@ -193,9 +193,7 @@ std::string kitti_json(const KittiRunResult& r) {
   j.value("median_relative_depth_error", r.median_relative_depth_error);
   j.value("ms_per_frame", r.ms_per_frame).value("mean_tracked_per_frame", r.mean_tracked);
   j.end_object();
-  std::string s = j.str();
-  for (char& c : s)
-    if (c == '\n') c = ' ';
+  std::string s = j.line();
   return s;
 }
 

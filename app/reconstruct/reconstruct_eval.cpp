@@ -248,9 +248,7 @@ std::string ReconstructEval::json() const {
   }
   j.end_array();
   j.end_object();
-  std::string s = j.str();
-  for (char& c : s)
-    if (c == '\n') c = ' ';
+  std::string s = j.line();
   return s;
 }
 

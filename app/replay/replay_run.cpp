@@ -102,9 +102,7 @@ std::string replay_json(const ReplayLog& log, const ReplayResult& r) {
   if (r.odometry_ate_m >= 0) j.value("odometry_ate_m", r.odometry_ate_m); else j.null("odometry_ate_m");
   j.begin_object("final_pose").value("x_m", r.final_x_m).value("y_m", r.final_y_m).value("yaw_rad", r.final_yaw_rad).end_object();
   j.end_object();
-  std::string s = j.str();
-  for (char& c : s)
-    if (c == '\n') c = ' ';
+  std::string s = j.line();
   return s;
 }
 

@@ -6,6 +6,13 @@
 
 namespace robot::app {
 
+std::string JsonWriter::line() const {
+  std::string s = out_;
+  for (char& c : s)
+    if (c == '\n') c = ' ';
+  return s;
+}
+
 std::string format_number(double v) {
   if (!std::isfinite(v)) return "null";
   if (v == 0.0) return "0";  // also folds -0

@@ -24,6 +24,8 @@ class JsonWriter {
 
   // The document; pretty = two-space indentation, one key per line.
   const std::string& str() const { return out_; }
+  // The document on one line (what a `--json` command prints last).
+  std::string line() const;
   static std::string escape(const std::string& s);
 
  private:

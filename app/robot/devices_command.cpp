@@ -47,9 +47,7 @@ int devices_command(int argc, char** argv) {
       j.begin_object().value("kind", f.kind).value("path", f.path).value("detail", f.detail).value("snippet", f.snippet).end_object();
     j.end_array();
     j.end_object();
-    std::string s = j.str();
-    for (char& c : s)
-      if (c == '\n') c = ' ';
+    std::string s = j.line();
     std::printf("%s\n", s.c_str());
     return 0;
   }

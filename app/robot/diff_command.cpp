@@ -122,9 +122,7 @@ int diff_command(int argc, char** argv) {
     for (const std::string& t : d.only_in_b) j.value(nullptr, t);
     j.end_array();
     j.end_object();
-    std::string s = j.str();
-    for (char& ch : s)
-      if (ch == '\n') ch = ' ';
+    std::string s = j.line();
     std::printf("%s\n", s.c_str());
   } else {
     for (const ChannelDiff& c : d.common) {

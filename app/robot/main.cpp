@@ -70,8 +70,7 @@ int check_config(const std::string& file, bool json) {
       j.begin_object().value("file", file).value("valid", true).value("robot", cfg.robot_name)
           .value("driver", cfg.base.driver).value("waypoints", static_cast<std::uint64_t>(cfg.waypoints.size()))
           .value("control_rate_hz", cfg.control_loop.rate_hz).end_object();
-      std::string s = j.str();
-      for (char& c : s) if (c == '\n') c = ' ';
+      std::string s = j.line();
       std::printf("%s\n", s.c_str());
     } else {
       std::printf("%s: ok (robot '%s', base driver '%s', control at %.0f Hz)\n", file.c_str(), cfg.robot_name.c_str(),

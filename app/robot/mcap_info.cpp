@@ -58,9 +58,7 @@ int mcap_info(const std::string& path, bool json) {
       j.value("messages", c.messages).value("rate_hz", std::round(rate * 1000.0) / 1000.0).end_object();
     }
     j.end_array().end_object();
-    std::string out = j.str();
-    for (char& ch : out)
-      if (ch == '\n') ch = ' ';
+    std::string out = j.line();
     std::printf("%s\n", out.c_str());
   } else {
     std::printf("%s: %llu messages in %zu channels, %.3f s .. %.3f s (%.1f s), %llu chunks%s\n", path.c_str(),

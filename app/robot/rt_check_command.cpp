@@ -204,9 +204,7 @@ int rt_check_command(int argc, char** argv) {
     j.end_array();
     j.value("quiet_p99_target", kQuietP99Target).value("loaded_max_target", kLoadedMaxTarget).value("meets_targets", meets);
     j.end_object();
-    std::string s = j.str();
-    for (char& c : s)
-      if (c == '\n') c = ' ';
+    std::string s = j.line();
     std::printf("%s\n", s.c_str());
   } else {
     std::printf("robot rt-check: scenario '%s', control at %.0f Hz, SCHED_FIFO %d%s, %.0f s per phase\n", cfg.scenario.c_str(),

@@ -223,9 +223,7 @@ std::string tof_run_json(const TofRecording& rec, const TofRunResult& r) {
   j.value("ms_per_frame_mean", round_to(r.ms_per_frame_mean, 3));
   j.value("ms_per_frame_p95", round_to(r.ms_per_frame_p95, 3));
   j.end_object();
-  std::string s = j.str();
-  for (char& ch : s)
-    if (ch == '\n') ch = ' ';
+  std::string s = j.line();
   return s;
 }
 
