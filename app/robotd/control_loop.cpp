@@ -43,6 +43,11 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   const bool stale = last_wheel_ns_ < 0 || now - last_wheel_ns_ > wheel_timeout_ns_;
   if (stale && !wheel_stale_ && last_wheel_ns_ >= 0) ++wheel_timeouts_;
   wheel_stale_ = stale;
+  // A glitch holds the robot still and passes; feedback gone for a second (the bus, the drives or
+  // their power lost: the drives' master then has nothing to report, not even its fault) is a
+  // drive fault, latched like any other and reset by the operator once the drives answer again.
+  constexpr hal::duration_ns kFeedbackLost = hal::kNsPerS;
+  feedback_lost_ = last_wheel_ns_ >= 0 && now - last_wheel_ns_ > kFeedbackLost;
 
   bool line_request = false;
   if (inputs_) {
@@ -79,7 +84,7 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
 
   // 3. Guard and actuate.
   safety_.on_command(cmd, now);
-  control::SafetyOutput out = safety_.step(now, estop_, wheel_fault_);
+  control::SafetyOutput out = safety_.step(now, estop_, wheel_fault_ || feedback_lost_);
   const bool latched = out.state == control::SafetyState::EStopLatched || out.state == control::SafetyState::DriveFaultLatched;
   drive_motor_enable(latched);
   if (stale || !enable_switch_ || !motor_enable_) {
@@ -155,12 +160,12 @@ void ControlLoop::handle_resets(hal::timestamp_ns now, bool line_request) noexce
   if (!reset_pending_) return;
   // The drives' answer takes a base I/O cycle or two to come back in the wheel state: keep asking
   // the supervisor until both agree or the second is over.
-  if (safety_.request_reset(estop_, wheel_fault_)) {
+  if (safety_.request_reset(estop_, wheel_fault_ || feedback_lost_)) {
     ++resets_accepted_;
     last_refusal_ = "";
   } else if (now >= reset_deadline_) {
     ++resets_refused_;
-    last_refusal_ = estop_ ? "estop_pressed" : "drive_fault";
+    last_refusal_ = estop_ ? "estop_pressed" : (feedback_lost_ ? "no_wheel_feedback" : "drive_fault");
   } else {
     return;
   }

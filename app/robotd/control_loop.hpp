@@ -73,6 +73,7 @@ class ControlLoop final : public runtime::LoopBody {
   std::uint64_t cycle_ = 0;
   std::uint64_t wheel_timeouts_ = 0;
   bool wheel_stale_ = true;
+  bool feedback_lost_ = false;  // stale beyond kFeedbackLost: a drive fault (latched)
   hal::timestamp_ns mission_done_ns_ = 0;
   hal::SpscQueue<ControlSnapshot, 512>* feed_ = nullptr;
 };

@@ -53,6 +53,7 @@ struct Rig {
     app::apply_scenario(cfg, ROBOT_SOURCE_DIR "/hal_sim/scenarios/square.yaml");
     loop = std::make_unique<app::ControlLoop>(cfg, wheels, commands, snapshots, &inputs, &external);
   }
+  bool feedback = true;  // false: the base has gone silent (bus, drives or their power lost)
   void cycles(int n) {
     for (int i = 0; i < n; ++i) {
       clock.advance_to(clock.now() + 10 * hal::kNsPerMs);
@@ -60,7 +61,7 @@ struct Rig {
       ws.timestamp_ns = clock.now();
       ws.sequence = ++seq;
       ws.fault = drive_fault;
-      wheels.publish(ws);
+      if (feedback) wheels.publish(ws);
       loop->step(clock.now());
       commands.read(cmd);
       snapshots.read(snap);
@@ -120,6 +121,33 @@ TEST(OperatorReset, DriveFaultTravelsToTheDrivesAndClearsWhenTheirFaultHasGone) 
   r.cycles(20);
   EXPECT_EQ(r.snap.resets_accepted, 1u);
   EXPECT_EQ(r.snap.external_resets_done, 2u);
+  EXPECT_TRUE(r.cmd.enable);
+}
+
+TEST(OperatorReset, WheelFeedbackGoneForASecondIsALatchedDriveFaultAGlitchIsNot) {
+  Rig r;
+  r.cycles(100);
+  r.feedback = false;  // a glitch: held still, not latched
+  r.cycles(20);
+  EXPECT_NE(r.snap.safety_state, control::SafetyState::DriveFaultLatched);
+  EXPECT_FALSE(r.cmd.enable);
+  r.feedback = true;
+  r.cycles(20);
+  EXPECT_TRUE(r.cmd.enable);
+  r.feedback = false;  // the bus is gone: nothing, not even a fault, comes back
+  r.cycles(120);
+  EXPECT_EQ(r.snap.safety_state, control::SafetyState::DriveFaultLatched);
+  EXPECT_FALSE(r.inputs.motor);
+  r.external.fetch_add(1);  // `robot reset` while the base is still silent
+  r.cycles(150);
+  EXPECT_EQ(r.snap.resets_refused, 1u);
+  EXPECT_STREQ(r.snap.last_reset_refusal, "no_wheel_feedback");
+  r.feedback = true;  // the drives answer again: the operator's reset is accepted
+  r.cycles(20);
+  EXPECT_EQ(r.snap.safety_state, control::SafetyState::DriveFaultLatched);
+  r.external.fetch_add(1);
+  r.cycles(20);
+  EXPECT_EQ(r.snap.resets_accepted, 1u);
   EXPECT_TRUE(r.cmd.enable);
 }
 
