@@ -148,7 +148,7 @@ void check_consistency(ConfigMap& root, const RobotConfig& cfg, bool scenario) {
   const int b = cfg.base_io_loop.priority;
   const int imu = imu_loop_priority(cfg.base_io_loop);
   const int p = cfg.pipelines.priority;
-  const std::string imu_text = "the IMU loop runs at loops.base_io.priority - 4 = " + std::to_string(imu);
+  const std::string imu_text = "the IMU loop runs at " + std::to_string(imu) + ": loops.base_io.priority - 4, at least 1 (0 when base I/O is 0)";
   check(b > imu, {"loops.base_io.priority"},
         "loops.base_io.priority " + std::to_string(b) + " is not above the pipelines and the IMU loop (" + imu_text +
             "): base I/O must preempt them; use at least 2");

@@ -16,6 +16,7 @@
 #include "app/robot/cpu_load.hpp"
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/sim_config.hpp"
+#include "app/robotd/stop_signals.hpp"
 #include "app/runtime/bare_loop.hpp"
 #include "app/runtime/monotonic_sleep.hpp"
 
@@ -56,7 +57,7 @@ struct Phase {
 };
 
 // One run of the loops with the reference beside them; the load (if any) runs throughout.
-std::string run_phase(const RobotConfig& cfg, double seconds, bool loaded, Phase& out) {
+std::string run_phase(const RobotConfig& cfg, double seconds, bool loaded, const std::atomic<bool>& stop, Phase& out) {
   out.load = loaded ? "busy" : "quiet";
   CpuLoad load;
   if (loaded) out.busy_threads = load.start();
@@ -76,9 +77,8 @@ std::string run_phase(const RobotConfig& cfg, double seconds, bool loaded, Phase
   const runtime::BareLoopSpec spec{cfg.control_loop.rate_hz, cfg.control_loop.priority, cfg.control_loop.cpu};
   const hal::duration_ns half_period = sys.control_runner().config().phase_ns + static_cast<hal::duration_ns>(0.5e9 / spec.rate_hz);
   auto bare = std::make_unique<runtime::BareLoopResult>();
-  std::thread reference([&] { runtime::run_bare_loop(spec, start + half_period, start + hal::from_seconds(seconds), *bare); });
-  const std::atomic<bool> never{false};
-  const RunOutcome outcome = sys.run(never);
+  std::thread reference([&] { runtime::run_bare_loop(spec, start + half_period, start + hal::from_seconds(seconds), *bare, &stop); });
+  const RunOutcome outcome = sys.run(stop);
   reference.join();
   out.control = figures(sys.control_runner());
   out.base_io = figures(sys.base_io_runner());
@@ -161,14 +161,17 @@ int rt_check_command(int argc, char** argv) {
     return 2;
   }
 
+  // SIGINT/SIGTERM end the phase under way; what was measured so far is reported (interrupted).
+  const std::atomic<bool>& stop = install_stop_signals();
   std::vector<Phase> phases;
   for (const bool loaded : {false, true}) {
     if ((loaded && load == "quiet") || (!loaded && load == "busy")) continue;
+    if (stop.load()) break;
     if (!json) std::fprintf(stderr, "robot rt-check: %s, %.0f s ...\n", loaded ? "busy thread on every core" : "quiet", seconds);
     Phase p;
     std::string err;
     try {
-      err = run_phase(cfg, seconds, loaded, p);
+      err = run_phase(cfg, seconds, loaded, stop, p);
     } catch (const std::exception& e) {
       err = e.what();
     }
@@ -188,6 +191,8 @@ int rt_check_command(int argc, char** argv) {
   if (json) {
     JsonWriter j;
     j.begin_object();
+    j.value("robot", cfg.robot_name).value("config", config_file.empty() ? std::string("sim.yaml") : config_file);
+    j.value("hil", cfg.drivers.hil).value("interrupted", stop.load());
     j.value("scenario", cfg.scenario).value("seconds", seconds).value("cpus", static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
     j.value("control_rate_hz", cfg.control_loop.rate_hz).value("control_priority", cfg.control_loop.priority);
     j.value("sched_fifo", fifo);
@@ -207,8 +212,9 @@ int rt_check_command(int argc, char** argv) {
     std::string s = j.line();
     std::printf("%s\n", s.c_str());
   } else {
-    std::printf("robot rt-check: scenario '%s', control at %.0f Hz, SCHED_FIFO %d%s, %.0f s per phase\n", cfg.scenario.c_str(),
-                cfg.control_loop.rate_hz, cfg.control_loop.priority, fifo ? "" : " (REFUSED: normal scheduling, figures mean little)",
+    if (stop.load()) std::printf("robot rt-check: interrupted: the figures cover the time measured\n");
+    std::printf("robot rt-check: robot '%s'%s, scenario '%s', control at %.0f Hz, SCHED_FIFO %d%s, %.0f s per phase\n", cfg.robot_name.c_str(),
+                cfg.drivers.hil ? " (HIL: real drivers on twins)" : "", cfg.scenario.c_str(), cfg.control_loop.rate_hz, cfg.control_loop.priority, fifo ? "" : " (REFUSED: normal scheduling, figures mean little)",
                 seconds);
     for (const Phase& p : phases) {
       std::printf("%s (%d busy threads):\n", p.load.c_str(), p.busy_threads);

@@ -7,7 +7,8 @@
 
 namespace robot::runtime {
 
-void run_bare_loop(const BareLoopSpec& spec, hal::timestamp_ns first_deadline, hal::timestamp_ns end, BareLoopResult& out) noexcept {
+void run_bare_loop(const BareLoopSpec& spec, hal::timestamp_ns first_deadline, hal::timestamp_ns end, BareLoopResult& out,
+                   const std::atomic<bool>* stop) noexcept {
   const SetupResult prio = set_realtime_priority(spec.priority);
   const SetupResult aff = set_cpu_affinity(spec.cpu);
   for (const SetupResult* r : {&prio, &aff}) {
@@ -20,7 +21,7 @@ void run_bare_loop(const BareLoopSpec& spec, hal::timestamp_ns first_deadline, h
   const auto period = static_cast<hal::duration_ns>(1e9 / spec.rate_hz);
   // The same accounting as RealtimeExecutor: a wake-up a period or more late skips the missed
   // deadlines instead of running a burst.
-  for (hal::timestamp_ns deadline = first_deadline; deadline < end; deadline += period) {
+  for (hal::timestamp_ns deadline = first_deadline; deadline < end && !(stop && stop->load(std::memory_order_relaxed)); deadline += period) {
     sleep_until(deadline);
     const hal::duration_ns late = monotonic_now() - deadline;
     if (late >= period) {

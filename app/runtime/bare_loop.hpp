@@ -3,6 +3,7 @@
 // as the real-time executor sets up a loop (priority, CPU, prefaulted stack) and counted the same
 // way. Its lateness is what the kernel and the machine give at that priority; a loop's lateness
 // beyond it is robotd's own doing (its other loops, its locks, its page faults).
+#include <atomic>
 #include <cstdint>
 
 #include "app/runtime/lateness_histogram.hpp"
@@ -24,7 +25,8 @@ struct BareLoopResult {
   char message[160] = {};  // why the priority or CPU was refused, when !setup_ok
 };
 
-// Runs on the calling thread from `first_deadline` until a deadline reaches `end`.
-void run_bare_loop(const BareLoopSpec& spec, hal::timestamp_ns first_deadline, hal::timestamp_ns end, BareLoopResult& out) noexcept;
+// Runs on the calling thread from `first_deadline` until a deadline reaches `end` or `stop` is set.
+void run_bare_loop(const BareLoopSpec& spec, hal::timestamp_ns first_deadline, hal::timestamp_ns end, BareLoopResult& out,
+                   const std::atomic<bool>* stop = nullptr) noexcept;
 
 }  // namespace robot::runtime
