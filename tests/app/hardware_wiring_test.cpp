@@ -11,6 +11,7 @@
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/run_report.hpp"
 #include "tests/support/mini_json.hpp"
+#include "tests/support/config_error.hpp"
 #include "tests/support/run_process.hpp"
 
 using namespace robot;
@@ -30,14 +31,6 @@ std::string hardware_file(const std::string& edit_from = "", const std::string& 
   return path;
 }
 
-std::string config_error(const std::string& path) {
-  try {
-    app::load_robot_config(path);
-  } catch (const app::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 }  // namespace
 
 TEST(HardwareWiring, NoSimulatorLoopRunsAndTheReportSaysThereIsNoGroundTruth) {
@@ -69,7 +62,7 @@ TEST(HardwareWiring, RealDrivesWithoutASafetySectionAreRefusedNamingTheKey) {
   std::string cfg = test::read_file(path);
   cfg = cfg.substr(0, cfg.find("unused_io:")) + cfg.substr(cfg.find("limits:"));
   test::write_file(path, cfg);
-  const std::string err = config_error(path);
+  const std::string err = test::config_error_of(path);
   EXPECT_NE(err.find("safety_io: required with base.driver cia402"), std::string::npos) << err;
   const auto p = test::run_args({ROBOT_BIN, "check-config", path});
   EXPECT_EQ(p.exit_code, 2);
@@ -78,8 +71,8 @@ TEST(HardwareWiring, RealDrivesWithoutASafetySectionAreRefusedNamingTheKey) {
 }
 
 TEST(HardwareWiring, SimulatedSafetyLinesOrSensorsOnRealDrivesAreRefused) {
-  EXPECT_NE(config_error(hardware_file("  driver: gpio\n", "  driver: sim\n")).find("safety_io.driver: must be gpio"), std::string::npos);
-  const std::string imu = config_error(hardware_file("  imu:             # Xsens MTi\n    enabled: false", "  imu:             # Xsens MTi\n    enabled: true"));
+  EXPECT_NE(test::config_error_of(hardware_file("  driver: gpio\n", "  driver: sim\n")).find("safety_io.driver: must be gpio"), std::string::npos);
+  const std::string imu = test::config_error_of(hardware_file("  imu:             # Xsens MTi\n    enabled: false", "  imu:             # Xsens MTi\n    enabled: true"));
   EXPECT_NE(imu.find("sensors.imu.enabled: a simulated imu on a robot with real drives"), std::string::npos) << imu;
 }
 

@@ -6,6 +6,7 @@
 
 #include "app/config/config_error.hpp"
 #include "app/config/robot_config.hpp"
+#include "tests/support/config_error.hpp"
 #include "tests/support/run_process.hpp"
 
 using namespace robot;
@@ -31,14 +32,6 @@ std::string imu_file(const std::string& rate, const std::string& protocol, const
   return path;
 }
 
-std::string error_of(const std::string& path) {
-  try {
-    app::load_robot_config(path);
-  } catch (const app::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 }  // namespace
 
 TEST(ImuConfig, FrameFormatAndOrientationRateReachTheDriver) {
@@ -52,10 +45,10 @@ TEST(ImuConfig, FrameFormatAndOrientationRateReachTheDriver) {
 }
 
 TEST(ImuConfig, WhatTheDeviceCannotDoIsRefusedNamingTheKey) {
-  EXPECT_NE(error_of(imu_file("30", "mtdata2", "enu")).find("rate_hz"), std::string::npos);
-  EXPECT_NE(error_of(imu_file("100", "mtdata2", "enu", "float32", "200")).find("orientation_rate_hz"), std::string::npos);
-  EXPECT_NE(error_of(imu_file("100", "legacy_mtdata", "enu")).find("coordinates"), std::string::npos);
-  EXPECT_NE(error_of(imu_file("100", "legacy_mtdata", "ned", "float64")).find("number_format"), std::string::npos);
-  EXPECT_NE(error_of(imu_file("100", "mtdata2", "up")).find("coordinates"), std::string::npos);
-  EXPECT_EQ(error_of(imu_file("10", "legacy_mtdata", "ned")), "");  // 10 Hz: period 1152, skip factor 9
+  EXPECT_NE(test::config_error_of(imu_file("30", "mtdata2", "enu")).find("rate_hz"), std::string::npos);
+  EXPECT_NE(test::config_error_of(imu_file("100", "mtdata2", "enu", "float32", "200")).find("orientation_rate_hz"), std::string::npos);
+  EXPECT_NE(test::config_error_of(imu_file("100", "legacy_mtdata", "enu")).find("coordinates"), std::string::npos);
+  EXPECT_NE(test::config_error_of(imu_file("100", "legacy_mtdata", "ned", "float64")).find("number_format"), std::string::npos);
+  EXPECT_NE(test::config_error_of(imu_file("100", "mtdata2", "up")).find("coordinates"), std::string::npos);
+  EXPECT_EQ(test::config_error_of(imu_file("10", "legacy_mtdata", "ned")), "");  // 10 Hz: period 1152, skip factor 9
 }

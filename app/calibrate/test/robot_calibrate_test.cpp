@@ -15,7 +15,8 @@ bool have_samples() { return std::filesystem::exists(kData + "/left01.jpg") && s
 }  // namespace
 
 TEST(RobotCalibrate, LeftCameraFromOpenCvSamples) {
-  if (!have_samples()) GTEST_SKIP() << "needs opencv-doc's sample images in " << kData;
+  // scripts/dev setup installs opencv-doc: a missing sample is a broken set-up, not a skip.
+  ASSERT_TRUE(have_samples()) << "needs opencv-doc's sample images in " << kData << " (./scripts/dev setup)";
   const std::string dir = test::make_temp_dir("calib");
   const auto r = test::run_args({ROBOT_BIN, "calibrate", "--images", kData + "/left*.jpg", "--board", "9x6", "--square", "0.025",
                                  "--out", dir + "/left.yaml", "--json"});
@@ -35,7 +36,8 @@ TEST(RobotCalibrate, LeftCameraFromOpenCvSamples) {
 }
 
 TEST(RobotCalibrate, StereoPairGivesBaseline) {
-  if (!have_samples()) GTEST_SKIP() << "needs opencv-doc's sample images in " << kData;
+  // scripts/dev setup installs opencv-doc: a missing sample is a broken set-up, not a skip.
+  ASSERT_TRUE(have_samples()) << "needs opencv-doc's sample images in " << kData << " (./scripts/dev setup)";
   const std::string dir = test::make_temp_dir("calib");
   const auto r = test::run_args({ROBOT_BIN, "calibrate", "--images", kData + "/left*.jpg", "--right", kData + "/right*.jpg", "--board",
                                  "9x6", "--square", "0.025", "--out", dir + "/stereo.yaml", "--json"});
@@ -49,7 +51,8 @@ TEST(RobotCalibrate, StereoPairGivesBaseline) {
 }
 
 TEST(RobotCalibrate, FolderWithoutABoardExits2) {
-  if (!have_samples()) GTEST_SKIP() << "needs opencv-doc's sample images in " << kData;
+  // scripts/dev setup installs opencv-doc: a missing sample is a broken set-up, not a skip.
+  ASSERT_TRUE(have_samples()) << "needs opencv-doc's sample images in " << kData << " (./scripts/dev setup)";
   const auto r = test::run_args({ROBOT_BIN, "calibrate", "--images", kData + "/box*.png", "--board", "9x6", "--square", "0.025", "--json"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no 9x6 chessboard"), std::string::npos) << r.err;
@@ -59,7 +62,8 @@ TEST(RobotCalibrate, FolderWithoutABoardExits2) {
 }
 
 TEST(RobotCalibrate, TruncatedImageIsNamed) {
-  if (!have_samples()) GTEST_SKIP() << "needs opencv-doc's sample images in " << kData;
+  // scripts/dev setup installs opencv-doc: a missing sample is a broken set-up, not a skip.
+  ASSERT_TRUE(have_samples()) << "needs opencv-doc's sample images in " << kData << " (./scripts/dev setup)";
   const std::string dir = test::make_temp_dir("calib");
   const std::string whole = test::read_file(kData + "/left01.jpg");
   test::write_file(dir + "/cut.jpg", whole.substr(0, whole.size() / 2));

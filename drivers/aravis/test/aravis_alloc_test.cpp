@@ -13,7 +13,8 @@ using drivers::aravis::AravisCamera;
 
 TEST(AravisAllocations, SteadyStatePollAndReadAllocateNothing) {
   ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
-  if (test::find_fake_gv_camera().empty()) GTEST_SKIP() << "needs arv-fake-gv-camera-0.8 (aravis-tools)";
+  // scripts/dev setup installs aravis-tools: a missing fake camera is a broken set-up, not a skip.
+  ASSERT_FALSE(test::find_fake_gv_camera().empty()) << "needs arv-fake-gv-camera-0.8 (aravis-tools, ./scripts/dev setup)";
   test::FakeGvCamera fake(test::make_temp_dir("arvalloc") + "/fake.log");
   ASSERT_TRUE(fake.start());
   drivers::aravis::AravisParams p;

@@ -69,7 +69,8 @@ Streamed read_frames(AravisCamera& cam, int n, double timeout_s, std::int64_t& l
 }  // namespace
 
 TEST(AravisFakeCamera, StreamsThenReconnectsAfterTheCameraDiesAndReturns) {
-  if (test::find_fake_gv_camera().empty()) GTEST_SKIP() << "needs arv-fake-gv-camera-0.8 (aravis-tools)";
+  // scripts/dev setup installs aravis-tools: a missing fake camera is a broken set-up, not a skip.
+  ASSERT_FALSE(test::find_fake_gv_camera().empty()) << "needs arv-fake-gv-camera-0.8 (aravis-tools, ./scripts/dev setup)";
   const std::string dir = test::make_temp_dir("arvfake");
   test::FakeGvCamera fake(dir + "/fake1.log");
   ASSERT_TRUE(fake.start());
