@@ -42,9 +42,9 @@ ReplayProvider::ReplayProvider(const ReplayRecording& recording, const RobotConf
   truth_loop_ = std::make_unique<ReplayTruthLoop>(recording.log().truth, truth_, recorder_truth_);
 }
 
-void ReplayProvider::fill(DeviceSet& d) const {
+void ReplayProvider::fill(DeviceSet& d) {
   const bool same_robot = recording_.has_run_info() && recording_.run_info().simulated;
-  d.base = const_cast<ReplayBaseDevice*>(&base_);
+  d.base = &base_;
   d.imu = {};
   if (imu_) {
     d.imu.device = imu_.get();

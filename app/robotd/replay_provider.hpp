@@ -22,7 +22,7 @@ class ReplayProvider {
  public:
   ReplayProvider(const ReplayRecording& recording, const RobotConfig& cfg, const hal::Clock& clock);
   // Puts the recorded devices into their slots (the base, the IMU and the ToF camera when recorded).
-  void fill(DeviceSet& devices) const;
+  void fill(DeviceSet& devices);
   // configure + activate; empty string or what failed.
   std::string start();
   bool has_truth() const { return !recording_.log().truth.empty(); }
