@@ -31,6 +31,8 @@ class UnicycleController {
 
   BodyVelocity go_to_goal(const Pose2d& pose, double goal_x_m, double goal_y_m, double dt_s);
   BodyVelocity follow_target(double range_m, double bearing_rad, double desired_range_m, double dt_s);
+  // A velocity wished by a behaviour (a pipeline's steering), shaped by the same limits.
+  BodyVelocity track(const BodyVelocity& wish, double dt_s) { return shape(wish, dt_s, -1.0); }
   // A commanded stop that still respects the deceleration limits.
   BodyVelocity stop(double dt_s) { return shape({0, 0}, dt_s, -1.0); }
 

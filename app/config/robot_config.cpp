@@ -295,6 +295,12 @@ RobotConfig load_robot_config(const std::string& file) {
     m.finish();
   }
   {
+    // A pipeline that steers (person following, teach and repeat) must refresh its command this often.
+    ConfigMap m = root.map("steering");
+    cfg.steering_timeout_s = m.number("timeout_s", cfg.steering_timeout_s, 0.02, 5);
+    m.finish();
+  }
+  {
     ConfigMap m = root.map("odometry");
     cfg.odometry.slip_variance_per_m = m.number("slip_variance_per_m", cfg.odometry.slip_variance_per_m, 0, 1);
     m.finish();

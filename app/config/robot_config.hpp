@@ -55,6 +55,7 @@ struct RobotConfig {
   control::UnicycleGains gains;
   control::UnicycleLimits limits;
   control::SafetyLimits safety;
+  double steering_timeout_s = 0.5;  // steering.timeout_s: a pipeline's command older than this stops the robot
   control::MissionParams mission;
   std::vector<control::Waypoint> waypoints;
   control::WheelOdometryParams odometry;

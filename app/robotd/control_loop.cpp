@@ -7,7 +7,8 @@ namespace robot::app {
 
 ControlLoop::ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& wheels_in,
                          hal::Mailbox<hal::BaseCommand>& commands_out, hal::Mailbox<ControlSnapshot>& snapshot_out,
-                         hal::DigitalInputDevice* inputs, const std::atomic<std::uint32_t>* external_resets)
+                         hal::DigitalInputDevice* inputs, const std::atomic<std::uint32_t>* external_resets,
+                         SteeringClaim* steering)
     : period_s_(1.0 / cfg.control_loop.rate_hz),
       // Five base I/O periods without a reading: the feedback is stale and the robot must stop.
       wheel_timeout_ns_(5 * hal::period_from_rate_hz(cfg.base_io_loop.rate_hz)),
@@ -16,7 +17,9 @@ ControlLoop::ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& 
       snapshot_out_(snapshot_out),
       inputs_(inputs),
       external_resets_(external_resets),
-      kinematics_(cfg.base.wheel_radius_m, cfg.base.wheel_separation_m, cfg.base.max_wheel_rate_radps) {
+      kinematics_(cfg.base.wheel_radius_m, cfg.base.wheel_separation_m, cfg.base.max_wheel_rate_radps),
+      steering_(steering),
+      steering_timeout_ns_(hal::from_seconds(cfg.steering_timeout_s)) {
   odometry_.configure(cfg.odometry);
   const auto& start = cfg.sim.base.start;
   odometry_.reset({start.x_m, start.y_m, start.yaw_rad});
@@ -74,7 +77,10 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   // 2. Decide.
   const control::OdometryEstimate& od = odometry_.estimate();
   control::BodyVelocity cmd;
-  if (!stale && mission_.step(od.pose)) {
+  if (steering_ && steering_->claimed()) {
+    cmd = steer(now, stale);
+    if (steering_cmd_.done && mission_done_ns_ == 0) mission_done_ns_ = now;
+  } else if (!stale && mission_.step(od.pose)) {
     const control::Waypoint& g = mission_.goal();
     cmd = controller_.go_to_goal(od.pose, g.x_m, g.y_m, period_s_);
   } else {
@@ -122,7 +128,10 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   snap.safety = safety_.counters();
   snap.waypoint_index = static_cast<std::uint32_t>(mission_.reached());
   snap.waypoints_total = static_cast<std::uint32_t>(mission_.size());
-  snap.mission_done = mission_.done();
+  snap.mission_done = steering_ && steering_->claimed() ? steering_cmd_.done : mission_.done();
+  snap.steering_fresh = steering_fresh_;
+  snap.steering_timeouts = steering_timeouts_;
+  snap.steering_rejected = steering_rejected_;
   snap.mission_done_ns = mission_done_ns_;
   snap.wheel_feedback_timeouts = wheel_timeouts_;
   snap.odometry_rejected_steps = odometry_.rejected_steps();
@@ -138,6 +147,19 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   snap.estop_speed_mps = estop_speed_mps_;
   snapshot_out_.publish(snap);
   if (feed_) feed_->try_push(snap);
+}
+
+control::BodyVelocity ControlLoop::steer(hal::timestamp_ns now, bool stale) noexcept {
+  const bool got = steering_->mailbox().read(steering_cmd_);
+  const SteeringCommand& sc = steering_cmd_;
+  // A command stamped in the future is as untrustworthy as an old one (a clock mix-up upstream).
+  const bool fresh = sc.timestamp_ns > 0 && now - sc.timestamp_ns <= steering_timeout_ns_ && sc.timestamp_ns <= now + steering_timeout_ns_;
+  if (steering_fresh_ && !fresh) ++steering_timeouts_;
+  steering_fresh_ = fresh;
+  const bool finite = std::isfinite(sc.linear_mps) && std::isfinite(sc.angular_radps);
+  if (got && !finite) ++steering_rejected_;
+  if (stale || !fresh || sc.hold || !finite) return controller_.stop(period_s_);
+  return controller_.track({sc.linear_mps, sc.angular_radps}, period_s_);
 }
 
 void ControlLoop::handle_resets(hal::timestamp_ns now, bool line_request) noexcept {

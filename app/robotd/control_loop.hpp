@@ -1,6 +1,6 @@
 #pragma once
-// The control loop body: wheel odometry -> waypoint mission -> unicycle controller -> safety
-// supervisor -> diff-drive kinematics -> base command. Everything is allocated in the constructor.
+// The control loop body: wheel odometry -> waypoint mission (or the steering pipeline's command)
+// -> unicycle controller -> safety supervisor -> diff-drive kinematics -> base command. Everything is allocated in the constructor.
 // It owns the operator reset: a rising edge of the reset button or of the enable switch, or an
 // external request (`robot reset`, SIGUSR1) asks the drives to clear their latched faults and the
 // supervisor to clear its latch, each only if its cause has gone (tried for a second, then refused).
@@ -11,6 +11,7 @@
 
 #include "app/config/robot_config.hpp"
 #include "app/robotd/loop_messages.hpp"
+#include "app/robotd/steering.hpp"
 #include "app/runtime/loop_body.hpp"
 #include "control/diff_drive_kinematics.hpp"
 #include "control/safety_supervisor.hpp"
@@ -29,7 +30,8 @@ class ControlLoop final : public runtime::LoopBody {
  public:
   ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& wheels_in,
               hal::Mailbox<hal::BaseCommand>& commands_out, hal::Mailbox<ControlSnapshot>& snapshot_out,
-              hal::DigitalInputDevice* inputs, const std::atomic<std::uint32_t>* external_resets = nullptr);
+              hal::DigitalInputDevice* inputs, const std::atomic<std::uint32_t>* external_resets = nullptr,
+              SteeringClaim* steering = nullptr);
   void step(hal::timestamp_ns now) noexcept override;
 
   const control::WheelOdometry& odometry() const { return odometry_; }
@@ -40,6 +42,7 @@ class ControlLoop final : public runtime::LoopBody {
  private:
   void handle_resets(hal::timestamp_ns now, bool line_request) noexcept;
   void drive_motor_enable(bool latched) noexcept;
+  control::BodyVelocity steer(hal::timestamp_ns now, bool stale) noexcept;
   double period_s_;
   hal::duration_ns wheel_timeout_ns_;
   hal::Mailbox<hal::WheelState>& wheels_in_;
@@ -76,6 +79,13 @@ class ControlLoop final : public runtime::LoopBody {
   bool feedback_lost_ = false;  // stale beyond kFeedbackLost: a drive fault (latched)
   hal::timestamp_ns mission_done_ns_ = 0;
   hal::SpscQueue<ControlSnapshot, 512>* feed_ = nullptr;
+
+  // Steering by a pipeline (when one claimed it at start-up).
+  SteeringClaim* steering_;
+  hal::duration_ns steering_timeout_ns_;
+  SteeringCommand steering_cmd_{};
+  bool steering_fresh_ = false;
+  std::uint64_t steering_timeouts_ = 0, steering_rejected_ = 0;
 };
 
 }  // namespace robot::app

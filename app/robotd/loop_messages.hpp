@@ -33,6 +33,9 @@ struct ControlSnapshot {
   std::uint32_t waypoints_total = 0;
   bool mission_done = false;
   hal::timestamp_ns mission_done_ns = 0;
+  // A pipeline's steering (when one steers): its command arriving in time, timeouts, rejected ones.
+  bool steering_fresh = false;
+  std::uint64_t steering_timeouts = 0, steering_rejected = 0;
   std::uint64_t wheel_feedback_timeouts = 0;
   std::uint64_t odometry_rejected_steps = 0;
   // Operator resets (reset input, `robot reset`, SIGUSR1) and the motor-enable output.

@@ -123,6 +123,10 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
     j.value("time_s", round_to(hal::to_seconds(snap.mission_done_ns - sys.control_runner().stats().first_cycle_ns), 6));
   else
     j.null("time_s");
+  // Who steered: "waypoints" (the mission) or the pipeline that claimed the steering.
+  j.value("steered_by", sys.steering().claimed() ? sys.steering().owner() : std::string("waypoints"));
+  j.value("steering_timeouts", snap.steering_timeouts);
+  j.value("steering_rejected", snap.steering_rejected);
   j.end_object();
 
   loop_section(j, "control_loop", sys.control_runner(), sys.options().mode);

@@ -11,6 +11,7 @@
 #include "app/recording/ros_messages.hpp"
 #include "app/report/json_writer.hpp"
 #include "app/robotd/device_set.hpp"
+#include "app/robotd/steering.hpp"
 #include "app/runtime/loop_runner.hpp"
 #include "hal_sim/sim_world.hpp"
 
@@ -25,6 +26,7 @@ struct PipelineContext {
   const DeviceSet& devices;
   ImuLoop* imu_loop;    // subscribe to IMU samples (null when the robot has no IMU)
   BaseIoLoop& base_io;  // subscribe to wheel readings
+  SteeringClaim& steering;  // a pipeline that drives the robot claims it (steering.hpp)
 };
 
 // The recorder's side of a pipeline's recorded channels (it owns the MCAP file and its buffer).
