@@ -78,3 +78,7 @@ robot_library(reconstruct_tools
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(reconstruct/test)
 endif()
+# Articulated tracking offline (`robot track-arm`): a recording's arm model, truth and images.
+robot_library(track_arm_tools
+  SOURCES track_arm/arm_recording.cpp track_arm/track_arm_outputs.cpp track_arm/track_arm_command.cpp
+  DEPS robot::recording robot::report robot::config robot::estimation_articulated)

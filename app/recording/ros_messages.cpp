@@ -59,6 +59,8 @@ const RosSchema kRunInfoSchema{"robotd_msgs/msg/RunInfo",
                                "# What robotd ran: enough for a replay to rebuild the same robot.\n"
                                "std_msgs/Header header\nstring robot\nstring scenario\nuint64 seed\nbool simulated\n" ROBOT_HEADER_DEPS};
 
+const RosSchema kStringSchema{"std_msgs/msg/String", "string data\n"};
+
 namespace {
 void header(CdrWriter& w, std::int64_t stamp_ns, const char* frame) {
   w.stamp(stamp_ns);
@@ -166,6 +168,16 @@ bool decode_run_info(const std::uint8_t* data, std::size_t n, std::int64_t& stam
     return false;
   info.simulated = simulated == 1;
   return r.ok() && simulated <= 1 && r.left() < 4;
+}
+
+void encode_string(std::vector<std::uint8_t>& out, const std::string& text) {
+  CdrWriter w(out);
+  w.str(text);
+}
+
+bool decode_string(const std::uint8_t* data, std::size_t n, std::string& text) {
+  CdrReader r(data, n);
+  return r.str(text) && r.ok() && r.left() < 4;
 }
 
 bool decode_joint_state(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::vector<double>& position,

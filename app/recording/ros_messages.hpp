@@ -24,6 +24,7 @@ extern const RosSchema kJointStateSchema;   // sensor_msgs/msg/JointState
 extern const RosSchema kBaseCommandSchema;  // robotd_msgs/msg/BaseCommand
 extern const RosSchema kCameraInfoSchema;   // sensor_msgs/msg/CameraInfo
 extern const RosSchema kRunInfoSchema;      // robotd_msgs/msg/RunInfo
+extern const RosSchema kStringSchema;       // std_msgs/msg/String
 
 struct Pose3 {
   double position[3] = {0, 0, 0};
@@ -75,6 +76,10 @@ struct RunInfo {
 };
 void encode_run_info(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const RunInfo& info);
 bool decode_run_info(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, RunInfo& info);
+
+// A text document (e.g. a model in YAML) as std_msgs/String.
+void encode_string(std::vector<std::uint8_t>& out, const std::string& text);
+bool decode_string(const std::uint8_t* data, std::size_t n, std::string& text);
 
 Pose3 planar_pose(double x, double y, double yaw);
 

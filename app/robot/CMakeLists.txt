@@ -10,7 +10,8 @@ endif()
 add_executable(robot main.cpp sim_preview.cpp mcap_info.cpp hil_twins_command.cpp reset_command.cpp rt_check_command.cpp cpu_load.cpp
                      diff_command.cpp devices_command.cpp)
 robot_set_warnings(robot)
-target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::reconstruct_tools robot::device_discovery)
+target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::reconstruct_tools robot::device_discovery
+                      robot::track_arm_tools)
 
 # robot calibrate (app/calibrate/): chessboard calibration with OpenCV calib3d. Only the offline
 # tool links it; robotd never links OpenCV (start-up time).

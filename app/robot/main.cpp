@@ -18,6 +18,7 @@
 #include "app/robotd/sim_config.hpp"
 #include "app/tof/tof_odometry_run.hpp"
 #include "app/reconstruct/reconstruct_command.hpp"
+#include "app/track_arm/track_arm_command.hpp"
 #include "app/robot/hil_twins_command.hpp"
 #include "app/robot/reset_command.hpp"
 #include "app/robot/rt_check_command.hpp"
@@ -48,6 +49,10 @@ const char* kUsage =
     "  reconstruct --images DIR --poses FILE --calib FILE [--cloud POINTS.ply]\n"
     "                      hybrid monocular scene reconstruction and obstacle map on the mono camera,\n"
     "                      beside its baselines and OpenCV's pyramidal LK; or on a KITTI-format folder\n"
+    "  track-arm FILE.mcap --arm N [--model FILE] [--link-length-error F] [--initial-error-deg D]\n"
+    "            [--plot P.png] [--out DIR]\n"
+    "                      model-based tracking of a recorded arm's joint angles (EKF, rendered\n"
+    "                      templates, SSD search, occlusion) against the recorded truth\n"
     "  hil-twins --socket PATH [--nodes 1,2] [--log FILE.csv] [--seconds S]\n"
     "                      CiA 402 drive twins in their own process on a CAN bus over a UNIX socket\n"
     "  reset [--socket PATH] operator reset of the running robotd (latched e-stop or drive fault)\n"
@@ -209,6 +214,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "diff") return robot::app::diff_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "devices") return robot::app::devices_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "reconstruct") return robot::app::reconstruct_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "track-arm") return robot::app::track_arm_command(argc - 1, argv + 1);
 #if ROBOT_WITH_CALIBRATE
   if (argc > 1 && std::string(argv[1]) == "calibrate") return robot::app::calibrate_command(argc - 1, argv + 1);
 #endif

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "app/config/arm_model_yaml.hpp"
 #include "app/recording/ros_messages.hpp"
 
 namespace robot::app {
@@ -60,8 +61,11 @@ RecorderLoop::RecorderLoop(rec::McapWriter& writer, SimSensorSuite& sensors, Whe
   gt_odom_ = channel(writer, rec::kOdometrySchema, "/ground_truth/odom");
   for (std::size_t i = 0; i < sensors.actors().people(); ++i)
     people_ch_.push_back(channel(writer, rec::kOdometrySchema, "/ground_truth/people/" + std::to_string(i)));
-  for (std::size_t i = 0; i < sensors.actors().arms(); ++i)
+  for (std::size_t i = 0; i < sensors.actors().arms(); ++i) {
     arm_ch_.push_back(channel(writer, rec::kJointStateSchema, "/ground_truth/arms/" + std::to_string(i) + "/joints"));
+    // The arm's model as the scenario defines it, seen by the mono camera (once, with its first frame).
+    if (sensors.mono()) arm_model_ch_.push_back(channel(writer, rec::kStringSchema, "/ground_truth/arms/" + std::to_string(i) + "/model"));
+  }
   for (int j = 0; j < 8; ++j) arm_joint_names_.push_back("joint" + std::to_string(j));
   seq_.assign(256, 0);
 }
@@ -87,7 +91,42 @@ void RecorderLoop::record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uin
     rec::encode_image(buf_, f.timestamp_ns, frame, f.image.width, f.image.height, "mono8", f.image.stride_bytes, f.image.data);
     write(ch, f.timestamp_ns);
   }
-  record_poses(cam->truth_out(), pose_ch);
+  if (cam != sensors_.mono() || arm_ch_.empty()) {
+    record_poses(cam->truth_out(), pose_ch);
+    return;
+  }
+  // With arms in view, their joint angles are recorded at each frame's exposure, where a tracker
+  // compares its estimate.
+  sim::SensorTruth t;
+  while (cam->truth_out().try_pop(t)) {
+    rec::encode_pose_stamped(buf_, t.timestamp_ns, "world", pose_of(t));
+    write(pose_ch, t.timestamp_ns);
+    record_arms(t);
+  }
+}
+
+void RecorderLoop::record_arms(const sim::SensorTruth& cam_pose) {
+  if (!arm_models_written_) {
+    arm_models_written_ = true;
+    Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
+    T_world_cam.translation() = Eigen::Vector3d(cam_pose.position_m[0], cam_pose.position_m[1], cam_pose.position_m[2]);
+    T_world_cam.linear() = Eigen::Quaterniond(cam_pose.orientation_xyzw[3], cam_pose.orientation_xyzw[0], cam_pose.orientation_xyzw[1],
+                                              cam_pose.orientation_xyzw[2]).normalized().toRotationMatrix();
+    for (std::size_t i = 0; i < arm_model_ch_.size(); ++i) {
+      articulated::ArmModel m = sensors_.actors().arm_model(i);
+      m.camera = sensors_.mono()->spec().intrinsics();
+      m.T_world_cam = T_world_cam;
+      rec::encode_string(buf_, arm_model_to_yaml(m));
+      write(arm_model_ch_[i], cam_pose.timestamp_ns);
+    }
+  }
+  const double t = sensors_.context().scenario_time_s(cam_pose.timestamp_ns);
+  for (std::size_t i = 0; i < arm_ch_.size(); ++i) {
+    const sim::ArmState a = sensors_.actors().arm(i, t);
+    std::vector<std::string> names(arm_joint_names_.begin(), arm_joint_names_.begin() + a.joints);
+    rec::encode_joint_state(buf_, cam_pose.timestamp_ns, names, a.joint_rad.data(), nullptr, static_cast<std::size_t>(a.joints));
+    write(arm_ch_[i], cam_pose.timestamp_ns);
+  }
 }
 
 void RecorderLoop::record_stereo() {
@@ -242,7 +281,7 @@ void RecorderLoop::step(hal::timestamp_ns now) noexcept {
       rec::encode_odometry(buf_, now, "world", "person", rec::planar_pose(p.x_m, p.y_m, p.yaw_rad), lin, ang, zero);
       write(people_ch_[i], now);
     }
-    for (std::size_t i = 0; i < arm_ch_.size(); ++i) {
+    for (std::size_t i = 0; i < arm_ch_.size() && !sensors_.mono(); ++i) {
       const sim::ArmState a = sensors_.actors().arm(i, t);
       std::vector<std::string> names(arm_joint_names_.begin(), arm_joint_names_.begin() + a.joints);
       rec::encode_joint_state(buf_, now, names, a.joint_rad.data(), nullptr, static_cast<std::size_t>(a.joints));

@@ -51,6 +51,7 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   std::uint16_t channel(recording::McapWriter& w, const recording::RosSchema& s, const std::string& topic);
   void record_poses(hal::SpscQueue<sim::SensorTruth, 64>& poses, std::uint16_t ch);
   void record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame);
+  void record_arms(const sim::SensorTruth& cam_pose);
   void record_stereo();
   void record_tof();
   void record_calibration(hal::timestamp_ns now);
@@ -78,7 +79,8 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   std::vector<RecordSource*> sources_;
   recording::RunInfo run_info_;
   std::uint16_t run_info_ch_ = 0;
-  std::vector<std::uint16_t> people_ch_, arm_ch_;
+  std::vector<std::uint16_t> people_ch_, arm_ch_, arm_model_ch_;
+  bool arm_models_written_ = false;
 };
 
 // Opens the writer for a robotd recording (schemas, channels) and returns an empty string or the error.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hal_sim/world/arm_models.hpp"
 #include "hal_sim/world/world_builder.hpp"
 
 namespace robot::sim {
@@ -12,9 +13,10 @@ Actors::Actors(const WorldSpec& spec) : spec_(spec) {
     person_tex_.push_back(texture_index(spec, p.texture));
     person_tpm_.push_back(spec.textures[static_cast<std::size_t>(person_tex_.back())].texels_per_m);
   }
-  for (const auto& a : spec.arms) {
-    arm_tex_.push_back(texture_index(spec, a.texture));
+  for (std::size_t i = 0; i < spec.arms.size(); ++i) {
+    arm_tex_.push_back(texture_index(spec, spec.arms[i].texture));
     arm_tpm_.push_back(spec.textures[static_cast<std::size_t>(arm_tex_.back())].texels_per_m);
+    arm_models_.push_back(arm_model_of(spec, i));
   }
   for (const auto& m : spec.movers) {
     mover_tex_.push_back(texture_index(spec, m.texture));
@@ -84,9 +86,9 @@ std::array<double, 2> Actors::mover(std::size_t i, double t_s) const {
 }
 
 std::size_t Actors::max_rects() const {
-  std::size_t links = 0;
-  for (const auto& a : spec_.arms) links += a.link_lengths_m.size();
-  return 6 * (spec_.people.size() * 6 + links + spec_.movers.size());
+  std::size_t arm_rects = 0;
+  for (const auto& m : arm_models_) arm_rects += articulated::arm_rect_count(m);
+  return 6 * (spec_.people.size() * 6 + spec_.movers.size()) + arm_rects;
 }
 
 void Actors::rects_at(double t_s, std::vector<render::TexturedRect>& out) const {
@@ -110,23 +112,10 @@ void Actors::rects_at(double t_s, std::vector<render::TexturedRect>& out) const 
     render::add_box(out, base + Eigen::Vector3d(0, 0, leg_h + torso_h + 0.03 + 0.5 * head), {0.19, 0.16, head}, s.yaw_rad, tex, tpm, id, 1.25F);
   }
   for (std::size_t i = 0; i < spec_.arms.size(); ++i) {
-    const ArmSpec& a = spec_.arms[i];
+    // The tracker's model draws the same boxes: a link from joint to joint and a housing at its end.
     const ArmState s = arm(i, t_s);
-    // Joint 0 turns the whole arm about z; the following joints pitch about the local y axis.
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = Eigen::Vector3d(a.base_m[0], a.base_m[1], a.base_m[2]);
-    T.linear() = Eigen::AngleAxisd(a.base_yaw_rad + (s.joints > 0 ? s.joint_rad[0] : 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    for (std::size_t l = 0; l < a.link_lengths_m.size(); ++l) {
-      // Link l is pitched by joint l + 1 (joint 0 is the base yaw).
-      const double pitch = l + 1 < static_cast<std::size_t>(s.joints) ? s.joint_rad[l + 1] : 0.0;
-      T.linear() = T.linear() * Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
-      const double L = a.link_lengths_m[l], w = a.link_width_m * (1.0 - 0.15 * static_cast<double>(l));
-      const std::size_t first = out.size();
-      render::add_box(out, Eigen::Vector3d(0.5 * L, 0, 0), {L, w, w}, 0.0, arm_tex_[i], arm_tpm_[i],
-                      kArmIdBase + static_cast<std::uint32_t>(i), 0.8F + 0.15F * static_cast<float>(l));
-      for (std::size_t k = first; k < out.size(); ++k) out[k] = render::transformed(out[k], T);
-      T.translation() += T.linear() * Eigen::Vector3d(L, 0, 0);
-    }
+    articulated::append_arm_rects(arm_models_[i], s.joint_rad.data(), nullptr, arm_tex_[i], kArmIdBase + static_cast<std::uint32_t>(i),
+                                  0, out);
   }
   for (std::size_t i = 0; i < spec_.movers.size(); ++i) {
     const MoverSpec& m = spec_.movers[i];

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "estimation/articulated_tracking/arm_model.hpp"
 #include "estimation/render/scene.hpp"
 #include "hal_sim/world/world_spec.hpp"
 
@@ -36,9 +37,12 @@ class Actors {
   std::size_t max_rects() const;
   std::size_t people() const { return spec_.people.size(); }
   std::size_t arms() const { return spec_.arms.size(); }
+  // Arm i as the articulated tracker models it (the chain and boxes rects_at draws; no camera).
+  const articulated::ArmModel& arm_model(std::size_t i) const { return arm_models_[i]; }
 
  private:
   WorldSpec spec_;
+  std::vector<articulated::ArmModel> arm_models_;
   std::vector<int> person_tex_, arm_tex_, mover_tex_;
   std::vector<double> person_tpm_, arm_tpm_, mover_tpm_;
 };
