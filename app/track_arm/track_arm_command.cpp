@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -49,6 +50,7 @@ struct Stats {
   std::uint64_t occluded_feature_frames = 0, self_occluded_feature_frames = 0, used_features = 0;
   int healthy = 0;
   double step_ms = 0;
+  std::vector<double> span_px;  // per frame: the larger side of the box around the arm's features
 };
 }  // namespace
 
@@ -153,6 +155,17 @@ int track_arm_command(int argc, char** argv) {
         f.length_sigma_m.push_back(e.length_sigma_m[static_cast<std::size_t>(l)]);
         f.length_truth_m.push_back(true_lengths[static_cast<std::size_t>(l)]);
       }
+    {
+      double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+      for (const auto& ob : tracker.observations()) {
+        if (!ob.on_screen) continue;
+        x0 = std::min(x0, ob.predicted_px.x());
+        x1 = std::max(x1, ob.predicted_px.x());
+        y0 = std::min(y0, ob.predicted_px.y());
+        y1 = std::max(y1, ob.predicted_px.y());
+      }
+      if (x1 >= x0) st.span_px.push_back(std::max(x1 - x0, y1 - y0));
+    }
     f.visible = e.visible;
     f.self_occluded = e.self_occluded;
     f.occluded = e.occluded;
@@ -217,6 +230,12 @@ int track_arm_command(int argc, char** argv) {
   j.value("features_used_per_frame", static_cast<double>(st.used_features) / st.n);
   j.value("healthy_fraction", static_cast<double>(st.healthy) / st.n);
   j.value("ms_per_frame", st.step_ms / st.n);
+  if (!st.span_px.empty()) {
+    std::sort(st.span_px.begin(), st.span_px.end());
+    j.value("arm_span_px_min", st.span_px.front());
+    j.value("arm_span_px_median", st.span_px[st.span_px.size() / 2]);
+    j.value("arm_span_px_max", st.span_px.back());
+  }
   j.begin_array("link_length_m");
   for (double v : at.length_m) j.value(nullptr, v);
   j.end_array();

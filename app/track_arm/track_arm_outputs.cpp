@@ -44,8 +44,9 @@ std::string write_annotated_frame(const std::string& path, const std::uint8_t* i
     if (!o.measured) continue;
     const Rgb col = o.occluded ? occluded : (o.used ? measured : rejected);
     c.line(o.predicted_px.x(), o.predicted_px.y(), o.measured_px.x(), o.measured_px.y(), col);
-    // An occluded feature's inflated ellipse would cover the picture: drawn at its uninflated size.
-    ellipse(c, o.measured_px, o.occluded ? Eigen::Matrix2d(o.covariance / 400.0) : o.covariance, col);
+    // An occluded feature's inflated ellipse would cover the picture: a ring marks it instead.
+    if (o.occluded) c.ring(o.measured_px.x(), o.measured_px.y(), 4, col);
+    else ellipse(c, o.measured_px, o.covariance, col);
   }
   c.fill_rect(0, 0, width - 1, 11, {0, 0, 0});
   c.text(3, 2, caption, {255, 255, 255});

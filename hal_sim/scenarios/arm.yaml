@@ -17,18 +17,19 @@ world:
   floor: {texture: floor, min_m: [-1.0, -3.0], max_m: [6.0, 3.0]}
   walls:
     - {from_m: [4.0, 3.0], to_m: [4.0, -3.0], height_m: 2.5, texture: wall}
-  # The 3-DOF arm spans about 220 px side-on (and 140 px when its yaw turns it 50 degrees);
+  # The 3-DOF arm spans about 240 px side-on (and 170 px when its yaw turns it 45 degrees);
   # its elbow folds the forearm under the upper arm and the yaw turns faces away (self-occlusion).
   # Both arms end in housings (at the elbow and the tip) that carry features measured from the
-  # link's end. A post passes in front of both arms (external occlusion of part of each).
+  # link's end. A post passes in front of both arms; narrower in the image than either arm, it hides
+  # part of an arm at a time (external occlusion).
   arms:
-    - base_m: [2.1, 0.2, 0.4]
+    - base_m: [1.95, 0.1, 0.4]
       base_yaw_deg: 90
       link_lengths_m: [0.45, 0.38]
       link_width_m: 0.07
       texture: metal
       joints:
-        - {offset_deg: 0, amplitude_deg: 55, period_s: 9.0}
+        - {offset_deg: 0, amplitude_deg: 45, period_s: 9.0}
         - {offset_deg: 40, amplitude_deg: 35, period_s: 5.0, phase_deg: 30}
         - {offset_deg: -60, amplitude_deg: 50, period_s: 3.7, phase_deg: 90}
     - base_m: [2.2, -0.35, 0.35]
@@ -40,4 +41,4 @@ world:
         - {offset_deg: 0, amplitude_deg: 40, period_s: 7.0}
         - {offset_deg: 30, amplitude_deg: 40, period_s: 4.0}
   movers:
-    - {from_m: [1.2, -2.5], to_m: [1.2, 2.5], size_m: [0.18, 0.18, 1.5], speed_mps: 0.8, start_s: 4.0, pause_s: 6.0, texture: crate}
+    - {from_m: [1.2, -2.5], to_m: [1.2, 2.5], size_m: [0.1, 0.1, 1.5], speed_mps: 0.8, start_s: 4.0, pause_s: 6.0, texture: crate}
