@@ -22,3 +22,11 @@ if(TARGET OpenCV::features2d)
     target_compile_definitions(bench_tof PRIVATE ROBOT_HAVE_OPEN3D=0)
   endif()
 endif()
+
+# Articulated tracking per frame, and its SSD search beside OpenCV's matchTemplate.
+if(TARGET OpenCV::imgproc)
+  add_executable(bench_articulated articulated_bench.cpp)
+  robot_set_warnings(bench_articulated)
+  target_link_libraries(bench_articulated PRIVATE robot::robotd_core robot::estimation_articulated OpenCV::imgproc OpenCV::core
+                        benchmark::benchmark benchmark::benchmark_main)
+endif()
