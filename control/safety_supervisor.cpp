@@ -11,6 +11,7 @@ void SafetySupervisor::reset() {
   have_cmd_ = false;
   state_ = SafetyState::CommandTimeout;
   counters_ = {};
+  obstacle_stopped_ = false;
 }
 
 void SafetySupervisor::on_command(const BodyVelocity& cmd, hal::timestamp_ns stamp) {
@@ -51,6 +52,20 @@ SafetyOutput SafetySupervisor::step(hal::timestamp_ns now, bool estop_pressed, b
   out.command.angular_radps = std::clamp(cmd_.angular_radps, -limits_.max_yaw_rate_radps, limits_.max_yaw_rate_radps);
   out.clamped = out.command.linear_mps != cmd_.linear_mps || out.command.angular_radps != cmd_.angular_radps;
   if (out.clamped) ++counters_.clamped;
+  out.obstacle = obstacle_.evaluate(now);
+  if (out.command.linear_mps > 0) {
+    const ObstacleAhead& r = obstacle_.last();
+    if (r.found && r.healthy) counters_.obstacle_min_clearance_m = std::min(counters_.obstacle_min_clearance_m, r.clearance_m);
+    if (out.command.linear_mps > out.obstacle.speed_cap_mps) {
+      out.command.linear_mps = out.obstacle.speed_cap_mps;
+      out.obstacle_limited = true;
+      ++counters_.obstacle_limited_cycles;
+      if (out.obstacle.blind) ++counters_.obstacle_blind_cycles;
+    }
+  }
+  const bool stopped = out.obstacle_limited && out.obstacle.stopping;
+  if (stopped && !obstacle_stopped_) ++counters_.obstacle_stops;
+  obstacle_stopped_ = stopped;
   return out;
 }
 

@@ -179,6 +179,8 @@ void read_sim(ConfigMap m, RobotConfig& cfg) {
   s.seed = static_cast<std::uint64_t>(m.integer("seed", static_cast<std::int64_t>(s.seed), 0,
                                                 std::numeric_limits<std::int64_t>::max()));
   s.physics_rate_hz = m.number("physics_rate_hz", s.physics_rate_hz, 10, 20000);
+  // Without --duration a lockstep run ends with the mission, or after this (a mission that is blocked).
+  s.time_limit_s = m.number("time_limit_s", s.time_limit_s, 1, 86400);
   auto& mp = s.base.model;
   mp.motor_time_constant_s = m.number("motor_time_constant_s", mp.motor_time_constant_s, 0, 2);
   mp.max_wheel_accel_radps2 = m.number("max_wheel_accel_radps2", mp.max_wheel_accel_radps2, 0.1, 1e4);
@@ -269,6 +271,7 @@ RobotConfig load_robot_config(const std::string& file) {
     cfg.base.wheel_radius_m = m.required_number("wheel_radius_m", 0.01, 2);
     cfg.base.wheel_separation_m = m.required_number("wheel_separation_m", 0.05, 5);
     cfg.base.max_wheel_rate_radps = m.number("max_wheel_rate_radps", cfg.base.max_wheel_rate_radps, 0.1, 1000);
+    cfg.base.footprint_radius_m = m.number("footprint_radius_m", std::max(cfg.base.footprint_radius_m, 0.5 * cfg.base.wheel_separation_m + 0.05), 0.05, 5);
     m.finish();
   }
   {
@@ -292,6 +295,17 @@ RobotConfig load_robot_config(const std::string& file) {
     cfg.gains.k_distance_per_s = m.number("k_distance_per_s", cfg.gains.k_distance_per_s, 0.01, 100);
     cfg.gains.k_heading_per_s = m.number("k_heading_per_s", cfg.gains.k_heading_per_s, 0.01, 100);
     cfg.gains.slow_down_off_heading = m.boolean("slow_down_off_heading", cfg.gains.slow_down_off_heading);
+    m.finish();
+  }
+  {
+    // Used when a pipeline reports obstacles ahead (scene reconstruction): obstacle_guard.hpp.
+    ConfigMap m = root.map("obstacle_stop");
+    auto& o = cfg.safety.obstacle;
+    cfg.obstacle_stop = m.boolean("enabled", cfg.obstacle_stop);
+    o.stop_distance_m = m.number("stop_distance_m", o.stop_distance_m, 0.05, 5);
+    o.decel_mps2 = m.number("decel_mps2", std::min(o.decel_mps2, cfg.limits.max_decel_mps2), 0.05, 20);
+    o.timeout_s = m.number("timeout_s", o.timeout_s, 0.05, 10);
+    o.blind_speed_mps = m.number("blind_speed_mps", o.blind_speed_mps, 0, 10);
     m.finish();
   }
   {
@@ -375,6 +389,12 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
     ConfigMap m = root.map("limits");
     cfg.limits.max_speed_mps = m.number("max_speed_mps", cfg.limits.max_speed_mps, 0.01, 10);
     cfg.safety.max_speed_mps = std::max(cfg.safety.max_speed_mps, cfg.limits.max_speed_mps * 1.1);
+    m.finish();
+  }
+  {
+    // A scenario built to exercise an estimator may switch it on (corridor_blocked: the obstacle stop).
+    ConfigMap m = root.map("estimators");
+    cfg.scene_reconstruction = m.boolean("scene_reconstruction", cfg.scene_reconstruction);
     m.finish();
   }
   if (root.has("lighting")) read_lighting(root, cfg.world.lighting);  // replaces the base world's lighting

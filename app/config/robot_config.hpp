@@ -37,11 +37,13 @@ struct BaseSettings {
   double wheel_radius_m = 0.1;
   double wheel_separation_m = 0.45;
   double max_wheel_rate_radps = 12.0;
+  double footprint_radius_m = 0.3;  // the disc about base_link the robot fills (collisions, obstacle stop)
 };
 
 struct SimSettings {
   std::uint64_t seed = 1;
   double physics_rate_hz = 1000;
+  double time_limit_s = 600;  // sim.time_limit_s: a lockstep run without --duration stops here at the latest
   sim::SimBaseParams base;  // model and drive behaviour; geometry copied from BaseSettings
   std::vector<sim::EStopEvent> estop_events;
   std::vector<sim::ResetEvent> reset_events;  // the operator's reset button
@@ -55,6 +57,7 @@ struct RobotConfig {
   control::UnicycleGains gains;
   control::UnicycleLimits limits;
   control::SafetyLimits safety;
+  bool obstacle_stop = true;  // obstacle_stop.enabled: the safety supervisor stops for what a pipeline sees ahead
   double steering_timeout_s = 0.5;  // steering.timeout_s: a pipeline's command older than this stops the robot
   control::MissionParams mission;
   std::vector<control::Waypoint> waypoints;

@@ -8,7 +8,7 @@ namespace robot::app {
 ControlLoop::ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& wheels_in,
                          hal::Mailbox<hal::BaseCommand>& commands_out, hal::Mailbox<ControlSnapshot>& snapshot_out,
                          hal::DigitalInputDevice* inputs, const std::atomic<std::uint32_t>* external_resets,
-                         SteeringClaim* steering)
+                         SteeringClaim* steering, ClaimedMailbox<control::ObstacleAhead>* obstacles)
     : period_s_(1.0 / cfg.control_loop.rate_hz),
       // Five base I/O periods without a reading: the feedback is stale and the robot must stop.
       wheel_timeout_ns_(5 * hal::period_from_rate_hz(cfg.base_io_loop.rate_hz)),
@@ -19,13 +19,21 @@ ControlLoop::ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& 
       external_resets_(external_resets),
       kinematics_(cfg.base.wheel_radius_m, cfg.base.wheel_separation_m, cfg.base.max_wheel_rate_radps),
       steering_(steering),
-      steering_timeout_ns_(hal::from_seconds(cfg.steering_timeout_s)) {
+      steering_timeout_ns_(hal::from_seconds(cfg.steering_timeout_s)),
+      obstacles_(obstacles),
+      safety_limits_(cfg.safety) {
   odometry_.configure(cfg.odometry);
   const auto& start = cfg.sim.base.start;
   odometry_.reset({start.x_m, start.y_m, start.yaw_rad});
   mission_.configure(cfg.waypoints, cfg.mission);
   controller_.configure(cfg.gains, cfg.limits);
-  safety_.configure(cfg.safety);
+  safety_limits_.obstacle.enabled = false;  // until a pipeline feeds it
+  safety_.configure(safety_limits_);
+}
+
+void ControlLoop::enable_obstacle_stop() {
+  safety_limits_.obstacle.enabled = true;
+  safety_.configure(safety_limits_);
 }
 
 void ControlLoop::step(hal::timestamp_ns now) noexcept {
@@ -89,6 +97,8 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   }
 
   // 3. Guard and actuate.
+  control::ObstacleAhead obstacle;
+  if (obstacles_ && obstacles_->mailbox().read(obstacle)) safety_.on_obstacle(obstacle);
   safety_.on_command(cmd, now);
   control::SafetyOutput out = safety_.step(now, estop_, wheel_fault_ || feedback_lost_);
   const bool latched = out.state == control::SafetyState::EStopLatched || out.state == control::SafetyState::DriveFaultLatched;
@@ -100,6 +110,7 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
     out.command = {};
   }
   if (!out.enable) controller_.reset();  // resume from standstill, within the acceleration limits
+  else if (out.obstacle_limited) controller_.reset(out.command);  // accelerate from the speed actually driven
   control::WheelRates wheels = kinematics_.to_wheels(out.command);
   kinematics_.saturate(wheels);
 

@@ -31,7 +31,9 @@ class ControlLoop final : public runtime::LoopBody {
   ControlLoop(const RobotConfig& cfg, hal::Mailbox<hal::WheelState>& wheels_in,
               hal::Mailbox<hal::BaseCommand>& commands_out, hal::Mailbox<ControlSnapshot>& snapshot_out,
               hal::DigitalInputDevice* inputs, const std::atomic<std::uint32_t>* external_resets = nullptr,
-              SteeringClaim* steering = nullptr);
+              SteeringClaim* steering = nullptr, ClaimedMailbox<control::ObstacleAhead>* obstacles = nullptr);
+  // Start-up, once the pipelines are built: a pipeline feeds the obstacle stop.
+  void enable_obstacle_stop();
   void step(hal::timestamp_ns now) noexcept override;
 
   const control::WheelOdometry& odometry() const { return odometry_; }
@@ -86,6 +88,8 @@ class ControlLoop final : public runtime::LoopBody {
   SteeringCommand steering_cmd_{};
   bool steering_fresh_ = false;
   std::uint64_t steering_timeouts_ = 0, steering_rejected_ = 0;
+  ClaimedMailbox<control::ObstacleAhead>* obstacles_;
+  control::SafetyLimits safety_limits_;
 };
 
 }  // namespace robot::app

@@ -220,6 +220,7 @@ int main(int argc, char** argv) {
   const bool realtime = !args.sim || args.realtime;
   opt.mode = realtime ? robot::app::ExecutionMode::Realtime : robot::app::ExecutionMode::Lockstep;
   opt.duration_s = args.duration_s;
+  opt.max_sim_time_s = cfg.sim.time_limit_s;
   opt.print_status = !args.quiet;
   opt.lock_memory = true;  // as on the robot: every page resident from start-up, none faulted in later
   opt.record_path = args.record_file;

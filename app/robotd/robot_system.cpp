@@ -64,7 +64,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
 
   physics_ = std::make_unique<SimPhysicsLoop>(*world_);
   base_io_ = std::make_unique<BaseIoLoop>(*device_set_.base, wheels_, commands_, cfg_.safety.command_timeout_s);
-  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, device_set_.inputs, &operator_reset_requests(), &steering_);
+  control_ = std::make_unique<ControlLoop>(cfg_, wheels_, commands_, snapshots_, device_set_.inputs, &operator_reset_requests(), &steering_, &obstacles_);
   HousekeepingOptions hk;
   hk.print_status = opt_.print_status;
   hk.status_is_tty = isatty(STDOUT_FILENO) != 0;
@@ -114,7 +114,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
 RobotSystem::~RobotSystem() = default;
 
 void RobotSystem::build_pipelines() {
-  const PipelineContext ctx{cfg_, device_set_, imu_loop_.get(), *base_io_, steering_};
+  const PipelineContext ctx{cfg_, device_set_, imu_loop_.get(), *base_io_, steering_, obstacles_};
   for (const PipelineEntry& e : pipeline_registry()) {
     if (!e.wanted(cfg_, device_set_)) {
       pipelines_.push_back(nullptr);
@@ -123,6 +123,7 @@ void RobotSystem::build_pipelines() {
     pipelines_.push_back(e.make(ctx));
     for (runtime::LoopRunner* r : pipelines_.back()->watched()) housekeeping_->watch(*r);
   }
+  if (obstacles_.claimed() && cfg_.obstacle_stop) control_->enable_obstacle_stop();
 }
 
 std::string RobotSystem::start_devices() {

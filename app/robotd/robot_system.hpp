@@ -99,6 +99,7 @@ class RobotSystem {
   const std::vector<std::unique_ptr<Pipeline>>& pipelines() const { return pipelines_; }
   const DeviceSet& device_set() const { return device_set_; }
   const SteeringClaim& steering() const { return steering_; }  // who steers: a pipeline or the waypoints
+  const ClaimedMailbox<control::ObstacleAhead>& obstacle_feed() const { return obstacles_; }
   // Replay: the recorded channel a pipeline of this robot needs and the recording lacks, or empty.
   std::string replay_missing_channel() const { return replay_ ? replay_->missing_channel(cfg_) : std::string(); }
   const TrajectoryLog& trajectory() const { return trajectory_; }
@@ -124,6 +125,7 @@ class RobotSystem {
   std::unique_ptr<SimSensorSuite> sensors_;
   DeviceSet device_set_;
   SteeringClaim steering_;  // before control_ and the pipelines, which hold on to it
+  ClaimedMailbox<control::ObstacleAhead> obstacles_;
   std::unique_ptr<ReplayProvider> replay_;
   std::unique_ptr<runtime::LoopRunner> replay_truth_runner_;
   std::unique_ptr<runtime::LockstepExecutor> lockstep_;

@@ -14,10 +14,59 @@
 namespace robot::app {
 
 namespace {
+
 // Rounds to `decimals` places so that the shortest representation is short ("6.1", not "6.1000000000000005").
 double round_to(double v, int decimals) {
   const double f = std::pow(10.0, decimals);
   return std::round(v * f) / f;
+}
+
+// Ground truth of the footprint touching walls, boxes, movers or people (null without a simulator).
+void collision_section(JsonWriter& j, const RobotSystem& sys) {
+  const sim::CollisionStats* st = sys.physics_runner() ? &sys.sensors().collisions().stats() : nullptr;
+  if (!st || st->checks == 0) {
+    j.null("collisions");
+    j.null("collision");
+    return;
+  }
+  j.value("collisions", st->contacts);
+  j.begin_object("collision");
+  j.value("contacts", st->contacts);
+  j.value("contact_s", round_to(st->contact_s, 3));
+  if (st->min_clearance_m < 1e8) j.value("min_clearance_m", round_to(st->min_clearance_m, 4));
+  else j.null("min_clearance_m");  // nothing in the world to touch
+  if (st->first_contact_s >= 0) {
+    j.value("first_contact_s", round_to(st->first_contact_s, 3));
+    j.value("first_contact_with", st->first_contact_with);
+  } else {
+    j.null("first_contact_s");
+    j.null("first_contact_with");
+  }
+  j.value("footprint_radius_m", sys.sensors().collisions().params().footprint_radius_m);
+  j.end_object();
+}
+
+// The safety supervisor's obstacle stop, when a pipeline fed it (null otherwise).
+void obstacle_stop_section(JsonWriter& j, const RobotSystem& sys, const ControlSnapshot& snap) {
+  if (!sys.obstacle_feed().claimed() || !sys.config().obstacle_stop) {
+    j.null("obstacle_stop");
+    return;
+  }
+  const control::SafetyCounters& c = snap.safety;
+  const double period_s = 1.0 / sys.config().control_loop.rate_hz;
+  j.begin_object("obstacle_stop");
+  j.value("fed_by", sys.obstacle_feed().owner());
+  j.value("stop_distance_m", sys.config().safety.obstacle.stop_distance_m);
+  j.value("stops", c.obstacle_stops);
+  j.value("limited_s", round_to(static_cast<double>(c.obstacle_limited_cycles) * period_s, 3));
+  j.value("blind_s", round_to(static_cast<double>(c.obstacle_blind_cycles) * period_s, 3));
+  if (c.obstacle_min_clearance_m < 1e8) j.value("min_reported_clearance_m", round_to(c.obstacle_min_clearance_m, 3));
+  else j.null("min_reported_clearance_m");
+  // The true gap that was left (the footprint to the nearest thing), from the simulator.
+  const sim::CollisionStats* st = sys.physics_runner() ? &sys.sensors().collisions().stats() : nullptr;
+  if (st && st->checks > 0 && st->min_clearance_m < 1e8) j.value("true_min_clearance_m", round_to(st->min_clearance_m, 3));
+  else j.null("true_min_clearance_m");
+  j.end_object();
 }
 
 void loop_section(JsonWriter& j, const char* key, const runtime::LoopRunner& r, ExecutionMode mode) {
@@ -112,6 +161,8 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
     j.null("final_goal_error_m");
     j.null("odometry_final_error_m");
   }
+  collision_section(j, sys);
+  obstacle_stop_section(j, sys, snap);
   j.value("final_goal_error_odom_m", std::hypot(snap.odom_pose.x_m - final_wp.x_m, snap.odom_pose.y_m - final_wp.y_m));
   j.value("odometry_position_sigma_m", snap.odom_position_sigma_m);
 

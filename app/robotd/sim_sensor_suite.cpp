@@ -32,6 +32,10 @@ SimSensorSuite::SimSensorSuite(const RobotConfig& cfg, sim::SimWorld& world)
     imu_ = std::make_unique<sim::SimImu>(s.imu, cfg.sim.seed);
     add_loop(*imu_, s.imu.rate_hz, world);
   }
+  sim::CollisionParams cp;
+  cp.footprint_radius_m = cfg.base.footprint_radius_m;
+  collisions_ = std::make_unique<sim::CollisionMonitor>(cfg.world, ctx_, cp);
+  world.add_sensor(*collisions_);
 }
 
 template <typename Sensor>

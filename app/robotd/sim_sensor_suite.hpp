@@ -14,6 +14,7 @@
 #include "hal_sim/sensors/sim_tof.hpp"
 #include "hal_sim/sim_world.hpp"
 #include "hal_sim/world/actors.hpp"
+#include "hal_sim/world/collision_monitor.hpp"
 
 namespace robot::app {
 
@@ -40,6 +41,8 @@ class SimSensorSuite {
   const render::Scene& scene() const { return scene_; }
   const sim::Actors& actors() const { return *actors_; }
   const sim::SimContext& context() const { return ctx_; }
+  // Ground truth of the robot's footprint touching the world (checked on the physics thread).
+  const sim::CollisionMonitor& collisions() const { return *collisions_; }
 
  private:
   template <typename Sensor>
@@ -52,6 +55,7 @@ class SimSensorSuite {
   std::unique_ptr<sim::SimStereoCamera> stereo_;
   std::unique_ptr<sim::SimTof> tof_;
   std::unique_ptr<sim::SimImu> imu_;
+  std::unique_ptr<sim::CollisionMonitor> collisions_;
   std::vector<std::unique_ptr<runtime::LoopBody>> bodies_;
   std::vector<std::unique_ptr<runtime::LoopRunner>> runners_;
   std::vector<hal::Device*> devices_;

@@ -4,9 +4,8 @@
 // passes it through the safety supervisor like any other command. At most one pipeline steers: it
 // claims the steering at start-up, and the control loop then ignores the scenario's waypoints.
 #include <cstdint>
-#include <string>
 
-#include "drivers/hal/mailbox.hpp"
+#include "app/robotd/claimed_mailbox.hpp"
 #include "drivers/hal/time.hpp"
 
 namespace robot::app {
@@ -19,21 +18,7 @@ struct SteeringCommand {
   bool done = false;  // the behaviour has finished (goal reached): the mission is done
 };
 
-class SteeringClaim {
- public:
-  // Start-up only (before the loops run). Null if another pipeline holds the steering.
-  hal::Mailbox<SteeringCommand>* claim(const char* pipeline) {
-    if (!owner_.empty()) return nullptr;
-    owner_ = pipeline;
-    return &mailbox_;
-  }
-  bool claimed() const { return !owner_.empty(); }
-  const std::string& owner() const { return owner_; }  // empty: the waypoint mission steers
-  hal::Mailbox<SteeringCommand>& mailbox() { return mailbox_; }
-
- private:
-  std::string owner_;
-  hal::Mailbox<SteeringCommand> mailbox_;
-};
+// Who steers: empty owner() means the waypoint mission does.
+using SteeringClaim = ClaimedMailbox<SteeringCommand>;
 
 }  // namespace robot::app

@@ -30,7 +30,12 @@ void ObstacleGrid::add_point(const Eigen::Vector3d& p) {
   g.max_height_m = std::max(g.max_height_m, static_cast<float>(p.z()));
 }
 
-bool ObstacleGrid::is_obstacle(int c, int r) const { return cell(c, r).obstacle_points >= p_.min_obstacle_points; }
+// A cell whose floor was seen more often than anything above it is floor with a stray point in it
+// (a feature mapped from a short baseline): an obstacle stands on the floor and hides it.
+bool ObstacleGrid::is_obstacle(int c, int r) const {
+  const GridCell& g = cell(c, r);
+  return g.obstacle_points >= p_.min_obstacle_points && g.obstacle_points * p_.floor_majority >= g.floor_points;
+}
 bool ObstacleGrid::is_seen(int c, int r) const { return cell(c, r).obstacle_points + cell(c, r).floor_points > 0; }
 
 NearestObstacle ObstacleGrid::nearest_in_corridor(const Eigen::Isometry3d& T_ob, double half_width, double look_ahead) const {

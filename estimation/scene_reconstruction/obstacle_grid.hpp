@@ -18,6 +18,7 @@ struct ObstacleGridParams {
   double obstacle_height_m = 0.2;   // points above this are obstacles
   double max_height_m = 2.2;        // above this: the ceiling or a wall's top, not in the way
   int min_obstacle_points = 2;      // points a cell needs before it is an obstacle
+  int floor_majority = 1;           // not an obstacle if floor points outnumber obstacle points this many times
 };
 
 struct GridCell {

@@ -12,6 +12,7 @@
 #include "app/report/json_writer.hpp"
 #include "app/robotd/device_set.hpp"
 #include "app/robotd/steering.hpp"
+#include "control/obstacle_guard.hpp"
 #include "app/runtime/loop_runner.hpp"
 #include "hal_sim/sim_world.hpp"
 
@@ -27,6 +28,8 @@ struct PipelineContext {
   ImuLoop* imu_loop;    // subscribe to IMU samples (null when the robot has no IMU)
   BaseIoLoop& base_io;  // subscribe to wheel readings
   SteeringClaim& steering;  // a pipeline that drives the robot claims it (steering.hpp)
+  // A pipeline that sees obstacles ahead feeds the safety supervisor's obstacle stop through it.
+  ClaimedMailbox<control::ObstacleAhead>& obstacles;
 };
 
 // The recorder's side of a pipeline's recorded channels (it owns the MCAP file and its buffer).

@@ -85,6 +85,15 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
     o.mean_tracked = tracked_sum_ / static_cast<double>(frames_);
     o.unhealthy_frames = unhealthy_;
     out_.publish(o);
+    if (feed_) {
+      control::ObstacleAhead a;
+      a.timestamp_ns = f.timestamp_ns;
+      a.healthy = r.healthy;
+      a.found = o.nearest.found;
+      // The cell's near edge, from the front of the footprint.
+      a.clearance_m = o.nearest.distance_m - footprint_radius_m_ - 0.5 * p_.grid.resolution_m;
+      feed_->publish(a);
+    }
   }
 }
 

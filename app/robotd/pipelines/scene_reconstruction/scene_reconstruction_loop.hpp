@@ -10,6 +10,7 @@
 
 #include "app/robotd/loop_messages.hpp"
 #include "app/runtime/loop_body.hpp"
+#include "control/obstacle_guard.hpp"
 #include "control/wheel_odometry.hpp"
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/mailbox.hpp"
@@ -43,6 +44,11 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
                           const SceneLoopParams& p, WheelFeedQueue& wheels, hal::Mailbox<ObstacleReport>& out);
   void step(hal::timestamp_ns now) noexcept override;
 
+  // Start-up: also feed the safety supervisor's obstacle stop (clearance from the footprint's front).
+  void set_obstacle_feed(hal::Mailbox<control::ObstacleAhead>* feed, double footprint_radius_m) {
+    feed_ = feed;
+    footprint_radius_m_ = footprint_radius_m;
+  }
   std::uint64_t frames() const { return frames_; }
   std::uint64_t frames_without_odometry() const { return no_odometry_; }
   const scene::ObstacleGrid& map() const { return map_; }
@@ -67,6 +73,8 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
   std::uint64_t frames_ = 0, no_odometry_ = 0, map_points_ = 0, unhealthy_ = 0;
   double tracked_sum_ = 0;
   Eigen::Isometry3d last_base_ = Eigen::Isometry3d::Identity();
+  hal::Mailbox<control::ObstacleAhead>* feed_ = nullptr;
+  double footprint_radius_m_ = 0.3;
 };
 
 }  // namespace robot::app

@@ -26,9 +26,21 @@ SceneReconstructionPipeline::SceneReconstructionPipeline(const PipelineContext& 
   p.grid.min_y_m = start.y_m - 6;
   p.grid.cols = 600;
   p.grid.rows = 120;
+  // The obstacle stop acts on this map: a feature goes into it after 12 updates, not the offline
+  // tool's 6, since floor points mapped after 6 at the start (short baselines, the filter still
+  // overconfident) stood 0.25 m "high" and stopped the robot for nothing (corridor_blocked seed 1);
+  // at 20 the box on the path was never mapped before it left the view.
+  p.reconstruction.map_min_updates = 12;
+  // The corridor the footprint sweeps, with a margin for the odometry's drift since the frame.
+  p.corridor_half_width_m = ctx.cfg.base.footprint_radius_m + 0.1;
   if (!ctx.base_io.add_wheel_feed(&wheel_q_)) throw std::runtime_error("scene_reconstruction: cannot subscribe to the wheels");
   loop_ = std::make_unique<SceneReconstructionLoop>(*mono.device, mono.calibration.intrinsics, mono.calibration.base_to_optical, p,
                                                      wheel_q_, obstacles_);
+  if (ctx.cfg.obstacle_stop) {
+    hal::Mailbox<control::ObstacleAhead>* feed = ctx.obstacles.claim("scene_reconstruction");
+    if (!feed) throw std::runtime_error("scene_reconstruction: another pipeline already feeds the obstacle stop");
+    loop_->set_obstacle_feed(feed, ctx.cfg.base.footprint_radius_m);
+  }
   // Frame-driven: polled at twice the frame rate, so that a frame waits at most half a period.
   runner_ = std::make_unique<runtime::LoopRunner>(*loop_, pipeline_loop_config(ctx.cfg, "scene_reconstruction", 2.0 * mono.rate_hz, false));
 }
@@ -51,8 +63,17 @@ void SceneReconstructionPipeline::report(JsonWriter& j, const ReportView&) const
   j.value("healthy", o.healthy);
   j.value("mean_tracked_per_frame", o.mean_tracked);
   j.value("unhealthy_frames", o.unhealthy_frames);
-  if (o.nearest.found) j.value("nearest_obstacle_m", o.nearest.distance_m);
-  else j.null("nearest_obstacle_m");
+  if (o.nearest.found) {
+    j.value("nearest_obstacle_m", o.nearest.distance_m);
+    j.begin_object("nearest_obstacle");  // where the last frame put it (odom frame)
+    j.value("x_m", o.nearest.x_m);
+    j.value("y_m", o.nearest.y_m);
+    j.value("height_m", o.nearest.height_m);
+    j.end_object();
+  } else {
+    j.null("nearest_obstacle_m");
+    j.null("nearest_obstacle");
+  }
   j.end_object();
 }
 
