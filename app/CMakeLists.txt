@@ -82,3 +82,15 @@ endif()
 robot_library(track_arm_tools
   SOURCES track_arm/arm_recording.cpp track_arm/track_arm_outputs.cpp track_arm/track_arm_command.cpp
   DEPS robot::recording robot::report robot::config robot::estimation_articulated)
+
+# Visual teach and repeat offline (`robot teach`, `robot repeat`, `robot map-info`): the map
+# directory, image folders, the map plot.
+if(TARGET robot_estimation_path_teach)
+  robot_library(path_following_tools
+    SOURCES path_following/map_directory.cpp path_following/image_sequence.cpp path_following/map_plot.cpp
+            path_following/path_following_commands.cpp
+    DEPS robot::estimation_path_teach robot::estimation_path_following robot::report robot::hal_sim robot::control yaml-cpp PNG::PNG)
+  if(ROBOT_BUILD_TESTS)
+    add_subdirectory(path_following/test)
+  endif()
+endif()

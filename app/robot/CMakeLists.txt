@@ -12,6 +12,10 @@ add_executable(robot main.cpp sim_preview.cpp mcap_info.cpp hil_twins_command.cp
 robot_set_warnings(robot)
 target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::reconstruct_tools robot::device_discovery
                       robot::track_arm_tools)
+if(TARGET OpenCV::calib3d)  # robot_path_following_tools (app/CMakeLists.txt) is built then
+  target_link_libraries(robot PRIVATE robot::path_following_tools)
+  target_compile_definitions(robot PRIVATE ROBOT_WITH_PATH_FOLLOWING=1)
+endif()
 
 # robot calibrate (app/calibrate/): chessboard calibration with OpenCV calib3d. Only the offline
 # tool links it; robotd never links OpenCV (start-up time).

@@ -25,6 +25,9 @@
 #include "app/robot/diff_command.hpp"
 #include "app/robot/devices_command.hpp"
 #include "app/tof/tof_plot.hpp"
+#if ROBOT_WITH_PATH_FOLLOWING
+#include "app/path_following/path_following_commands.hpp"
+#endif
 #if ROBOT_WITH_CALIBRATE
 #include "app/calibrate/calibrate_command.hpp"
 #endif
@@ -64,6 +67,9 @@ const char* kUsage =
     "                      robotd's loop lateness beside a bare clock_nanosleep loop, quiet and loaded\n"
     "  calibrate --images 'GLOB' [--right 'GLOB'] --board 9x6 --square M [--out FILE.yaml] [--corners P.png]\n"
     "                      chessboard calibration of a camera or a stereo pair (OpenCV calib3d)\n"
+    "  teach IMAGES --map DIR [--calib KITTI_CALIB]   visual teach: key-image map from an image folder\n"
+    "  repeat IMAGES --map DIR [--start-node N]       visual repeat: localisation and steering along a map\n"
+    "  map-info DIR [--plot OUT.png]                  a key-image map's summary and its key-image poses\n"
     "With --json the last line of stdout is one JSON object.\n";
 
 int check_config(const std::string& file, bool json) {
@@ -215,6 +221,11 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "devices") return robot::app::devices_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "reconstruct") return robot::app::reconstruct_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "track-arm") return robot::app::track_arm_command(argc - 1, argv + 1);
+#if ROBOT_WITH_PATH_FOLLOWING
+  if (argc > 1 && std::string(argv[1]) == "teach") return robot::app::teach_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "repeat") return robot::app::repeat_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "map-info") return robot::app::map_info_command(argc - 1, argv + 1);
+#endif
 #if ROBOT_WITH_CALIBRATE
   if (argc > 1 && std::string(argv[1]) == "calibrate") return robot::app::calibrate_command(argc - 1, argv + 1);
 #endif

@@ -1,0 +1,115 @@
+// Teach and repeat on rendered frames: a camera driven down a textured corridor builds a map;
+// the repeat, 0.3 m to the side, is localised between the key images around its true position
+// at every frame, and its step() allocates nothing after warm-up.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/runtime/alloc_counter.hpp"
+#include "estimation/path_following/map_builder.hpp"
+#include "estimation/path_following/route_follower.hpp"
+#include "estimation/render/procedural_texture.hpp"
+#include "estimation/render/renderer.hpp"
+#include "estimation/render/scene.hpp"
+#include "tests/support/allocation_counting.hpp"
+
+namespace robot::path_following {
+namespace {
+
+render::Scene corridor() {
+  render::Scene s;
+  for (std::uint64_t seed : {201u, 202u, 203u}) {
+    render::ProceduralTextureParams p;
+    p.seed = seed;
+    p.base_period_px = 96;
+    p.octaves = 7;
+    p.speckles = 1500;
+    p.contrast = 0.3;
+    s.textures.push_back(render::make_procedural_texture(p));
+  }
+  s.rects.push_back(render::make_wall(-2, 2.0, 30, 2.0, 0, 3.0, 1, 120));
+  s.rects.push_back(render::make_wall(30, -2.0, -2, -2.0, 0, 3.0, 2, 120));
+  s.rects.push_back(render::make_wall(30, 2.0, 30, -2.0, 0, 3.0, 0, 120));
+  render::add_box(s.rects, Eigen::Vector3d(8.0, 1.2, 0.4), Eigen::Vector3d(0.6, 0.6, 0.8), 0.2, 0, 300);
+  render::add_box(s.rects, Eigen::Vector3d(12.0, -1.3, 0.5), Eigen::Vector3d(0.6, 0.5, 1.0), -0.3, 1, 300);
+  render::TexturedRect floor;
+  floor.origin = Eigen::Vector3d(-2, -2, 0);
+  floor.size_u_m = 32;
+  floor.size_v_m = 4;
+  floor.texture = 0;
+  floor.texels_per_m = 150;
+  s.rects.push_back(floor);
+  return s;
+}
+
+// The forward camera 0.65 m up, level, at (x, y) with heading yaw.
+Eigen::Isometry3d camera_at(double x, double y, double yaw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, 0.65);
+  Eigen::Matrix3d R;
+  R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
+  return T;
+}
+
+TEST(TeachRepeat, RepeatBesideTheTaughtPathIsLocalisedBetweenTheRightKeyImages) {
+  const render::Scene scene = corridor();
+  const render::CameraIntrinsics k = render::CameraIntrinsics::from_hfov(320, 240, 70 * M_PI / 180);
+  render::Renderer r;
+  r.configure(k);
+  const PinholeCamera cam{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
+  std::vector<std::uint8_t> img(static_cast<std::size_t>(k.width * k.height));
+  auto render_at = [&](double x, double y, double yaw, std::uint64_t seed, float gain, float bias) {
+    r.render(scene, {}, camera_at(x, y, yaw));
+    r.to_grey(img.data(), k.width, gain, bias, 1.5F, seed);
+  };
+  MapBuilder teach;
+  teach.configure(cam, TeachParams{});
+  const double step_m = 0.08;
+  const int frames = 150;  // 12 m
+  for (int i = 0; i < frames; ++i) {
+    render_at(i * step_m, 0, 0, static_cast<std::uint64_t>(i), 1.0F, 0.0F);
+    teach.step(img.data(), k.width, i, i * 66'666'667LL);
+  }
+  teach.finish();
+  const KeyImageMap& map = teach.map();
+  std::printf("teach: %zu key images, %d failed segments\n", map.keys.size(), teach.stats().failed_segments);
+  ASSERT_GE(map.keys.size(), 4u);
+  EXPECT_EQ(teach.stats().failed_segments, 0);
+  // Map units to metres from the first key pair's true distance: the chained scale must agree
+  // with the true key-image positions along the whole map.
+  const double unit_m = step_m * static_cast<double>(map.keys[1].frame_index - map.keys[0].frame_index) / map.keys[1].t_prev.norm();
+  for (std::size_t j = 1; j < map.keys.size(); ++j) {
+    const double true_m = step_m * static_cast<double>(map.keys[j].frame_index);
+    const double est_m = map.pose_in_first(static_cast<int>(j)).translation().z() * unit_m;
+    EXPECT_NEAR(est_m, true_m, 0.1 * true_m + 0.05) << "key " << j;
+  }
+
+  RouteFollower repeat;
+  RepeatParams rp;
+  repeat.configure(map, rp);
+  int localised = 0, between = 0;
+  std::uint64_t allocations = 0;
+  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
+  const int repeat_frames = 135;
+  for (int i = 0; i < repeat_frames; ++i) {
+    const double x = i * step_m + 0.02;
+    render_at(x, 0.3, 0.03, static_cast<std::uint64_t>(1000 + i), 0.8F, 15.0F);  // beside the path, dimmer
+    const std::uint64_t before = runtime::thread_allocations();
+    const RepeatOutput& o = repeat.step(img.data(), k.width);
+    if (i >= 5) allocations += runtime::thread_allocations() - before;
+    if (o.state != RepeatState::Tracking) continue;
+    ++localised;
+    const double xa = step_m * static_cast<double>(map.keys[static_cast<std::size_t>(o.prev_node)].frame_index);
+    const double xb = step_m * static_cast<double>(map.keys[static_cast<std::size_t>(o.next_node)].frame_index);
+    if (xa - 0.1 <= x && x <= xb + 0.1) ++between;
+    else std::printf("frame %d at x %.2f: between keys at %.2f and %.2f (progress %.2f)\n", i, x, xa, xb, o.progress);
+  }
+  std::printf("repeat: %d of %d frames localised, %d between the right key images\n", localised, repeat_frames, between);
+  EXPECT_EQ(localised, repeat_frames);
+  EXPECT_GE(between, repeat_frames - 2);
+  EXPECT_EQ(allocations, 0u);
+}
+
+}  // namespace
+}  // namespace robot::path_following
