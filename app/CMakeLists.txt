@@ -82,6 +82,9 @@ endif()
 robot_library(track_arm_tools
   SOURCES track_arm/arm_recording.cpp track_arm/track_arm_outputs.cpp track_arm/track_arm_command.cpp
   DEPS robot::recording robot::report robot::config robot::estimation_articulated)
+if(ROBOT_BUILD_TESTS)
+  add_subdirectory(track_arm/test)
+endif()
 
 # Visual teach and repeat offline (`robot teach`, `robot repeat`, `robot map-info`): the map
 # directory, image folders, the map plot.

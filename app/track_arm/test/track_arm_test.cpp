@@ -1,0 +1,119 @@
+// The arm model's YAML form, and robot track-arm on a short recording of the arm scenario.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "app/config/arm_model_yaml.hpp"
+#include "app/config/config_error.hpp"
+#include "estimation/articulated_tracking/test/test_arm.hpp"
+#include "tests/support/mini_json.hpp"
+#include "tests/support/run_process.hpp"
+
+namespace robot::app {
+namespace {
+
+TEST(ArmModelYaml, RoundTripIsExact) {
+  articulated::ArmModel m = articulated::test::make_test_arm(3);
+  m.links[1].length_known = false;
+  m.joints[2].offset_m = Eigen::Vector3d(0.01, -0.02, 1.0 / 3.0);
+  m.camera.k1 = -0.1;
+  const articulated::ArmModel r = arm_model_from_yaml(arm_model_to_yaml(m), "test");
+  ASSERT_EQ(r.joint_count(), m.joint_count());
+  ASSERT_EQ(r.link_count(), m.link_count());
+  ASSERT_EQ(r.feature_count(), m.feature_count());
+  EXPECT_EQ(r.joints[2].offset_m, m.joints[2].offset_m);
+  EXPECT_EQ(r.joints[1].axis, m.joints[1].axis);
+  EXPECT_EQ(r.links[0].length_m, m.links[0].length_m);
+  EXPECT_FALSE(r.links[1].length_known);
+  EXPECT_EQ(r.links[1].texture_offset, m.links[1].texture_offset);
+  for (int f = 0; f < m.feature_count(); ++f) {
+    EXPECT_EQ(r.features[static_cast<std::size_t>(f)].lateral_m, m.features[static_cast<std::size_t>(f)].lateral_m);
+    EXPECT_EQ(r.features[static_cast<std::size_t>(f)].from_end, m.features[static_cast<std::size_t>(f)].from_end);
+  }
+  EXPECT_EQ(r.camera.fx, m.camera.fx);
+  EXPECT_EQ(r.camera.k1, m.camera.k1);
+  EXPECT_NEAR((r.T_world_cam.matrix() - m.T_world_cam.matrix()).norm(), 0.0, 1e-12);
+  EXPECT_EQ(r.texture.seed, m.texture.seed);
+}
+
+TEST(ArmModelYaml, MistakesNameTheSourceAndKey) {
+  const std::string good = arm_model_to_yaml(articulated::test::make_test_arm(3));
+  auto error_of = [](const std::string& text) -> std::string {
+    try {
+      arm_model_from_yaml(text, "model.yaml");
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::string bad = good;
+  bad.replace(bad.find("length_m: "), 10, "length_mm: ");
+  EXPECT_NE(error_of(bad).find("length_m"), std::string::npos) << error_of(bad);
+  EXPECT_NE(error_of(bad).find("model.yaml"), std::string::npos);
+  bad = good;
+  bad.replace(bad.find("min_deg: "), 9, "min_deg: 500, old_min_deg: ");
+  EXPECT_NE(error_of(bad).find("min_deg"), std::string::npos) << error_of(bad);
+  EXPECT_NE(error_of("joints: [unclosed").find("model.yaml"), std::string::npos);
+  EXPECT_NE(error_of("- a list").find("mapping"), std::string::npos);
+}
+
+class TrackArmTool : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(test::make_temp_dir("track_arm"));
+    const auto p = test::run_args({ROBOT_BIN, "sim", "arm", "--seconds", "8", "--seed", "2", "--out", *dir_ + "/a.mcap"});
+    ASSERT_EQ(p.exit_code, 0) << p.err;
+  }
+  static std::string* dir_;
+};
+std::string* TrackArmTool::dir_ = nullptr;
+
+TEST_F(TrackArmTool, TracksTheRecordedArmAndReportsTheIssueKeys) {
+  const auto p = test::run_args({ROBOT_BIN, "track-arm", *dir_ + "/a.mcap", "--arm", "0", "--json", "--plot", *dir_ + "/p.png"});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const test::Json j = test::JsonParser::parse(test::last_line(p.out));
+  EXPECT_EQ(j["frames"].num, 120);
+  EXPECT_LT(j["joint_rms_error_deg"].num, 1.0);
+  EXPECT_LT(j["joint_max_error_deg"].num, 3.0);
+  EXPECT_GE(j["nees_within_3sigma_fraction"].num, 0.9);
+  EXPECT_EQ(j["joint_rms_error_deg_per_joint"].arr.size(), 3u);
+  EXPECT_GT(j["occluded_feature_frames"].num, 0);  // the post passes after 4 s
+  EXPECT_GT(j["self_occluded_feature_frames"].num, 0);
+  EXPECT_GT(j["ms_per_frame"].num, 0);
+  EXPECT_GE(j["arm_span_px_max"].num, 150);
+  EXPECT_FALSE(test::read_file(*dir_ + "/p.png").empty());
+}
+
+TEST_F(TrackArmTool, ModelFileReplacesTheRecordedOneAndItsMistakesExit2) {
+  // A model file replaces the recorded model: one without joints is refused naming the file; one of
+  // another 3-joint arm runs (and tracks nothing useful: the picture shows a different arm).
+  const articulated::ArmModel m = articulated::test::make_test_arm(3);
+  test::write_file(*dir_ + "/wrong.yaml", "name: x\nbase: {position_m: [0, 0, 0]}\njoints: []\n");
+  auto p = test::run_args({ROBOT_BIN, "track-arm", *dir_ + "/a.mcap", "--arm", "0", "--model", *dir_ + "/wrong.yaml", "--json"});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("wrong.yaml"), std::string::npos) << p.err;
+  test::write_file(*dir_ + "/other.yaml", arm_model_to_yaml(m));
+  p = test::run_args({ROBOT_BIN, "track-arm", *dir_ + "/a.mcap", "--arm", "0", "--model", *dir_ + "/other.yaml", "--json"});
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+}
+
+TEST_F(TrackArmTool, MissingTruncatedOrArmlessInputsExit2) {
+  auto p = test::run_args({ROBOT_BIN, "track-arm", *dir_ + "/nothing.mcap", "--arm", "0", "--json"});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("nothing.mcap"), std::string::npos) << p.err;
+  p = test::run_args({ROBOT_BIN, "track-arm", *dir_ + "/a.mcap", "--arm", "5", "--json"});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("arm 5"), std::string::npos) << p.err;
+  // A recording cut in the middle: the reader says so, never a crash.
+  const std::string whole = test::read_file(*dir_ + "/a.mcap");
+  test::write_file(*dir_ + "/cut.mcap", whole.substr(0, whole.size() / 3));
+  p = test::run_args({ROBOT_BIN, "track-arm", *dir_ + "/cut.mcap", "--arm", "0", "--json"});
+  EXPECT_TRUE(p.exit_code == 0 || p.exit_code == 2) << p.exit_code;
+  EXPECT_EQ(p.term_signal, 0);
+  p = test::run_args({ROBOT_BIN, "track-arm", *dir_ + "/a.mcap", "--arm", "0", "--initial-error-deg", "abc"});
+  EXPECT_EQ(p.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace robot::app
