@@ -15,6 +15,7 @@ robot_library(robotd_core
           robotd/pipelines/tof_odometry/tof_odometry_pipeline.cpp
           robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.cpp
           robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.cpp
+          robotd/pipelines/arm_tracking/arm_tracking_loop.cpp robotd/pipelines/arm_tracking/arm_tracking_pipeline.cpp
           robotd/operator_reset_server.cpp robotd/status_writer.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
        robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::estimation_scene robot::replay_log)

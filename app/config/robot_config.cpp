@@ -16,6 +16,13 @@ namespace robot::app {
 namespace {
 constexpr double kBig = 1e6;
 
+// estimators.arm_tracking, _arm and _model (robot file or scenario).
+void read_arm_tracking(ConfigMap& m, RobotConfig& cfg) {
+  cfg.arm_tracking = m.boolean("arm_tracking", cfg.arm_tracking);
+  cfg.arm_tracking_arm = static_cast<int>(m.integer("arm_tracking_arm", cfg.arm_tracking_arm, 0, 19));
+  cfg.arm_tracking_model = m.string("arm_tracking_model", cfg.arm_tracking_model);
+}
+
 ThreadPlacement read_placement(ConfigMap& m, const ThreadPlacement& def) {
   ThreadPlacement s;
   s.priority = static_cast<int>(m.integer("priority", def.priority, 0, 99));
@@ -345,6 +352,7 @@ RobotConfig load_robot_config(const std::string& file) {
     ConfigMap m = root.map("estimators");
     cfg.tof_odometry = m.boolean("tof_odometry", cfg.tof_odometry);
     cfg.scene_reconstruction = m.boolean("scene_reconstruction", cfg.scene_reconstruction);
+    read_arm_tracking(m, cfg);
     m.finish();
   }
   root.finish();
@@ -395,6 +403,7 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
     // A scenario built to exercise an estimator may switch it on (corridor_blocked: the obstacle stop).
     ConfigMap m = root.map("estimators");
     cfg.scene_reconstruction = m.boolean("scene_reconstruction", cfg.scene_reconstruction);
+    read_arm_tracking(m, cfg);
     m.finish();
   }
   if (root.has("lighting")) read_lighting(root, cfg.world.lighting);  // replaces the base world's lighting

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "app/robotd/pipelines/arm_tracking/arm_tracking_pipeline.hpp"
 #include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.hpp"
 #include "app/robotd/pipelines/tof_odometry/tof_odometry_pipeline.hpp"
 
@@ -12,6 +13,7 @@ const std::vector<PipelineEntry>& pipeline_registry() {
       {"tof_odometry", &tof_odometry_wanted, &make_tof_odometry_pipeline, {"tof_pipeline", "odometry_fusion"}, {"tof_odometry"}},
       {"scene_reconstruction", &scene_reconstruction_wanted, &make_scene_reconstruction_pipeline, {"scene_reconstruction"},
        {"scene_reconstruction"}},
+      {"arm_tracking", &arm_tracking_wanted, &make_arm_tracking_pipeline, {"arm_tracking"}, {"arm_tracking"}},
   };
   return entries;
 }
