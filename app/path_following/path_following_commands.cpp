@@ -14,6 +14,7 @@
 #include "app/report/json_writer.hpp"
 #include "control/image_based_steering.hpp"
 #include "estimation/path_following/map_builder.hpp"
+#include "estimation/path_following/relative_pose.hpp"
 #include "estimation/path_following/route_follower.hpp"
 
 namespace robot::app {
@@ -76,6 +77,7 @@ double median(std::vector<double> v) {
 
 path_following::TeachParams teach_params_for(const path_following::PinholeCamera& cam) {
   path_following::TeachParams p;
+  p.solver = &path_following::estimate_relative_pose;  // OpenCV's 5-point (robotd: the 8-point)
   if (cam.width > 640) {  // a pyramid deep enough for the motion of a large image
     p.pyramid_levels = 4;
     p.tracker.levels = 4;

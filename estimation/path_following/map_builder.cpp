@@ -83,7 +83,7 @@ void MapBuilder::step(const std::uint8_t* grey, int stride, std::int64_t frame_i
           a.emplace_back(pt.key_xy.x(), pt.key_xy.y());
           b.emplace_back(pt.cur.x, pt.cur.y);
         }
-      const RelativePose rp = estimate_relative_pose(cam_, a, b, p_.pose);
+      const RelativePose rp = p_.solver(cam_, a, b, p_.pose);
       if (rp.ok && rp.reprojection_rms_px > p_.max_reprojection_px) need_key = true;
     }
     if (need_key) {
@@ -125,7 +125,7 @@ void MapBuilder::close_segment(bool use_last) {
     b.emplace_back(w.x, w.y);
     used.push_back(&pt);
   }
-  const RelativePose rp = estimate_relative_pose(cam_, a, b, p_.pose);
+  const RelativePose rp = p_.solver(cam_, a, b, p_.pose);
   KeyImage k;
   k.frame_index = f.index;
   k.timestamp_ns = f.timestamp_ns;

@@ -2,7 +2,8 @@
 // Teach: builds the key-image map online from the camera's frames. Harris points of the current
 // key image are tracked into every frame with the differential tracker (always against their
 // appearance in the key image); the relative pose between the key image and the frame is
-// estimated by the 5-point algorithm in a robust loop (relative_pose.hpp) and the points are
+// estimated in a robust loop (TeachParams::solver: the 5-point algorithm offline, the 8-point one
+// in robotd) and the points are
 // triangulated. A new key image is taken when too few points survive, when the points have grown
 // by more than max_scale_change (the robot came close), or when the reconstruction error rises:
 // the last frame before that becomes the key image, so every segment closes on a frame whose
@@ -15,7 +16,7 @@
 #include "estimation/path_following/harris_detector.hpp"
 #include "estimation/path_following/image_pyramid.hpp"
 #include "estimation/path_following/key_image_map.hpp"
-#include "estimation/path_following/relative_pose.hpp"
+#include "estimation/path_following/eight_point_pose.hpp"
 
 namespace robot::path_following {
 
@@ -23,6 +24,9 @@ struct TeachParams {
   TrackerParams tracker;
   HarrisParams harris;
   RelativePoseParams pose;
+  // The essential-matrix solver: the 8-point one here; the offline tool passes OpenCV's 5-point
+  // (relative_pose.hpp).
+  RelativePoseSolver solver = &estimate_relative_pose_8pt;
   int pyramid_levels = 3;
   double min_survival = 0.5;      // of the points the key image started with
   int min_points = 40;

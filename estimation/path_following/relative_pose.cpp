@@ -2,30 +2,10 @@
 
 #include <cmath>
 
-#include <Eigen/SVD>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
 namespace robot::path_following {
-
-bool triangulate(const PinholeCamera& cam, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, const Eigen::Vector2d& a,
-                 const Eigen::Vector2d& b, Eigen::Vector3d& X) {
-  const Eigen::Vector2d na = cam.normalise(a.x(), a.y()), nb = cam.normalise(b.x(), b.y());
-  Eigen::Matrix<double, 3, 4> P1 = Eigen::Matrix<double, 3, 4>::Zero(), P2;
-  P1.leftCols<3>().setIdentity();
-  P2.leftCols<3>() = R;
-  P2.col(3) = t;
-  Eigen::Matrix4d A;
-  A.row(0) = na.x() * P1.row(2) - P1.row(0);
-  A.row(1) = na.y() * P1.row(2) - P1.row(1);
-  A.row(2) = nb.x() * P2.row(2) - P2.row(0);
-  A.row(3) = nb.y() * P2.row(2) - P2.row(1);
-  const Eigen::JacobiSVD<Eigen::Matrix4d> svd(A, Eigen::ComputeFullV);
-  const Eigen::Vector4d h = svd.matrixV().col(3);
-  if (std::abs(h(3)) < 1e-12) return false;
-  X = h.head<3>() / h(3);
-  return X.allFinite();
-}
 
 RelativePose estimate_relative_pose(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a,
                                     std::span<const Eigen::Vector2d> b, const RelativePoseParams& p) {

@@ -1,6 +1,7 @@
-// Teach and repeat on rendered frames: a camera driven down a textured corridor builds a map;
-// the repeat, 0.3 m to the side, is localised between the key images around its true position
-// at every frame, and its step() allocates nothing after warm-up.
+// Teach and repeat on rendered frames: a camera driven down a textured corridor builds a map
+// (with the 8-point solver robotd uses) whose chained scale agrees with the true key-image
+// positions; the repeat, 0.3 m to the side, turned and in dimmer light, is localised between the
+// key images around its true position at every frame, and its step() allocates nothing after warm-up.
 #include <gtest/gtest.h>
 
 #include <cmath>
