@@ -21,7 +21,7 @@ struct ObstacleAhead {
 
 struct ObstacleStopParams {
   bool enabled = false;          // on when an estimator feeds the guard
-  double stop_distance_m = 0.5;  // the gap kept in front of the footprint
+  double stop_distance_m = 0.8;  // the gap kept in front of the footprint (the map errs by up to 0.3 m at 1 m)
   double decel_mps2 = 0.5;       // the braking used for the approach profile
   double timeout_s = 1.0;        // an older report counts as none
   double blind_speed_mps = 0.15;  // the cap without a fresh, healthy report
