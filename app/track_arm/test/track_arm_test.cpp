@@ -117,3 +117,32 @@ TEST_F(TrackArmTool, MissingTruncatedOrArmlessInputsExit2) {
 
 }  // namespace
 }  // namespace robot::app
+
+namespace robot::app {
+namespace {
+
+TEST(ArmTrackingPipeline, RobotdTracksTheArmOnItsCameraWithoutAllocating) {
+  const std::string dir = test::make_temp_dir("arm_tracking_pipeline");
+  const auto p = test::run_args({ROBOTD_BIN, "--sim", "arm_tracking", "--duration", "6", "--report", dir});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const test::Json r = test::JsonParser::parse(test::read_file(dir + "/report.json"));
+  ASSERT_TRUE(r.has("arm_tracking")) << "no arm_tracking section";
+  const test::Json& a = r["arm_tracking"];
+  EXPECT_GE(a["frames"].num, 85);
+  EXPECT_EQ(a["unhealthy_frames"].num, 0);
+  EXPECT_TRUE(a["healthy"].b);
+  EXPECT_EQ(a["joint_deg"].arr.size(), 3u);
+  EXPECT_GT(a["mean_features_used"].num, 8);
+  for (const test::Json& s : a["joint_sigma_deg"].arr) EXPECT_LT(s.num, 1.0);
+  EXPECT_EQ(r.at("arm_tracking_loop.allocations_after_warmup").num, 0);
+  EXPECT_GT(r.at("arm_tracking_loop.cycles").num, 100);
+  // Off by default: the arm scenario alone runs no arm tracking.
+  const std::string dir2 = test::make_temp_dir("arm_tracking_off");
+  ASSERT_EQ(test::run_args({ROBOTD_BIN, "--sim", "arm", "--duration", "1", "--report", dir2}).exit_code, 0);
+  const test::Json r2 = test::JsonParser::parse(test::read_file(dir2 + "/report.json"));
+  EXPECT_TRUE(r2.has("arm_tracking"));
+  EXPECT_EQ(r2["arm_tracking"].type, test::Json::Type::Null);
+}
+
+}  // namespace
+}  // namespace robot::app
