@@ -50,9 +50,12 @@ std::string arm_model_to_yaml(const articulated::ArmModel& m) {
   y += "name: " + m.name + "\n";
   y += "base: " + pose_yaml(m.T_world_base) + "\n";
   y += "joints:\n";
-  for (const auto& j : m.joints)
-    y += "  - {name: " + j.name + ", axis: " + vec3(j.axis) + ", offset_m: " + vec3(j.offset_m) + ", min_deg: " + num(j.min_rad / kDeg) +
-         ", max_deg: " + num(j.max_rad / kDeg) + "}\n";
+  for (const auto& j : m.joints) {
+    const Eigen::Quaterniond q(j.fixed_rotation);
+    const double xyzw[4] = {q.x(), q.y(), q.z(), q.w()};
+    y += "  - {name: " + j.name + ", axis: " + vec3(j.axis) + ", offset_m: " + vec3(j.offset_m) + ", fixed_rotation_xyzw: " + vec(xyzw, 4) +
+         ", min_deg: " + num(j.min_rad / kDeg) + ", max_deg: " + num(j.max_rad / kDeg) + "}\n";
+  }
   y += "links:\n";
   for (const auto& l : m.links)
     y += "  - {joint: " + std::to_string(l.joint) + ", length_m: " + num(l.length_m) + ", length_known: " + (l.length_known ? "true" : "false") +
@@ -84,18 +87,43 @@ articulated::ArmModel arm_model_from_node(const YAML::Node& root, const std::str
   articulated::ArmModel a;
   a.name = m.string("name", "arm");
   a.T_world_base = read_pose(m.map("base", true));
-  for (ConfigMap& j : m.maps("joints", articulated::kMaxJoints)) {
+  // A joint is given by axis, offset and fixed rotation, or by its Denavit-Hartenberg parameters
+  // (dh: {a_m, d_m, alpha_deg, theta_deg}: its own link's, standard convention).
+  struct Dh {
+    bool given = false;
+    double a = 0, d = 0, alpha = 0, theta = 0;
+  };
+  std::vector<Dh> dh;
+  std::vector<ConfigMap> joint_maps = m.maps("joints", articulated::kMaxJoints);
+  for (ConfigMap& j : joint_maps) {
     articulated::JointModel jm;
     jm.name = j.string("name", "joint" + std::to_string(a.joints.size()));
-    const Eigen::Vector3d axis = v3(j.numbers("axis", 3, {0, 0, 1}, -1, 1));
-    if (axis.norm() < 1e-6) j.fail("axis", "must not be zero");
-    jm.axis = axis.normalized();
-    jm.offset_m = v3(j.numbers("offset_m", 3, {0, 0, 0}, -100, 100));
+    Dh h;
+    if (j.has("dh")) {
+      ConfigMap dm = j.map("dh");
+      h.given = true;
+      h.a = dm.number("a_m", 0, -100, 100);
+      h.d = dm.number("d_m", 0, -100, 100);
+      h.alpha = dm.number("alpha_deg", 0, -360, 360) * kDeg;
+      h.theta = dm.number("theta_deg", 0, -360, 360) * kDeg;
+      dm.finish();
+      if (j.has("axis") || j.has("offset_m") || j.has("fixed_rotation_xyzw")) j.fail("dh", "give dh or axis/offset_m/fixed_rotation_xyzw, not both");
+    } else {
+      const Eigen::Vector3d axis = v3(j.numbers("axis", 3, {0, 0, 1}, -1, 1));
+      if (axis.norm() < 1e-6) j.fail("axis", "must not be zero");
+      jm.axis = axis.normalized();
+      jm.offset_m = v3(j.numbers("offset_m", 3, {0, 0, 0}, -100, 100));
+      const auto q = j.numbers("fixed_rotation_xyzw", 4, {0, 0, 0, 1}, -1, 1);
+      const Eigen::Quaterniond quat(q[3], q[0], q[1], q[2]);
+      if (std::abs(quat.norm() - 1.0) > 1e-6) j.fail("fixed_rotation_xyzw", "is not a unit quaternion");
+      jm.fixed_rotation = quat.normalized().toRotationMatrix();
+    }
     jm.min_rad = j.number("min_deg", -180, -360, 360) * kDeg;
     jm.max_rad = j.number("max_deg", 180, -360, 360) * kDeg;
     if (!(jm.min_rad < jm.max_rad)) j.fail("max_deg", "must be above min_deg");
     j.finish();
     a.joints.push_back(jm);
+    dh.push_back(h);
   }
   if (a.joints.empty()) m.fail("joints", "at least one joint");
   for (ConfigMap& l : m.maps("links", articulated::kMaxLinks)) {
@@ -112,6 +140,25 @@ articulated::ArmModel arm_model_from_node(const YAML::Node& root, const std::str
     lk.housing_texture_offset = l.number("housing_texture_offset", 0, -1e9, 1e9);
     l.finish();
     a.links.push_back(lk);
+  }
+  // DH joints: each sits where the previous joint's DH parameters put it; the previous joint's a_m
+  // is the length of the link it carries (or an offset along its x when it carries none).
+  for (std::size_t i = 0; i < a.joints.size(); ++i) {
+    if (!dh[i].given) continue;
+    const Dh prev = i > 0 && dh[i - 1].given ? dh[i - 1] : Dh{};
+    const articulated::JointModel made = articulated::joint_from_dh(prev.d, prev.alpha, dh[i].theta);
+    a.joints[i].axis = made.axis;
+    a.joints[i].offset_m = made.offset_m;
+    a.joints[i].fixed_rotation = made.fixed_rotation;
+    if (i == 0 || !prev.given) continue;
+    bool carried = false;
+    for (const auto& l : a.links)
+      if (l.joint == static_cast<int>(i) - 1) {
+        carried = true;
+        if (std::abs(l.length_m - prev.a) > 1e-9)
+          joint_maps[i - 1].fail("dh", "a_m must equal the length_m of the link this joint carries");
+      }
+    if (!carried) a.joints[i].offset_m.x() += prev.a;
   }
   for (ConfigMap& f : m.maps("features", articulated::kMaxFeatures)) {
     articulated::FeatureModel fm;

@@ -18,7 +18,7 @@ void ArmKinematics::update(const double* q, const double* lengths) {
   for (int j = 0; j < m.joint_count(); ++j) {
     const JointModel& jm = m.joints[static_cast<std::size_t>(j)];
     T.translation() += T.linear() * (jm.offset_m + Eigen::Vector3d(carried, 0, 0));
-    T.linear() = T.linear() * Eigen::AngleAxisd(q[j], jm.axis).toRotationMatrix();
+    T.linear() = T.linear() * jm.fixed_rotation * Eigen::AngleAxisd(q[j], jm.axis).toRotationMatrix();
     frames_[static_cast<std::size_t>(j)] = T;
     const int l = link_of_joint_[static_cast<std::size_t>(j)];
     carried = l >= 0 ? lengths_[static_cast<std::size_t>(l)] : 0.0;

@@ -28,6 +28,14 @@ std::string ArmModel::check() const {
   return {};
 }
 
+JointModel joint_from_dh(double prev_d_m, double prev_alpha_rad, double theta_rad) {
+  JointModel j;
+  j.axis = Eigen::Vector3d::UnitZ();
+  j.offset_m = Eigen::Vector3d(0, 0, prev_d_m);  // a_{i-1} is the carried link's length, along x
+  j.fixed_rotation = (Eigen::AngleAxisd(prev_alpha_rad, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(theta_rad, Eigen::Vector3d::UnitZ())).toRotationMatrix();
+  return j;
+}
+
 void add_default_features(ArmModel& m, int per_face) {
   // The four long faces of a link box, as (lateral direction, outward normal) in the link frame.
   const Eigen::Vector2d dirs[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
@@ -79,7 +87,7 @@ void append_arm_rects(const ArmModel& m, const double* q, const double* lengths,
   for (int j = 0; j < m.joint_count(); ++j) {
     const JointModel& jm = m.joints[static_cast<std::size_t>(j)];
     T.translation() += T.linear() * (jm.offset_m + Eigen::Vector3d(carried_length, 0, 0));
-    T.linear() = T.linear() * Eigen::AngleAxisd(q[j], jm.axis).toRotationMatrix();
+    T.linear() = T.linear() * jm.fixed_rotation * Eigen::AngleAxisd(q[j], jm.axis).toRotationMatrix();
     carried_length = 0;
     for (int l = 0; l < m.link_count(); ++l) {
       const LinkModel& k = m.links[static_cast<std::size_t>(l)];

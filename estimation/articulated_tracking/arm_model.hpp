@@ -22,11 +22,13 @@ inline constexpr int kMaxState = 2 * kMaxJoints + kMaxLinks;
 
 // Joint j turns frame j about `axis` (unit, in frame j) by q_j. Frame j sits in frame j - 1 at
 // `offset_m` plus the length of the link joint j - 1 carries along that frame's x axis (so a
-// link's length moves every joint after it).
+// link's length moves every joint after it), turned by `fixed_rotation` before the joint's own
+// rotation. Denavit-Hartenberg parameters map onto this (joint_from_dh).
 struct JointModel {
   std::string name;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d fixed_rotation = Eigen::Matrix3d::Identity();
   double min_rad = -3.14159265358979, max_rad = 3.14159265358979;
 };
 
@@ -72,6 +74,13 @@ struct ArmModel {
   // Empty if the model is usable, else what is wrong with it.
   std::string check() const;
 };
+
+// Standard Denavit-Hartenberg: link i is Rz(q_i + theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i). Joint i of
+// this model then turns about z, sits at (a_{i-1}, 0, d_{i-1}) in frame i - 1 (a_{i-1} being the
+// length of the link joint i - 1 carries, so it may be unknown) and is turned by
+// Rx(alpha_{i-1}) Rz(theta_i). `prev_*` are link i - 1's parameters (zero for the first joint);
+// the caller sets the carried link's length to prev_a_m.
+JointModel joint_from_dh(double prev_d_m, double prev_alpha_rad, double theta_rad);
 
 // Places features on every link: `per_face` points along each of the four long faces of the link
 // box and two on each face of its housing (distal features, which make the length observable).

@@ -37,6 +37,34 @@ TEST(ArmModelYaml, RoundTripIsExact) {
   EXPECT_EQ(r.texture.seed, m.texture.seed);
 }
 
+TEST(ArmModelYaml, DenavitHartenbergJointsBecomeTheChain) {
+  // The same arm with its joints given as DH parameters: yaw about z, then the shoulder and elbow.
+  std::string y = arm_model_to_yaml(articulated::test::make_test_arm(3));
+  const std::size_t a = y.find("joints:\n"), b = y.find("links:\n");
+  y.replace(a, b - a,
+            "joints:\n"
+            "  - {dh: {a_m: 0, d_m: 0, alpha_deg: 90, theta_deg: 0}}\n"
+            "  - {dh: {a_m: 0.4, d_m: 0, alpha_deg: 0, theta_deg: 0}}\n"
+            "  - {dh: {a_m: 0.32, d_m: 0.05, alpha_deg: 0, theta_deg: 0}}\n");
+  const articulated::ArmModel m = arm_model_from_yaml(y, "dh.yaml");
+  ASSERT_EQ(m.joint_count(), 3);
+  EXPECT_EQ(m.joints[1].axis, Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR((m.joints[1].fixed_rotation - Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix()).norm(), 0, 1e-12);
+  EXPECT_NEAR((m.joints[2].offset_m - Eigen::Vector3d(0, 0, 0)).norm(), 0, 1e-12);  // a_1 is link 0's length
+  // A DH a_m that disagrees with the length of the link the joint carries is refused.
+  std::string bad = y;
+  bad.replace(bad.find("a_m: 0.4"), 8, "a_m: 0.5");
+  try {
+    arm_model_from_yaml(bad, "dh.yaml");
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("a_m"), std::string::npos) << e.what();
+  }
+  // Round trip keeps the fixed rotations.
+  const articulated::ArmModel r = arm_model_from_yaml(arm_model_to_yaml(m), "t");
+  EXPECT_NEAR((r.joints[1].fixed_rotation - m.joints[1].fixed_rotation).norm(), 0, 1e-12);
+}
+
 TEST(ArmModelYaml, MistakesNameTheSourceAndKey) {
   const std::string good = arm_model_to_yaml(articulated::test::make_test_arm(3));
   auto error_of = [](const std::string& text) -> std::string {

@@ -73,6 +73,38 @@ TEST(ArmKinematics, AnalyticJacobiansMatchNumericOnesForSkewAxesAndOffsets) {
   check_jacobians(m, rng);
 }
 
+// A chain given by standard Denavit-Hartenberg parameters: the model's frames are the product of
+// Rz(q + theta) Tz(d) Tx(a) Rx(alpha), and its Jacobians still match numeric ones.
+TEST(ArmKinematics, DenavitHartenbergChainMatchesTheDhProduct) {
+  struct Dh {
+    double a, d, alpha, theta;
+  };
+  const Dh dh[3] = {{0.0, 0.1, M_PI / 2, 0.2}, {0.35, 0.0, 0.0, -0.3}, {0.3, 0.02, -M_PI / 2, 0.1}};
+  ArmModel m = test::make_test_arm(3);
+  m.joints.clear();
+  for (int i = 0; i < 3; ++i) {
+    const Dh prev = i > 0 ? dh[i - 1] : Dh{0, 0, 0, 0};
+    JointModel j = joint_from_dh(prev.d, prev.alpha, dh[i].theta);
+    if (i == 1) j.offset_m.x() += prev.a;  // joint 0 carries no link: its a is an offset
+    m.joints.push_back(j);
+  }
+  m.links[0].length_m = dh[1].a;  // carried by joint 1
+  m.links[1].length_m = dh[2].a;  // carried by joint 2
+  ArmKinematics kin;
+  kin.configure(m);
+  const double q[3] = {0.4, -0.7, 1.1};
+  const double L[2] = {dh[1].a, dh[2].a};
+  kin.update(q, L);
+  Eigen::Isometry3d T = m.T_world_base;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR((kin.joint_frame(i).matrix() - (T * Eigen::AngleAxisd(q[i] + dh[i].theta, Eigen::Vector3d::UnitZ())).matrix()).norm(), 0.0, 1e-12) << i;
+    T = T * Eigen::AngleAxisd(q[i] + dh[i].theta, Eigen::Vector3d::UnitZ()) * Eigen::Translation3d(dh[i].a, 0, dh[i].d) *
+        Eigen::AngleAxisd(dh[i].alpha, Eigen::Vector3d::UnitX());
+  }
+  std::mt19937 rng(5);
+  check_jacobians(m, rng);
+}
+
 TEST(ArmKinematics, LinkLengthMovesOnlyLaterFramesAndDistalFeatures) {
   const ArmModel m = test::make_test_arm(3);
   ArmKinematics kin;
