@@ -15,6 +15,7 @@ robot_library(robotd_core
           robotd/pipelines/tof_odometry/tof_odometry_pipeline.cpp
           robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.cpp
           robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.cpp
+          robotd/pipelines/teach_repeat/teach_repeat_loop.cpp robotd/pipelines/teach_repeat/teach_repeat_pipeline.cpp
           robotd/pipelines/arm_tracking/arm_tracking_loop.cpp robotd/pipelines/arm_tracking/arm_tracking_pipeline.cpp
           robotd/operator_reset_server.cpp robotd/status_writer.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
@@ -87,13 +88,17 @@ if(ROBOT_BUILD_TESTS)
   add_subdirectory(track_arm/test)
 endif()
 
-# Visual teach and repeat offline (`robot teach`, `robot repeat`, `robot map-info`): the map
-# directory, image folders, the map plot.
+# Visual teach and repeat: the map directory (robotd --teach/--repeat and the robot tools), and
+# offline (`robot teach`, `robot repeat`, `robot map-info`) image folders and the map plot.
+robot_library(path_following_map
+  SOURCES path_following/map_directory.cpp
+  DEPS robot::estimation_path_following robot::hal_sim yaml-cpp PNG::PNG)
+target_link_libraries(robot_robotd_core PUBLIC robot::path_following_map robot::estimation_path_following)
 if(TARGET robot_estimation_path_teach)
   robot_library(path_following_tools
-    SOURCES path_following/map_directory.cpp path_following/image_sequence.cpp path_following/map_plot.cpp
-            path_following/path_following_commands.cpp
-    DEPS robot::estimation_path_teach robot::estimation_path_following robot::report robot::hal_sim robot::control yaml-cpp PNG::PNG)
+    SOURCES path_following/image_sequence.cpp path_following/map_plot.cpp path_following/path_following_commands.cpp
+    DEPS robot::path_following_map robot::estimation_path_teach robot::estimation_path_following robot::report robot::hal_sim
+         robot::control yaml-cpp PNG::PNG)
   if(ROBOT_BUILD_TESTS)
     add_subdirectory(path_following/test)
   endif()

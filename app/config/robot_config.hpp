@@ -77,6 +77,9 @@ struct RobotConfig {
   bool arm_tracking = false;  // estimators.arm_tracking: model-based arm tracking on the mono camera
   int arm_tracking_arm = 0;   // estimators.arm_tracking_arm: which scenario arm (simulation, no model file)
   std::string arm_tracking_model;  // estimators.arm_tracking_model: an arm model file (robot track-arm's format)
+  // Visual teach and repeat (robotd --teach DIR / --repeat DIR, not a robot-file key): the map
+  // directory to record while the mission drives, or to follow with the forward camera.
+  std::string teach_map_dir, repeat_map_dir;
   sim::SensorSpecs sensors;  // simulated sensors (robot file, overridden by the scenario)
   sim::WorldSpec world;      // from the scenario
 };

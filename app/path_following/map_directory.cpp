@@ -89,6 +89,13 @@ std::string write_map_directory(const std::string& dir, KeyImageMap& map) {
     for (int r = 0; r < 3; ++r) t.push_back(k.t_prev(r));
     n["R_prev"] = R;
     n["t_prev"] = t;
+    if (k.has_true_pose) {
+      YAML::Node tp = flow_seq();
+      tp.push_back(k.true_x_m);
+      tp.push_back(k.true_y_m);
+      tp.push_back(k.true_yaw_rad);
+      n["true_pose"] = tp;
+    }
     if (i < map.segments.size()) {
       path_following::Segment& s = map.segments[i];
       s.points_file = numbered("segment", i, "txt");
@@ -103,10 +110,20 @@ std::string write_map_directory(const std::string& dir, KeyImageMap& map) {
       n["points"] = s.points_file;
       n["point_count"] = s.points.size();
       n["reprojection_rms_px"] = s.reprojection_rms_px;
+      if (s.rotation_only) n["rotation_only"] = true;
     }
     keys.push_back(n);
   }
   root["key_images"] = keys;
+  if (!map.true_path.empty()) {
+    const std::string pp = (fs::path(dir) / "true_path.txt").string();
+    std::FILE* f = std::fopen(pp.c_str(), "w");
+    if (!f) return "cannot write " + pp + ": " + std::strerror(errno);
+    std::fprintf(f, "# the teach run's true path in the simulated world: x_m y_m (evaluation only)\n");
+    for (const auto& q : map.true_path) std::fprintf(f, "%.4f %.4f\n", q.x(), q.y());
+    if (std::fclose(f) != 0) return "cannot finish " + pp;
+    root["true_path"] = "true_path.txt";
+  }
   YAML::Emitter out;
   out << root;
   const std::string yp = (fs::path(dir) / "map.yaml").string();
@@ -192,6 +209,15 @@ std::string read_map_directory(const std::string& dir, KeyImageMap& map) {
         !get(n, "timestamp_ns", k.timestamp_ns, yp, err) || !get(n, "R_prev", R, yp, err) || !get(n, "t_prev", t, yp, err))
       return err;
     if (n["odometry_distance_m"]) get(n, "odometry_distance_m", k.odometry_distance_m, yp, err);
+    if (n["true_pose"]) {
+      std::vector<double> tp;
+      if (!get(n, "true_pose", tp, yp, err)) return err;
+      if (tp.size() != 3) return yp + ":" + std::to_string(n.Mark().line + 1) + ": true_pose needs 3 numbers (x_m, y_m, yaw_rad)";
+      k.has_true_pose = true;
+      k.true_x_m = tp[0];
+      k.true_y_m = tp[1];
+      k.true_yaw_rad = tp[2];
+    }
     if (R.size() != 9 || t.size() != 3) return yp + ":" + std::to_string(n.Mark().line + 1) + ": R_prev needs 9 numbers, t_prev 3";
     for (int r = 0; r < 3; ++r) {
       k.t_prev(r) = t[static_cast<std::size_t>(r)];
@@ -213,9 +239,27 @@ std::string read_map_directory(const std::string& dir, KeyImageMap& map) {
       std::size_t count = 0;
       if (!get(n, "points", s.points_file, yp, err) || !get(n, "point_count", count, yp, err)) return err;
       if (n["reprojection_rms_px"]) get(n, "reprojection_rms_px", s.reprojection_rms_px, yp, err);
+      if (n["rotation_only"]) get(n, "rotation_only", s.rotation_only, yp, err);
       const std::string perr = read_points((fs::path(dir) / s.points_file).string(), count, s);
       if (!perr.empty()) return perr;
       map.segments.push_back(std::move(s));
+    }
+  }
+  if (root["true_path"]) {
+    std::string file;
+    if (!get(root, "true_path", file, yp, err)) return err;
+    const std::string pp = (fs::path(dir) / file).string();
+    std::ifstream in(pp);
+    if (!in) return pp + ": cannot open the true path";
+    std::string line;
+    int ln = 0;
+    while (std::getline(in, line)) {
+      ++ln;
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream is(line);
+      double x = 0, y = 0;
+      if (!(is >> x >> y) || !std::isfinite(x) || !std::isfinite(y)) return pp + ":" + std::to_string(ln) + ": expected x_m y_m";
+      map.true_path.emplace_back(x, y);
     }
   }
   return {};

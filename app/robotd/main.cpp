@@ -36,6 +36,8 @@ const char* kUsage =
     "  --duration S      stop after S seconds (sim: default = when the mission is done)\n"
     "  --seed N          simulator seed (same seed: same run, bit for bit)\n"
     "  --report DIR      write DIR/report.json and DIR/trajectory.png\n"
+    "  --teach DIR       record a visual teach-and-repeat map into DIR while the mission drives\n"
+    "  --repeat DIR      follow the map in DIR with the forward camera (no waypoints, no odometry)\n"
     "  --realtime        run the simulation on the wall clock with real threads\n"
     "  --quiet           no live status line\n"
     "  --control-socket PATH  where `robot reset` reaches this robotd (default with --config:\n"
@@ -51,6 +53,7 @@ struct Args {
   bool have_seed = false;
   unsigned long long seed = 0;
   std::string report_dir;
+  std::string teach_dir, repeat_dir;
   std::string record_file;
   std::string replay_file;
   bool realtime = false;
@@ -96,6 +99,10 @@ Args parse_args(int argc, char** argv) {
       a.have_seed = true;
     } else if (arg == "--report") {
       a.report_dir = next("--report");
+    } else if (arg == "--teach") {
+      a.teach_dir = next("--teach");
+    } else if (arg == "--repeat") {
+      a.repeat_dir = next("--repeat");
     } else if (arg == "--replay") {
       a.replay_file = next("--replay");
     } else if (arg == "--record") {
@@ -208,6 +215,9 @@ int main(int argc, char** argv) {
       cfg.sim.seed = args.seed;
       cfg.sim.base.seed = args.seed;
     }
+    if (!args.teach_dir.empty() && !args.repeat_dir.empty()) throw std::runtime_error("--teach and --repeat exclude each other");
+    cfg.teach_map_dir = args.teach_dir;
+    cfg.repeat_map_dir = args.repeat_dir;
   } catch (const robot::app::ConfigError& e) {
     std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
     return kExitConfig;
@@ -230,6 +240,9 @@ int main(int argc, char** argv) {
     system = std::make_unique<robot::app::RobotSystem>(cfg, opt);
   } catch (const robot::sim::WorldError& e) {
     std::fprintf(stderr, "robotd: configuration error: scenario '%s': %s\n", cfg.scenario.c_str(), e.what());
+    return kExitConfig;
+  } catch (const robot::app::ConfigError& e) {  // a pipeline's input (e.g. --repeat's map) is wrong
+    std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
     return kExitConfig;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "robotd: start-up failed: %s\n", e.what());

@@ -16,7 +16,7 @@ struct HarrisParams {
   int grid_cols = 8, grid_rows = 6;
   int border_px = 12;              // no corner nearer the edge (room for the tracker's patch)
   double k = 0.04;
-  double relative_threshold = 0.005;  // of the strongest response in the image
+  double relative_threshold = 0.001;  // of the strongest response in the image
   int min_distance_px = 5;         // to a point already present (see detect's `existing`)
 };
 

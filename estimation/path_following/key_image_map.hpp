@@ -26,6 +26,9 @@ struct KeyImage {
   Eigen::Matrix3d R_prev = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t_prev = Eigen::Vector3d::Zero();
   double odometry_distance_m = 0;   // along the taught path where odometry was available, else 0
+  // In simulation, where the teach run's base truly was (evaluation only, never used to steer).
+  bool has_true_pose = false;
+  double true_x_m = 0, true_y_m = 0, true_yaw_rad = 0;
 };
 
 struct SegmentPoint {
@@ -37,6 +40,9 @@ struct Segment {
   std::string points_file;          // relative to the map directory
   std::vector<SegmentPoint> points;
   double reprojection_rms_px = 0;
+  // The robot turned on the spot between the two key images (no parallax): the points are
+  // bearings placed far away, and progress along the segment is the rotation made.
+  bool rotation_only = false;
   // Centroid of the points' x in key i minus that in key i + 1 (pixels): the turn the route makes
   // over this segment, the feed-forward term of the steering law.
   double centroid_shift_px() const;
@@ -48,6 +54,9 @@ struct KeyImageMap {
   double metres_per_unit = 0;
   std::vector<KeyImage> keys;
   std::vector<Segment> segments;   // keys.size() - 1 of them
+  // In simulation, the teach run's true path (x, y every ~0.1 m): what the repeat's lateral
+  // error is measured against (evaluation only).
+  std::vector<Eigen::Vector2d> true_path;
 
   // Key image k's camera in key image j's frame (X_j = R X_k + t), j <= k or j > k.
   Eigen::Isometry3d relative(int j, int k) const;

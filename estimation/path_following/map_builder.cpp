@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <Eigen/SVD>
+
 namespace robot::path_following {
 
 namespace {
@@ -67,7 +69,10 @@ void MapBuilder::step(const std::uint8_t* grey, int stride, std::int64_t frame_i
   } else {
     track_frame();
     ++frames_since_key_;
-    bool need_key = alive_now_ < std::max<double>(p_.min_points, p_.min_survival * key_points_) ||
+    // Too few survivors: relative to what the key image started with, and in absolute terms only
+    // where the view offers more (a view of sky and distant ground has few points to begin with).
+    const double floor_points = std::min<double>(p_.min_points, 0.6 * key_points_);
+    bool need_key = alive_now_ < std::max<double>(floor_points, p_.min_survival * key_points_) ||
                     (p_.max_frames_between_keys > 0 && frames_since_key_ >= p_.max_frames_between_keys);
     std::vector<double> scales, disp;
     for (const Point& pt : points_)
@@ -113,6 +118,28 @@ void MapBuilder::step(const std::uint8_t* grey, int stride, std::int64_t frame_i
   std::swap(prev_pyr_, cur_pyr_);
 }
 
+bool MapBuilder::rotation_between(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b,
+                                  Eigen::Matrix3d& R) const {
+  if (a.size() < 8) return false;
+  // Kabsch on the bearing vectors: b = R a.
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  std::vector<Eigen::Vector3d> ua(a.size()), ub(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Eigen::Vector2d na = cam_.normalise(a[i].x(), a[i].y()), nb = cam_.normalise(b[i].x(), b[i].y());
+    ua[i] = Eigen::Vector3d(na.x(), na.y(), 1).normalized();
+    ub[i] = Eigen::Vector3d(nb.x(), nb.y(), 1).normalized();
+    H += ub[i] * ua[i].transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const double d = (svd.matrixU() * svd.matrixV().transpose()).determinant() > 0 ? 1.0 : -1.0;
+  R = svd.matrixU() * Eigen::Vector3d(1, 1, d).asDiagonal() * svd.matrixV().transpose();
+  // Most bearings must agree to within 2 px.
+  const double tol = 2.0 / cam_.fx;
+  std::size_t agree = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) agree += (R * ua[i] - ub[i]).norm() < tol ? 1 : 0;
+  return agree >= 0.7 * static_cast<double>(a.size());
+}
+
 void MapBuilder::close_segment(bool use_last) {
   const Frame& f = use_last ? prev_ : cur_;
   std::vector<Eigen::Vector2d> a, b;
@@ -133,9 +160,25 @@ void MapBuilder::close_segment(bool use_last) {
   k.odometry_distance_m = f.odometry_m;
   Segment seg;
   for (Point& pt : points_) pt.has_prior = false;
-  if (!rp.ok) {
-    // No usable geometry (too few points or no parallax): the key image is kept, the segment has
-    // no points, and the step is taken as straight ahead by the last baseline.
+  Eigen::Matrix3d R_rot;
+  if (!rp.ok && rotation_between(a, b, R_rot)) {
+    // No parallax, but the bearings agree with a rotation: the robot turned on the spot. The
+    // points go far away (30 baselines) along their bearings; no prior carries over.
+    seg.rotation_only = true;
+    const double far = 30.0 * last_baseline_units_;
+    for (std::size_t i = 0; i < used.size(); ++i) {
+      const Eigen::Vector2d na = cam_.normalise(a[i].x(), a[i].y());
+      SegmentPoint sp;
+      sp.a = a[i].cast<float>();
+      sp.b = b[i].cast<float>();
+      sp.X = (Eigen::Vector3d(na.x(), na.y(), 1.0).normalized() * far).cast<float>();
+      seg.points.push_back(sp);
+    }
+    k.R_prev = R_rot.transpose();
+    k.t_prev.setZero();
+  } else if (!rp.ok) {
+    // No usable geometry (too few points): the key image is kept, the segment has no points, and
+    // the step is taken as straight ahead by the last baseline.
     ++stats_.failed_segments;
     k.t_prev = {0, 0, last_baseline_units_};
   } else {

@@ -74,6 +74,7 @@ class MapBuilder {
   };
   void start_key(const Frame& f, const ImagePyramid& pyr, bool from_last);
   void close_segment(bool use_last);
+  bool rotation_between(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b, Eigen::Matrix3d& R) const;
   void track_frame();
 
   PinholeCamera cam_;

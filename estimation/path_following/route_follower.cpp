@@ -107,15 +107,20 @@ bool RouteFollower::localise() noexcept {
   std::nth_element(dy_.begin(), dy_.begin() + mid, dy_.begin() + static_cast<std::ptrdiff_t>(m.size()));
   const float dx = dx_[static_cast<std::size_t>(mid)], dy = dy_[static_cast<std::size_t>(mid)];
   const int nseg = static_cast<int>(map_->segments.size());
-  const int seg = std::min(best, nseg - 1);
+  int seg = std::min(best, nseg - 1);
+  // A segment without points (the teach run lost its view there) cannot be tracked: the one
+  // ending at this key image, or the next one with points.
+  if (!usable(seg) && seg > 0 && usable(seg - 1) && best == seg) seg = seg - 1;
+  while (!usable(seg) && seg + 1 < nseg) ++seg;
+  if (!usable(seg)) return false;
   enter_segment(seg);
   const Segment& s = map_->segments[static_cast<std::size_t>(seg)];
   for (int i = 0; i < n_points_[static_cast<std::size_t>(seg)]; ++i) {
     const SegmentPoint& sp = s.points[static_cast<std::size_t>(i)];
-    const Eigen::Vector2f at = best == seg ? sp.a : sp.b;
+    const Eigen::Vector2f at = best <= seg ? sp.a : sp.b;
     points_[static_cast<std::size_t>(i)].warp = {at.x() + dx, at.y() + dy, 1, 1, 0};
   }
-  T_ = map_->relative(best, seg);  // the camera taken to be at the best key image
+  T_ = map_->relative(std::min(best, seg + 1), seg);  // the camera taken to be at the best key image
   vel_ = Eigen::Isometry3d::Identity();
   have_pose_ = false;
   return true;
@@ -295,7 +300,7 @@ const RepeatOutput& RouteFollower::step(const std::uint8_t* grey, int stride) no
   Eigen::Isometry3d T = T_pred;
   bool ok = estimate_pose(T);
   // A pose that jumped more than half a segment from the prediction is not believed either.
-  const double seg_len = map_->relative(seg_, seg_ + 1).translation().norm();
+  const double seg_len = std::max(map_->relative(seg_, seg_ + 1).translation().norm(), 0.2 * map_->relative(0, 1).translation().norm());
   const bool jumped = ok && predicted &&
                       ((T.inverse().translation() - T_pred.inverse().translation()).norm() > p_.max_jump_fraction * seg_len);
   const bool degraded = ok && (jumped || out_.inliers < p_.min_inlier_fraction * out_.tracked_points);
@@ -348,16 +353,27 @@ const RepeatOutput& RouteFollower::step(const std::uint8_t* grey, int stride) no
   steering_inputs();
   const int nseg = static_cast<int>(map_->segments.size());
   for (int hop = 0; hop < 3; ++hop) {
-    const Eigen::Vector3d C = -(T_.linear().transpose() * T_.translation());  // camera centre in key seg_
-    const Eigen::Vector3d Cn = map_->relative(seg_, seg_ + 1).translation();
-    out_.progress = C.dot(Cn) / std::max(Cn.squaredNorm(), 1e-12);
-    if (out_.progress > 1.0 && seg_ + 1 < nseg) {
-      T_ = T_ * map_->relative(seg_, seg_ + 1);
-      enter_segment(seg_ + 1);
+    if (map_->segments[static_cast<std::size_t>(seg_)].rotation_only) {
+      // Turning on the spot: the share of the segment's rotation made so far.
+      const Eigen::AngleAxisd an(map_->relative(seg_, seg_ + 1).linear()), ac(Eigen::Matrix3d(T_.linear().transpose()));
+      const Eigen::Vector3d wn = an.angle() * an.axis(), wc = ac.angle() * ac.axis();
+      out_.progress = wc.dot(wn) / std::max(wn.squaredNorm(), 1e-12);
+    } else {
+      const Eigen::Vector3d C = -(T_.linear().transpose() * T_.translation());  // camera centre in key seg_
+      const Eigen::Vector3d Cn = map_->relative(seg_, seg_ + 1).translation();
+      out_.progress = C.dot(Cn) / std::max(Cn.squaredNorm(), 1e-12);
+    }
+    int ahead = seg_ + 1;  // segments without points are passed over
+    while (ahead + 1 < nseg && !usable(ahead)) ++ahead;
+    int behind = seg_ - 1;
+    while (behind > 0 && !usable(behind)) --behind;
+    if (out_.progress > 1.0 && ahead < nseg && usable(ahead)) {
+      T_ = T_ * map_->relative(seg_, ahead);
+      enter_segment(ahead);
       out_.switched = true;
-    } else if (out_.progress < -p_.backward_hysteresis && seg_ > 0) {
-      T_ = T_ * map_->relative(seg_, seg_ - 1);
-      enter_segment(seg_ - 1);
+    } else if (out_.progress < -p_.backward_hysteresis && behind >= 0 && usable(behind)) {
+      T_ = T_ * map_->relative(seg_, behind);
+      enter_segment(behind);
       out_.switched = true;
     } else {
       break;

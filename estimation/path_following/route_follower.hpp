@@ -39,7 +39,7 @@ struct RepeatParams {
   int pose_iterations = 15;
   int lost_frames_to_relocalise = 1;  // frames without a pose before the SIFT search
   int min_localisation_matches = 12;
-  int relocalisation_window = 3;
+  int relocalisation_window = 8;
   double max_jump_fraction = 0.5;   // of the segment length: a pose further from the prediction is degraded
   double backward_hysteresis = 0.25;  // progress below -this switches to the segment behind  // key images either side of the last segment searched when re-localising
   double sift_ratio = 0.6;
@@ -84,6 +84,7 @@ class RouteFollower {
     bool templ_ok = false, tracked = false, inlier = false;
   };
   bool localise() noexcept;
+  bool usable(int seg) const noexcept { return n_points_[static_cast<std::size_t>(seg)] >= p_.min_inliers; }
   void enter_segment(int seg) noexcept;
   int track_points(bool predict_from_pose, const Eigen::Isometry3d& T_pred, bool only_outliers) noexcept;
   bool estimate_pose(Eigen::Isometry3d& T) noexcept;

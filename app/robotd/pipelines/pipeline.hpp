@@ -12,6 +12,7 @@
 #include "app/report/json_writer.hpp"
 #include "app/robotd/device_set.hpp"
 #include "app/robotd/steering.hpp"
+#include "app/robotd/trajectory_log.hpp"
 #include "control/obstacle_guard.hpp"
 #include "app/runtime/loop_runner.hpp"
 #include "hal_sim/sim_world.hpp"
@@ -65,6 +66,7 @@ class PipelineRecording {
 // What report.json knows of the run when a pipeline writes its section.
 struct ReportView {
   const sim::GroundTruth* truth = nullptr;  // the simulator's, at the end (null on the robot)
+  const TrajectoryLog* trajectory = nullptr;  // the run's true path (null without a ground truth)
 };
 
 class Pipeline {

@@ -4,6 +4,7 @@
 
 #include "app/robotd/pipelines/arm_tracking/arm_tracking_pipeline.hpp"
 #include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.hpp"
+#include "app/robotd/pipelines/teach_repeat/teach_repeat_pipeline.hpp"
 #include "app/robotd/pipelines/tof_odometry/tof_odometry_pipeline.hpp"
 
 namespace robot::app {
@@ -14,6 +15,7 @@ const std::vector<PipelineEntry>& pipeline_registry() {
       {"scene_reconstruction", &scene_reconstruction_wanted, &make_scene_reconstruction_pipeline, {"scene_reconstruction"},
        {"scene_reconstruction"}},
       {"arm_tracking", &arm_tracking_wanted, &make_arm_tracking_pipeline, {"arm_tracking"}, {"arm_tracking"}},
+      {"teach_repeat", &teach_repeat_wanted, &make_teach_repeat_pipeline, {"teach_repeat"}, {"teach", "repeat"}},
   };
   return entries;
 }
