@@ -87,6 +87,11 @@ robot_library(track_arm_tools
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(track_arm/test)
 endif()
+# Moving-object tools (`robot homography`, `robot stereo`, `robot detect-motion`), with OpenCV
+# videoio for the videos and calib3d's findHomography as the peer.
+if(TARGET OpenCV::videoio AND TARGET OpenCV::calib3d)
+  add_subdirectory(moving_objects)
+endif()
 
 # Visual teach and repeat: the map directory (robotd --teach/--repeat and the robot tools), and
 # offline (`robot teach`, `robot repeat`, `robot map-info`) image folders and the map plot.

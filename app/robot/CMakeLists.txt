@@ -12,6 +12,12 @@ add_executable(robot main.cpp sim_preview.cpp mcap_info.cpp hil_twins_command.cp
 robot_set_warnings(robot)
 target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::reconstruct_tools robot::device_discovery
                       robot::track_arm_tools)
+if(TARGET OpenCV::videoio AND TARGET OpenCV::calib3d)
+  target_link_libraries(robot PRIVATE robot::moving_objects_tools)
+  target_compile_definitions(robot PRIVATE ROBOT_WITH_MOVING_OBJECTS_TOOLS=1)
+else()
+  message(WARNING "OpenCV videoio/calib3d not found (./scripts/dev setup): robot homography, stereo and detect-motion are left out")
+endif()
 if(TARGET OpenCV::calib3d)  # robot_path_following_tools (app/CMakeLists.txt) is built then
   target_link_libraries(robot PRIVATE robot::path_following_tools)
   target_compile_definitions(robot PRIVATE ROBOT_WITH_PATH_FOLLOWING=1)

@@ -31,6 +31,9 @@
 #if ROBOT_WITH_CALIBRATE
 #include "app/calibrate/calibrate_command.hpp"
 #endif
+#if ROBOT_WITH_MOVING_OBJECTS_TOOLS
+#include "app/moving_objects/moving_objects_commands.hpp"
+#endif
 #include "hal_sim/world/world_builder.hpp"
 
 namespace {
@@ -67,6 +70,10 @@ const char* kUsage =
     "                      robotd's loop lateness beside a bare clock_nanosleep loop, quiet and loaded\n"
     "  calibrate --images 'GLOB' [--right 'GLOB'] --board 9x6 --square M [--out FILE.yaml] [--corners P.png]\n"
     "                      chessboard calibration of a camera or a stereo pair (OpenCV calib3d)\n"
+    "  homography IMG_A IMG_B [--method two_pass|ransac|lmeds|least_squares] [--model M] [--opencv]\n"
+    "                      ego-motion homography between two frames (corners, pyramidal LK, robust fit)\n"
+    "  stereo LEFT RIGHT [--max-disparity D] [--out disp.png]   dense disparity of a rectified pair\n"
+    "  detect-motion VIDEO|DIR|FILE.mcap [--out annotated.mp4|DIR]   moving objects, per-frame detections\n"
     "  teach IMAGES --map DIR [--calib KITTI_CALIB]   visual teach: key-image map from an image folder\n"
     "  repeat IMAGES --map DIR [--start-node N]       visual repeat: localisation and steering along a map\n"
     "  map-info DIR [--plot OUT.png]                  a key-image map's summary and its key-image poses\n"
@@ -225,6 +232,11 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "teach") return robot::app::teach_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "repeat") return robot::app::repeat_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "map-info") return robot::app::map_info_command(argc - 1, argv + 1);
+#endif
+#if ROBOT_WITH_MOVING_OBJECTS_TOOLS
+  if (argc > 1 && std::string(argv[1]) == "homography") return robot::app::homography_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "stereo") return robot::app::stereo_command(argc - 1, argv + 1);
+  if (argc > 1 && std::string(argv[1]) == "detect-motion") return robot::app::detect_motion_command(argc - 1, argv + 1);
 #endif
 #if ROBOT_WITH_CALIBRATE
   if (argc > 1 && std::string(argv[1]) == "calibrate") return robot::app::calibrate_command(argc - 1, argv + 1);

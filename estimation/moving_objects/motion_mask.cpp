@@ -194,6 +194,33 @@ void MotionMask::label_blobs() noexcept {
     }
 }
 
+int merge_blobs(std::span<const MotionBlob> in, int margin_px, std::span<MotionBlob> out) noexcept {
+  int n = 0;
+  for (const MotionBlob& b : in) {
+    if (n < static_cast<int>(out.size())) out[static_cast<std::size_t>(n++)] = b;
+  }
+  // Repeated pairwise merging until nothing overlaps (n is small: at most max_blobs).
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (int i = 0; i < n && !merged; ++i)
+      for (int j = i + 1; j < n && !merged; ++j) {
+        MotionBlob& a = out[static_cast<std::size_t>(i)];
+        const MotionBlob& b = out[static_cast<std::size_t>(j)];
+        if (a.x1 + margin_px < b.x0 || b.x1 + margin_px < a.x0 || a.y1 + margin_px < b.y0 || b.y1 + margin_px < a.y0) continue;
+        const int area = a.area + b.area;
+        a.cx = (a.cx * static_cast<float>(a.area) + b.cx * static_cast<float>(b.area)) / static_cast<float>(area);
+        a.cy = (a.cy * static_cast<float>(a.area) + b.cy * static_cast<float>(b.area)) / static_cast<float>(area);
+        a.x0 = std::min(a.x0, b.x0), a.y0 = std::min(a.y0, b.y0), a.x1 = std::max(a.x1, b.x1), a.y1 = std::max(a.y1, b.y1);
+        a.area = area;
+        out[static_cast<std::size_t>(j)] = out[static_cast<std::size_t>(n - 1)];
+        --n;
+        merged = true;
+      }
+  }
+  std::sort(out.begin(), out.begin() + n, [](const MotionBlob& a, const MotionBlob& b) { return a.area > b.area; });
+  return n;
+}
+
 int MotionMask::count_in(int x0, int y0, int x1, int y1) const noexcept {
   x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, w_ - 1), y1 = std::min(y1, h_ - 1);
   if (x1 < x0 || y1 < y0) return 0;

@@ -30,6 +30,10 @@ struct MotionBlob {
   float cx = 0, cy = 0;  // centroid
 };
 
+// Groups blobs whose boxes, grown by margin_px, overlap (a walker's legs, arms and head are often
+// separate blobs) into at most out.size() detections, largest first; returns how many.
+int merge_blobs(std::span<const MotionBlob> in, int margin_px, std::span<MotionBlob> out) noexcept;
+
 class MotionMask {
  public:
   void configure(int width, int height, const MotionMaskParams& p);

@@ -105,6 +105,8 @@ bool RobustMotionEstimator::ransac(std::span<const Point2f> a, std::span<const P
     if (!draw_sample(a, n, sample)) continue;
     Eigen::Matrix3d Hs;
     if (!fit_motion(p_.model, a, b, std::span<const std::int32_t>(sample, static_cast<std::size_t>(s)), Hs)) continue;
+    // MSAC scoring (Torr & Zisserman): inliers cost their squared error, outliers the threshold,
+    // which ranks hypotheses with equally many inliers by how well they fit them.
     int count = 0;
     double cost = 0;
     for (int i = 0; i < n; ++i) {
@@ -112,9 +114,11 @@ bool RobustMotionEstimator::ransac(std::span<const Point2f> a, std::span<const P
       if (e < thr2) {
         ++count;
         cost += e;
+      } else {
+        cost += thr2;
       }
     }
-    if (count > best || (count == best && cost < best_cost)) {
+    if (cost < best_cost) {
       best = count;
       best_cost = cost;
       best_H = Hs;

@@ -1,11 +1,13 @@
 #pragma once
 // The ego-motion between two frames from tracked corners, robust to the corners on moving things:
 // - TwoPass: the published selection -- fit on all correspondences, keep those whose transfer
-//   error is under a threshold, refit (`passes` rounds; 2 as published). The threshold is
-//   max(threshold_px, relative x the median transfer error of the previous fit): with 30 % of the
-//   corners on a walking person the first fit is dragged off by several pixels, and a fixed
-//   threshold alone would then reject the background as well as the person.
-// - Ransac: minimal samples, the hypothesis with most inliers (ties: smaller summed error),
+//   error is under a threshold, refit. The threshold is max(threshold_px, relative x the median
+//   transfer error of the previous fit): with 30 % of the corners on walking people the first fit
+//   is dragged off by several pixels, and a fixed threshold alone would then reject the background
+//   as well as the people. `passes` counts the fits: 2 is the published method; the default 3
+//   repeats the selection once more, because on the follow world's frames with 25-30 % of the
+//   corners on people the second fit is still 1.3-2.1 px off (0.4-0.8 px after the third).
+// - Ransac: minimal samples, the hypothesis with the least MSAC cost (truncated squared error),
 //   adaptive iteration count, refit on the inliers (twice).
 // - Lmeds: the hypothesis with the least median squared error, inliers within 2.5 robust sigmas,
 //   refit. Needs more than half of the points on the background.
@@ -28,7 +30,7 @@ struct RobustMotionParams {
   RobustMethod method = RobustMethod::TwoPass;
   double threshold_px = 1.5;        // inlier transfer error (TwoPass floor, Ransac threshold)
   double relative_threshold = 1.0;  // TwoPass: x median transfer error of the previous fit
-  int passes = 2;                   // TwoPass fits
+  int passes = 3;                   // TwoPass fits (2: the published two-pass)
   int max_iterations = 300;         // Ransac / Lmeds hypotheses
   double confidence = 0.995;        // Ransac's adaptive stop
   int min_inliers = 12;             // fewer: the estimate is not healthy

@@ -21,7 +21,7 @@ struct GoodFeaturesParams {
   int max_corners = 300;
   int grid_cols = 8, grid_rows = 6;
   double quality = 0.01;   // relative to the strongest response in the image
-  double min_score = 20;   // absolute floor (a flat noisy wall is not a corner)
+  double min_score = 6;    // absolute floor (sensor noise alone gives about 1)
   int border_px = 8;
 };
 
