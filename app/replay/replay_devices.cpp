@@ -79,4 +79,39 @@ hal::Status ReplayTofDevice::read(hal::TofPool::Lease& out) noexcept {
   return out.valid() ? hal::Status::Ok : hal::Status::NoData;
 }
 
+hal::Status ReplayCameraDevice::configure() noexcept {
+  if (width_ <= 0 || height_ <= 0) return hal::Status::InvalidArgument;
+  if (pool_.configure(4, static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_)) != hal::Status::Ok)
+    return hal::Status::InvalidArgument;
+  return configured();
+}
+
+hal::Status ReplayCameraDevice::read(hal::ImagePool::Lease& out) noexcept {
+  if (!active()) return hal::Status::NotConfigured;
+  const hal::timestamp_ns now = clock_.now();
+  const auto w = static_cast<std::uint32_t>(width_), h = static_cast<std::uint32_t>(height_);
+  while (next_ < frames_.size() && frames_[next_].timestamp_ns <= now) {
+    const RecordedImage& f = frames_[next_++];
+    const std::uint8_t* px = rows(f, w, h, 1);
+    if (!px) {
+      counters_.increment(1);
+      continue;
+    }
+    hal::ImagePool::Lease slot = pool_.acquire_for_write();
+    if (!slot.valid()) {
+      counters_.increment(2);
+      continue;
+    }
+    std::memcpy(slot.bytes(), px, static_cast<std::size_t>(w) * h);
+    hal::ImageFrame& m = slot.meta();
+    m.timestamp_ns = f.timestamp_ns;
+    m.sequence = ++sequence_;
+    m.image = {slot.bytes(), width_, height_, width_, hal::PixelFormat::Mono8};
+    slot.commit();
+    counters_.increment(0);
+  }
+  out = pool_.acquire_oldest();
+  return out.valid() ? hal::Status::Ok : hal::Status::NoData;
+}
+
 }  // namespace robot::app

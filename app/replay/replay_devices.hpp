@@ -52,4 +52,26 @@ class ReplayTofDevice final : public hal::DeviceBase<hal::TofDevice> {
   hal::CounterSet<3> counters_{{"frames", "malformed", "dropped"}};
 };
 
+// A recorded grey camera (mono8 frames of one size); frames of another size or encoding are
+// counted as malformed and skipped.
+class ReplayCameraDevice final : public hal::DeviceBase<hal::CameraDevice> {
+ public:
+  ReplayCameraDevice(const char* name, const std::vector<RecordedImage>& frames, int width, int height, const hal::Clock& clock)
+      : name_(name), frames_(frames), width_(width), height_(height), clock_(clock) {}
+  const char* name() const noexcept override { return name_; }
+  hal::Status configure() noexcept override;
+  std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
+  hal::Status read(hal::ImagePool::Lease& out) noexcept override;
+
+ private:
+  const char* name_;
+  const std::vector<RecordedImage>& frames_;
+  int width_, height_;
+  const hal::Clock& clock_;
+  hal::ImagePool pool_;
+  std::size_t next_ = 0;
+  std::uint32_t sequence_ = 0;
+  hal::CounterSet<3> counters_{{"frames", "malformed", "dropped"}};
+};
+
 }  // namespace robot::app

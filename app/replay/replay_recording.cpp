@@ -34,10 +34,21 @@ std::string ReplayRecording::open(const std::string& path) {
         return true;
       }
       (topic == "/tof/depth" ? depth : amplitude).push_back({stamp, m.data, m.size});
+    } else if (topic == "/camera/mono/image" || topic == "/camera/forward/image") {
+      std::uint32_t w = 0, h = 0;
+      std::string enc;
+      if (!rec::decode_image_header(m.data, m.size, stamp, w, h, enc) || enc != "mono8") {
+        ++log_.malformed;
+        return true;
+      }
+      (topic == "/camera/mono/image" ? mono_ : forward_).push_back({stamp, m.data, m.size});
+    } else if (topic == "/camera/mono/camera_info") {
+      if (rec::decode_camera_info(m.data, m.size, stamp, mono_cal_.info)) mono_cal_.have = true;
+      else ++log_.malformed;
     } else if (topic == "/tof/camera_info") {
       if (rec::decode_camera_info(m.data, m.size, stamp, tof_cal_.info)) tof_cal_.have = true;
       else ++log_.malformed;
-    } else if (topic == "/calibration/tof_optical" || topic == "/calibration/imu_link") {
+    } else if (topic == "/calibration/tof_optical" || topic == "/calibration/imu_link" || topic == "/calibration/mono_optical") {
       rec::Pose3 p;
       if (!rec::decode_pose_stamped(m.data, m.size, stamp, p)) {
         ++log_.malformed;
@@ -46,6 +57,8 @@ std::string ReplayRecording::open(const std::string& path) {
       if (topic == "/calibration/imu_link") {
         base_to_imu_ = isometry_of(p);
         have_imu_mount_ = true;
+      } else if (topic == "/calibration/mono_optical") {
+        mono_cal_.base_to_optical = isometry_of(p);
       } else {
         tof_cal_.base_to_optical = isometry_of(p);
       }
@@ -60,6 +73,8 @@ std::string ReplayRecording::open(const std::string& path) {
   auto by_time = [](const RecordedImage& a, const RecordedImage& b) { return a.timestamp_ns < b.timestamp_ns; };
   std::stable_sort(depth.begin(), depth.end(), by_time);
   std::stable_sort(amplitude.begin(), amplitude.end(), by_time);
+  std::stable_sort(mono_.begin(), mono_.end(), by_time);
+  std::stable_sort(forward_.begin(), forward_.end(), by_time);
   std::size_t j = 0;
   for (const RecordedImage& d : depth) {
     while (j < amplitude.size() && amplitude[j].timestamp_ns < d.timestamp_ns) ++j;

@@ -43,6 +43,10 @@ class ReplayRecording {
   const ReplayLog& log() const { return log_; }
   const std::vector<RecordedTofFrame>& tof_frames() const { return tof_; }
   const RecordedCalibration& tof_calibration() const { return tof_cal_; }
+  // The mono and forward cameras' frames (sensor_msgs/Image, left in the mapping), in time order.
+  const std::vector<RecordedImage>& mono_frames() const { return mono_; }
+  const std::vector<RecordedImage>& forward_frames() const { return forward_; }
+  const RecordedCalibration& mono_calibration() const { return mono_cal_; }
   bool has_imu_mount() const { return have_imu_mount_; }
   const Eigen::Isometry3d& base_to_imu() const { return base_to_imu_; }
   bool has_run_info() const { return have_run_info_; }
@@ -57,6 +61,8 @@ class ReplayRecording {
   ReplayLog log_;
   std::vector<RecordedTofFrame> tof_;
   RecordedCalibration tof_cal_;
+  std::vector<RecordedImage> mono_, forward_;
+  RecordedCalibration mono_cal_;
   Eigen::Isometry3d base_to_imu_ = Eigen::Isometry3d::Identity();
   bool have_imu_mount_ = false;
   recording::RunInfo run_info_;

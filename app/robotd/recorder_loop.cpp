@@ -83,10 +83,22 @@ void RecorderLoop::record_poses(hal::SpscQueue<sim::SensorTruth, 64>& poses, std
   }
 }
 
-void RecorderLoop::record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame) {
+namespace {
+// The next frame to record: the copy a pipeline handed over (it reads the device), else the device.
+template <typename Pool, typename Device>
+bool next_frame(Pool* source, Device& device, typename Pool::Lease& lease) {
+  if (source) {
+    lease = source->acquire_oldest();
+    return lease.valid();
+  }
+  return device.read(lease) == hal::Status::Ok;
+}
+}  // namespace
+
+void RecorderLoop::record_camera(sim::SimCamera* cam, hal::ImagePool* source, std::uint16_t ch, std::uint16_t pose_ch, const char* frame) {
   if (!cam) return;
   hal::ImagePool::Lease lease;
-  while (cam->read(lease) == hal::Status::Ok) {
+  while (next_frame(source, *cam, lease)) {
     const hal::ImageFrame& f = lease.meta();
     rec::encode_image(buf_, f.timestamp_ns, frame, f.image.width, f.image.height, "mono8", f.image.stride_bytes, f.image.data);
     write(ch, f.timestamp_ns);
@@ -133,7 +145,7 @@ void RecorderLoop::record_stereo() {
   sim::SimStereoCamera* st = sensors_.stereo();
   if (!st) return;
   hal::StereoPool::Lease lease;
-  while (st->read(lease) == hal::Status::Ok) {
+  while (next_frame(stereo_source_, *st, lease)) {
     const hal::StereoFrame& f = lease.meta();
     rec::encode_image(buf_, f.timestamp_ns, "stereo_left_optical", f.left.width, f.left.height, "mono8", f.left.stride_bytes, f.left.data);
     write(left_, f.timestamp_ns);
@@ -226,14 +238,7 @@ void RecorderLoop::record_tof() {
   sim::SimTof* tof = sensors_.tof();
   if (!tof) return;
   hal::TofPool::Lease lease;
-  auto next = [&] {
-    if (tof_source_) {
-      lease = tof_source_->acquire_oldest();
-      return lease.valid();
-    }
-    return tof->read(lease) == hal::Status::Ok;
-  };
-  while (next()) {
+  while (next_frame(tof_source_, *tof, lease)) {
     const hal::TofFrame& f = lease.meta();
     rec::encode_image(buf_, f.timestamp_ns, "tof_optical", f.depth_m.width, f.depth_m.height, "32FC1", f.depth_m.stride_bytes, f.depth_m.data);
     write(tof_depth_, f.timestamp_ns);
@@ -246,8 +251,8 @@ void RecorderLoop::record_tof() {
 void RecorderLoop::step(hal::timestamp_ns now) noexcept {
   try {
     if (!calibration_written_) record_calibration(now);
-    record_camera(sensors_.mono(), mono_, mono_pose_, "mono_camera_optical");
-    record_camera(sensors_.forward(), fwd_, fwd_pose_, "forward_camera_optical");
+    record_camera(sensors_.mono(), mono_source_, mono_, mono_pose_, "mono_camera_optical");
+    record_camera(sensors_.forward(), forward_source_, fwd_, fwd_pose_, "forward_camera_optical");
     record_stereo();
     record_tof();
     record_imu();

@@ -39,6 +39,10 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   // Start-up only: written once, first, on /robotd/run_info (what a replay rebuilds the robot from).
   void set_run_info(const recording::RunInfo& info);
   void take_tof_frames_from(hal::TofPool& pool) override { tof_source_ = &pool; }
+  void take_camera_frames_from(Camera camera, hal::ImagePool& pool) override {
+    (camera == Camera::Mono ? mono_source_ : forward_source_) = &pool;
+  }
+  void take_stereo_frames_from(hal::StereoPool& pool) override { stereo_source_ = &pool; }
   // Start-up only: a pipeline's channels, opened now, drained every cycle.
   void add_source(RecordSource& source) override;
 
@@ -50,7 +54,7 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
  private:
   std::uint16_t channel(recording::McapWriter& w, const recording::RosSchema& s, const std::string& topic);
   void record_poses(hal::SpscQueue<sim::SensorTruth, 64>& poses, std::uint16_t ch);
-  void record_camera(sim::SimCamera* cam, std::uint16_t ch, std::uint16_t pose_ch, const char* frame);
+  void record_camera(sim::SimCamera* cam, hal::ImagePool* source, std::uint16_t ch, std::uint16_t pose_ch, const char* frame);
   void record_arms(const sim::SensorTruth& cam_pose);
   void record_stereo();
   void record_tof();
@@ -76,6 +80,9 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   bool calibration_written_ = false;
   ImuQueue* imu_source_ = nullptr;
   hal::TofPool* tof_source_ = nullptr;
+  hal::ImagePool* mono_source_ = nullptr;
+  hal::ImagePool* forward_source_ = nullptr;
+  hal::StereoPool* stereo_source_ = nullptr;
   std::vector<RecordSource*> sources_;
   recording::RunInfo run_info_;
   std::uint16_t run_info_ch_ = 0;

@@ -5,6 +5,22 @@
 namespace robot::app {
 
 namespace {
+render::CameraIntrinsics intrinsics_of(const recording::CameraInfo& info) {
+  render::CameraIntrinsics k;
+  k.width = static_cast<int>(info.width);
+  k.height = static_cast<int>(info.height);
+  k.fx = info.fx;
+  k.fy = info.fy;
+  k.cx = info.cx;
+  k.cy = info.cy;
+  k.k1 = info.d[0];
+  k.k2 = info.d[1];
+  k.p1 = info.d[2];
+  k.p2 = info.d[3];
+  k.k3 = info.d[4];
+  return k;
+}
+
 // Publishes each recorded ground-truth pose once its time has come, with the distance travelled
 // integrated from the poses (the recording does not carry it).
 class ReplayTruthLoop final : public runtime::LoopBody {
@@ -39,6 +55,18 @@ ReplayProvider::ReplayProvider(const ReplayRecording& recording, const RobotConf
     : recording_(recording), cfg_(cfg), base_(recording.log().wheels, clock) {
   if (!recording.log().imu.empty()) imu_ = std::make_unique<ReplayImuDevice>(recording.log().imu, clock);
   if (!recording.tof_frames().empty()) tof_ = std::make_unique<ReplayTofDevice>(recording, clock, cfg.sensors.tof.modulation_hz);
+  // A simulated run's cameras are the robot file's (what the live pipelines used); another run's
+  // mono camera is sized by its recorded camera_info.
+  const bool same_robot = recording.has_run_info() && recording.run_info().simulated;
+  if (!recording.mono_frames().empty()) {
+    const RecordedCalibration& mc = recording.mono_calibration();
+    const int w = same_robot || !mc.have ? cfg.sensors.mono.width : static_cast<int>(mc.info.width);
+    const int h = same_robot || !mc.have ? cfg.sensors.mono.height : static_cast<int>(mc.info.height);
+    mono_ = std::make_unique<ReplayCameraDevice>("replay_mono_camera", recording.mono_frames(), w, h, clock);
+  }
+  if (!recording.forward_frames().empty())
+    forward_ = std::make_unique<ReplayCameraDevice>("replay_forward_camera", recording.forward_frames(), cfg.sensors.forward.width,
+                                                    cfg.sensors.forward.height, clock);
   truth_loop_ = std::make_unique<ReplayTruthLoop>(recording.log().truth, truth_, recorder_truth_);
 }
 
@@ -60,25 +88,31 @@ void ReplayProvider::fill(DeviceSet& d) {
     if (same_robot) {
       d.tof.calibration = {spec.intrinsics(), spec.mount.base_to_optical()};
     } else {
-      render::CameraIntrinsics k;
-      k.width = static_cast<int>(rec.info.width);
-      k.height = static_cast<int>(rec.info.height);
-      k.fx = rec.info.fx;
-      k.fy = rec.info.fy;
-      k.cx = rec.info.cx;
-      k.cy = rec.info.cy;
-      d.tof.calibration = {k, rec.base_to_optical};
+      d.tof.calibration = {intrinsics_of(rec.info), rec.base_to_optical};
     }
   }
   d.mono = {};
+  if (mono_) {
+    const RecordedCalibration& mc = recording_.mono_calibration();
+    d.mono.device = mono_.get();
+    d.mono.rate_hz = cfg_.sensors.mono.rate_hz;
+    d.mono.calibration = {cfg_.sensors.mono.intrinsics(), cfg_.sensors.mono.mount.base_to_optical()};
+    if (!same_robot && mc.have) d.mono.calibration = {intrinsics_of(mc.info), mc.base_to_optical};
+  }
   d.forward = {};
+  if (forward_) {
+    d.forward.device = forward_.get();
+    d.forward.rate_hz = cfg_.sensors.forward.rate_hz;
+    d.forward.calibration = {cfg_.sensors.forward.intrinsics(), cfg_.sensors.forward.mount.base_to_optical()};
+  }
   d.stereo = {};
 }
 
 std::string ReplayProvider::start() {
   base_.configure();
   base_.activate();
-  for (hal::Device* dev : {static_cast<hal::Device*>(imu_.get()), static_cast<hal::Device*>(tof_.get())}) {
+  for (hal::Device* dev : {static_cast<hal::Device*>(imu_.get()), static_cast<hal::Device*>(tof_.get()),
+                           static_cast<hal::Device*>(mono_.get()), static_cast<hal::Device*>(forward_.get())}) {
     if (!dev) continue;
     if (dev->configure() != hal::Status::Ok || dev->activate() != hal::Status::Ok)
       return std::string(dev->name()) + ": cannot start on " + recording_.path() + " (its calibration channel is missing or malformed)";
@@ -93,6 +127,8 @@ std::string ReplayProvider::missing_channel(const RobotConfig& cfg) const {
       if (!recording_.has_topic(topic))
         return std::string("the tof_odometry pipeline needs ") + topic + ", which " + recording_.path() + " does not have";
   }
+  if (cfg.scene_reconstruction && cfg.sensors.mono.enabled && !recording_.has_topic("/camera/mono/image"))
+    return std::string("the scene_reconstruction pipeline needs /camera/mono/image, which ") + recording_.path() + " does not have";
   return {};
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The third device provider (beside the simulated world and the drivers): a recording's wheels,
-// IMU and ToF camera as HAL devices on the lockstep clock, and its ground truth published as the
+// IMU, ToF camera and grey cameras as HAL devices on the lockstep clock, and its ground truth published as the
 // simulator would have. Calibration: the robot file the run used when the recording names a
 // simulated run (exactly what the live pipelines used), else the recording's calibration channels.
 #include <memory>
@@ -21,7 +21,7 @@ namespace robot::app {
 class ReplayProvider {
  public:
   ReplayProvider(const ReplayRecording& recording, const RobotConfig& cfg, const hal::Clock& clock);
-  // Puts the recorded devices into their slots (the base, the IMU and the ToF camera when recorded).
+  // Puts the recorded devices into their slots (the base; the IMU, ToF, mono and forward cameras when recorded).
   void fill(DeviceSet& devices);
   // configure + activate; empty string or what failed.
   std::string start();
@@ -38,6 +38,7 @@ class ReplayProvider {
   ReplayBaseDevice base_;
   std::unique_ptr<ReplayImuDevice> imu_;
   std::unique_ptr<ReplayTofDevice> tof_;
+  std::unique_ptr<ReplayCameraDevice> mono_, forward_;
   hal::Mailbox<sim::GroundTruth> truth_, recorder_truth_;
   std::unique_ptr<runtime::LoopBody> truth_loop_;
 };

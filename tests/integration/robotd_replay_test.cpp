@@ -67,3 +67,28 @@ TEST(RobotdReplay, RobotDiffFindsNoDifferenceInTheReplayedOutputAndTheDifference
   EXPECT_EQ(run_args({ROBOT_BIN, "diff", dir + "/live3.mcap"}).exit_code, 2);
   EXPECT_EQ(run_args({ROBOT_BIN, "diff", dir + "/live3.mcap", dir + "/missing.mcap"}).exit_code, 2);
 }
+
+TEST(RobotdReplay, TheSceneReconstructionOfARecordedMonoCameraEqualsTheLiveOne) {
+  // Live, the pipeline is the camera's only reader and hands the recorder a copy of every frame.
+  const std::string dir = robot::test::make_temp_dir("replay_mono");
+  const auto live = run_args({ROBOTD_BIN, "--sim", "corridor_blocked", "--duration", "6", "--seed", "2", "--record",
+                              dir + "/c.mcap", "--report", dir + "/live", "--quiet"});
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/c.mcap", "--report", dir + "/rep", "--quiet"});
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const auto a = robot::test::JsonParser::parse(robot::test::read_file(dir + "/live/report.json"));
+  const auto b = robot::test::JsonParser::parse(robot::test::read_file(dir + "/rep/report.json"));
+  const auto& sa = a["scene_reconstruction"];
+  const auto& sb = b["scene_reconstruction"];
+  EXPECT_EQ(sa["frames"].num, 90);  // 15 Hz for 6 s: the recorder took none from the pipeline
+  EXPECT_GT(sa["map_points"].num, 50);
+  EXPECT_EQ(sb["frames"].num, sa["frames"].num);
+  EXPECT_EQ(sb["map_points"].num, sa["map_points"].num);
+  EXPECT_EQ(sb["mean_tracked_per_frame"].num, sa["mean_tracked_per_frame"].num);
+  EXPECT_EQ(sb["unhealthy_frames"].num, sa["unhealthy_frames"].num);
+  const auto info = run_args({ROBOT_BIN, "info", dir + "/c.mcap"});
+  const std::size_t line = info.out.find("/camera/mono/image ");
+  ASSERT_NE(line, std::string::npos) << info.out;
+  const std::string row = info.out.substr(line, info.out.find('\n', line) - line);
+  EXPECT_NE(row.find(" 90 msgs"), std::string::npos) << row;
+}

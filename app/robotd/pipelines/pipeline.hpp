@@ -56,8 +56,12 @@ class RecordSource {
 class PipelineRecording {
  public:
   virtual void add_source(RecordSource& source) = 0;
-  // A pipeline that is a sensor's only reader passes the recorder copies of its frames.
+  // A pipeline that is a sensor's only reader passes the recorder copies of its frames
+  // (frame_copy.hpp), into a pool the pipeline owns.
   virtual void take_tof_frames_from(hal::TofPool& pool) = 0;
+  enum class Camera { Mono, Forward };
+  virtual void take_camera_frames_from(Camera camera, hal::ImagePool& pool) = 0;
+  virtual void take_stereo_frames_from(hal::StereoPool& pool) = 0;
 
  protected:
   ~PipelineRecording() = default;
@@ -67,6 +71,7 @@ class PipelineRecording {
 struct ReportView {
   const sim::GroundTruth* truth = nullptr;  // the simulator's, at the end (null on the robot)
   const TrajectoryLog* trajectory = nullptr;  // the run's true path (null without a ground truth)
+  std::string report_dir;  // where report.json goes: a pipeline may put its plots beside it (empty: none)
 };
 
 class Pipeline {

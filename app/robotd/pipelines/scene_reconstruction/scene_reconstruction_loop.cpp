@@ -1,5 +1,7 @@
 #include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.hpp"
 
+#include "app/robotd/frame_copy.hpp"
+
 #include <cmath>
 
 namespace robot::app {
@@ -62,6 +64,7 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
   while (camera_.read(lease) == hal::Status::Ok) {
     const hal::ImageFrame& f = lease.meta();
     ++frames_;
+    if (record_) copy_frame_into(*record_, lease);
     Eigen::Isometry3d T_base;
     if (f.image.format != hal::PixelFormat::Mono8 || !base_pose_at(f.timestamp_ns, T_base)) {
       ++no_odometry_;

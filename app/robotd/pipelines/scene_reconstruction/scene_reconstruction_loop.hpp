@@ -49,6 +49,8 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
     feed_ = feed;
     footprint_radius_m_ = footprint_radius_m;
   }
+  // Start-up, when recording: a copy of every frame read goes here (the recorder's source).
+  void set_recording_pool(hal::ImagePool* pool) { record_ = pool; }
   std::uint64_t frames() const { return frames_; }
   std::uint64_t frames_without_odometry() const { return no_odometry_; }
   const scene::ObstacleGrid& map() const { return map_; }
@@ -74,6 +76,7 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
   double tracked_sum_ = 0;
   Eigen::Isometry3d last_base_ = Eigen::Isometry3d::Identity();
   hal::Mailbox<control::ObstacleAhead>* feed_ = nullptr;
+  hal::ImagePool* record_ = nullptr;
   double footprint_radius_m_ = 0.3;
 };
 

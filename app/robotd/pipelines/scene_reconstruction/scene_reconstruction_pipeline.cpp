@@ -33,6 +33,7 @@ SceneReconstructionPipeline::SceneReconstructionPipeline(const PipelineContext& 
   p.reconstruction.map_min_updates = 12;
   // The corridor the footprint sweeps, with a margin for the odometry's drift since the frame.
   p.corridor_half_width_m = ctx.cfg.base.footprint_radius_m + 0.1;
+  frame_bytes_ = static_cast<std::size_t>(mono.calibration.intrinsics.width) * static_cast<std::size_t>(mono.calibration.intrinsics.height);
   if (!ctx.base_io.add_wheel_feed(&wheel_q_)) throw std::runtime_error("scene_reconstruction: cannot subscribe to the wheels");
   loop_ = std::make_unique<SceneReconstructionLoop>(*mono.device, mono.calibration.intrinsics, mono.calibration.base_to_optical, p,
                                                      wheel_q_, obstacles_);
@@ -45,9 +46,11 @@ SceneReconstructionPipeline::SceneReconstructionPipeline(const PipelineContext& 
   runner_ = std::make_unique<runtime::LoopRunner>(*loop_, pipeline_loop_config(ctx.cfg, "scene_reconstruction", 2.0 * mono.rate_hz, false));
 }
 
-std::string SceneReconstructionPipeline::attach_recording(PipelineRecording&) {
-  return "scene_reconstruction: recording while the pipeline reads the mono camera is not supported yet (the recorder would "
-         "take half of its frames); run without --record, or set estimators.scene_reconstruction: false";
+std::string SceneReconstructionPipeline::attach_recording(PipelineRecording& rec) {
+  if (record_pool_.configure(8, frame_bytes_) != hal::Status::Ok) return "cannot allocate the mono camera's recording pool";
+  loop_->set_recording_pool(&record_pool_);
+  rec.take_camera_frames_from(PipelineRecording::Camera::Mono, record_pool_);
+  return {};
 }
 
 void SceneReconstructionPipeline::report(JsonWriter& j, const ReportView&) const {

@@ -3,8 +3,8 @@
 // reconstruction on every mono camera frame (its own loop, frame-driven) and the obstacle map from
 // its points. Runs when the robot file asks for it and the robot has a mono camera. Reports
 // "scene_reconstruction" (frames, points, the nearest obstacle in the corridor at the end).
-// Not yet: recording (the recorder reads the simulated camera itself, and two readers would split
-// its frames, so robotd refuses to record with this pipeline on) and the safety supervisor's stop.
+// It feeds the safety supervisor's obstacle stop. When recording, the recorder takes copies of the
+// frames it reads (it is the camera's only reader).
 #include <memory>
 
 #include "app/robotd/pipelines/pipeline.hpp"
@@ -25,6 +25,8 @@ class SceneReconstructionPipeline final : public Pipeline {
 
  private:
   WheelFeedQueue wheel_q_;
+  hal::ImagePool record_pool_;
+  std::size_t frame_bytes_ = 0;
   mutable hal::Mailbox<ObstacleReport> obstacles_;
   std::unique_ptr<SceneReconstructionLoop> loop_;
   std::unique_ptr<runtime::LoopRunner> runner_;
