@@ -16,10 +16,12 @@ robot_library(robotd_core
           robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.cpp
           robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.cpp
           robotd/pipelines/teach_repeat/teach_repeat_loop.cpp robotd/pipelines/teach_repeat/teach_repeat_pipeline.cpp
+          robotd/pipelines/person_following/person_following_loop.cpp robotd/pipelines/person_following/person_following_pipeline.cpp
+          robotd/pipelines/person_following/follow_report.cpp
           robotd/pipelines/arm_tracking/arm_tracking_loop.cpp robotd/pipelines/arm_tracking/arm_tracking_pipeline.cpp
           robotd/operator_reset_server.cpp robotd/status_writer.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
-       robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::estimation_scene robot::replay_log)
+       robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::estimation_scene robot::estimation_moving_objects robot::replay_log)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOT_WITH_GPIOD=$<BOOL:${ROBOT_WITH_GPIOD}>)
 

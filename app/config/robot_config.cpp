@@ -352,6 +352,7 @@ RobotConfig load_robot_config(const std::string& file) {
     ConfigMap m = root.map("estimators");
     cfg.tof_odometry = m.boolean("tof_odometry", cfg.tof_odometry);
     cfg.scene_reconstruction = m.boolean("scene_reconstruction", cfg.scene_reconstruction);
+    cfg.person_following = m.boolean("person_following", cfg.person_following);
     read_arm_tracking(m, cfg);
     m.finish();
   }
@@ -403,6 +404,7 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
     // A scenario built to exercise an estimator may switch it on (corridor_blocked: the obstacle stop).
     ConfigMap m = root.map("estimators");
     cfg.scene_reconstruction = m.boolean("scene_reconstruction", cfg.scene_reconstruction);
+    cfg.person_following = m.boolean("person_following", cfg.person_following);
     read_arm_tracking(m, cfg);
     m.finish();
   }

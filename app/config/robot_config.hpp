@@ -74,6 +74,7 @@ struct RobotConfig {
   DriverSettings drivers;    // real drivers (base.driver cia402, imu, safety_io) and HIL
   bool tof_odometry = true;  // estimators.tof_odometry: runs when the robot has a ToF camera and an IMU
   bool scene_reconstruction = false;  // estimators.scene_reconstruction: runs when the robot has a mono camera
+  bool person_following = false;  // estimators.person_following: runs on the stereo camera and steers the robot
   bool arm_tracking = false;  // estimators.arm_tracking: model-based arm tracking on the mono camera
   int arm_tracking_arm = 0;   // estimators.arm_tracking_arm: which scenario arm (simulation, no model file)
   std::string arm_tracking_model;  // estimators.arm_tracking_model: an arm model file (robot track-arm's format)

@@ -93,9 +93,9 @@ void loop_section(JsonWriter& j, const char* key, const runtime::LoopRunner& r, 
 
 
 // Each registered pipeline: its loops' sections and its own, null when it does not run.
-void pipeline_sections(JsonWriter& j, const RobotSystem& sys, const HousekeepingLoop& hk) {
+void pipeline_sections(JsonWriter& j, const RobotSystem& sys, const HousekeepingLoop& hk, const std::string& report_dir) {
   const auto& registry = pipeline_registry();
-  const ReportView view{hk.has_truth() ? &hk.truth() : nullptr, hk.has_truth() ? &sys.trajectory() : nullptr};
+  const ReportView view{hk.has_truth() ? &hk.truth() : nullptr, hk.has_truth() ? &sys.trajectory() : nullptr, report_dir};
   for (std::size_t i = 0; i < registry.size(); ++i) {
     const Pipeline* p = sys.pipelines()[i].get();
     for (const char* loop : registry[i].loop_names) {
@@ -126,7 +126,7 @@ void device_section(JsonWriter& j, const char* key, const hal::Device* d) {
 }
 }  // namespace
 
-std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
+std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, const std::string& report_dir) {
   const RobotConfig& cfg = sys.config();
   const HousekeepingLoop& hk = sys.housekeeping();
   const ControlSnapshot& snap = hk.snapshot();
@@ -187,7 +187,7 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome) {
   loop_section(j, "housekeeping_loop", sys.housekeeping_runner(), sys.options().mode);
   if (sys.imu_runner()) loop_section(j, "imu_loop", *sys.imu_runner(), sys.options().mode); else j.null("imu_loop");
   if (sys.hil_runner()) loop_section(j, "hil_twin_loop", *sys.hil_runner(), sys.options().mode); else j.null("hil_twin_loop");
-  pipeline_sections(j, sys, hk);
+  pipeline_sections(j, sys, hk, report_dir);
   j.value("hil", cfg.drivers.hil);
   device_section(j, "base", &sys.devices().base_device());
   device_section(j, "imu", sys.devices().imu_device());
@@ -252,7 +252,7 @@ std::string write_run_report(const std::string& dir, const RobotSystem& sys, con
   const std::string json_path = dir + "/report.json";
   {
     std::ofstream f(json_path, std::ios::binary | std::ios::trunc);
-    f << run_report_json(sys, outcome);
+    f << run_report_json(sys, outcome, dir);
     if (!f) return "cannot write " + json_path;
   }
   std::string err;

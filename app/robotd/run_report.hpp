@@ -10,6 +10,6 @@ namespace robot::app {
 std::string write_run_report(const std::string& dir, const RobotSystem& sys, const RunOutcome& outcome);
 
 // The report document alone (for tests and for printing).
-std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome);
+std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, const std::string& report_dir = "");
 
 }  // namespace robot::app

@@ -8,6 +8,12 @@ mission:
   waypoints_m: [[4.0, 0.0], [7.0, 1.0], [9.0, 4.0], [6.0, 7.0]]
 sim:
   start_pose: [0.0, 0.0, 0.0]
+# The person-following pipeline steers (the waypoints are not driven); a walker at 0.8 m/s needs
+# more than the default 0.6 m/s.
+estimators:
+  person_following: true
+limits:
+  max_speed_mps: 1.0
 sensors:
   stereo: {enabled: true}
   imu: {enabled: true}

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "app/robotd/pipelines/arm_tracking/arm_tracking_pipeline.hpp"
+#include "app/robotd/pipelines/person_following/person_following_pipeline.hpp"
 #include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.hpp"
 #include "app/robotd/pipelines/teach_repeat/teach_repeat_pipeline.hpp"
 #include "app/robotd/pipelines/tof_odometry/tof_odometry_pipeline.hpp"
@@ -16,6 +17,7 @@ const std::vector<PipelineEntry>& pipeline_registry() {
        {"scene_reconstruction"}},
       {"arm_tracking", &arm_tracking_wanted, &make_arm_tracking_pipeline, {"arm_tracking"}, {"arm_tracking"}},
       {"teach_repeat", &teach_repeat_wanted, &make_teach_repeat_pipeline, {"teach_repeat"}, {"teach", "repeat"}},
+      {"person_following", &person_following_wanted, &make_person_following_pipeline, {"person_following"}, {"follow"}},
   };
   return entries;
 }

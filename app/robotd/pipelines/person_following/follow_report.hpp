@@ -1,0 +1,28 @@
+#pragma once
+// The "follow" report section and r/follow.png: what the pipeline did (frames, time tracking and
+// lost) and, with the simulator's ground truth, how well -- the true distance from the robot to the
+// followed person (error from the desired distance after the first 5 s, minimum), the tracked
+// position against the true one, the time the track sat on the other person, and the robot's
+// footprint touching a person (a ground-truth check of the robot's disc against the people's).
+#include <string>
+#include <vector>
+
+#include "app/report/json_writer.hpp"
+#include "app/robotd/pipelines/person_following/person_following_loop.hpp"
+#include "app/robotd/pipelines/pipeline.hpp"
+#include "hal_sim/world/actors.hpp"
+
+namespace robot::app {
+
+struct FollowReportInputs {
+  const std::vector<FollowFrame>* log = nullptr;
+  std::uint64_t frames = 0;
+  const PersonFollowingParams* params = nullptr;
+  const sim::Actors* actors = nullptr;  // null on the robot
+  double footprint_radius_m = 0.3;
+  double person_radius_m = 0.22;
+};
+
+void write_follow_report(JsonWriter& j, const ReportView& view, const FollowReportInputs& in);
+
+}  // namespace robot::app

@@ -1,0 +1,64 @@
+#include "app/robotd/pipelines/person_following/person_following_loop.hpp"
+
+#include <cmath>
+
+namespace robot::app {
+
+PersonFollowingLoop::PersonFollowingLoop(hal::StereoCameraDevice& camera, const render::CameraIntrinsics& k, double baseline_m,
+                                         const Eigen::Isometry3d& base_to_optical, const PersonFollowingParams& p, WheelFeedQueue& wheels,
+                                         hal::Mailbox<SteeringCommand>& steering, double wheel_radius_m)
+    : camera_(camera), p_(p), base_to_optical_(base_to_optical), wheels_(wheels), steering_(steering), wheel_radius_m_(wheel_radius_m) {
+  tracker_.configure(k.width, k.height, {k.fx, k.fy, k.cx, k.cy, baseline_m}, p.tracker);
+  follower_.configure(p.follower);
+  log_.reserve(p.log_capacity);
+}
+
+void PersonFollowingLoop::step(hal::timestamp_ns now) noexcept {
+  hal::WheelState w;
+  while (wheels_.try_pop(w)) robot_speed_mps_ = 0.5 * wheel_radius_m_ * (w.velocity_radps[hal::kLeft] + w.velocity_radps[hal::kRight]);
+  hal::StereoPool::Lease lease;
+  while (camera_.read(lease) == hal::Status::Ok) {
+    const hal::StereoFrame& f = lease.meta();
+    ++frames_;
+    if (f.left.format != hal::PixelFormat::Mono8 || f.right.format != hal::PixelFormat::Mono8 || f.left.stride_bytes != f.right.stride_bytes)
+      continue;
+    const moving_objects::TargetObservation& o = tracker_.step(f.timestamp_ns, f.left.data, f.right.data, f.left.stride_bytes);
+    FollowFrame rec;
+    rec.timestamp_ns = f.timestamp_ns;
+    rec.state = o.track.state;
+    rec.healthy = o.healthy;
+    rec.fix = o.fix.ok;
+    rec.confidence = o.track.confidence;
+    control::FollowObservation obs;
+    obs.timestamp_ns = f.timestamp_ns;
+    obs.robot_speed_mps = robot_speed_mps_;
+    if (o.fix.ok) {
+      const Eigen::Vector3d pb = base_to_optical_ * o.fix.p_cam;
+      const double r = std::hypot(pb.x(), pb.y());
+      const double s = r > 1e-6 ? (r + p_.body_half_depth_m) / r : 1.0;
+      rec.x_base_m = s * pb.x();
+      rec.y_base_m = s * pb.y();
+      obs.valid = o.track.state == moving_objects::TrackState::Tracking;
+      obs.distance_m = std::hypot(rec.x_base_m, rec.y_base_m);
+      obs.bearing_rad = std::atan2(rec.y_base_m, rec.x_base_m);
+      obs.confidence = o.healthy ? o.track.confidence : 0.0;
+      last_obs_ = obs;
+    }
+    const control::FollowCommand c = follower_.step(f.timestamp_ns, o.fix.ok ? obs : last_obs_);
+    rec.mode = c.mode;
+    rec.linear_mps = c.linear_mps;
+    rec.angular_radps = c.angular_radps;
+    SteeringCommand cmd;
+    cmd.timestamp_ns = f.timestamp_ns;
+    cmd.linear_mps = c.linear_mps;
+    cmd.angular_radps = c.angular_radps;
+    cmd.hold = c.hold;
+    cmd.done = false;
+    steering_.publish(cmd);
+    if (log_.size() < log_.capacity()) log_.push_back(rec);
+    else ++dropped_;
+  }
+  (void)now;
+}
+
+}  // namespace robot::app

@@ -1,0 +1,67 @@
+#pragma once
+// The person-following loop: the stereo camera's reader. Every pair goes through the moving-object
+// tracker (ego-motion homography, motion mask, particle filter, stereo fix); the fix, moved into
+// base_link and to the person's centre (half a body's depth behind the surface the stereo sees),
+// feeds the following law, whose wish is published as the SteeringCommand the control loop shapes.
+// The wheels give the base's forward speed for the law's feed-forward. Each frame's estimate is
+// kept in a log allocated at start-up (for the report's ground-truth comparison).
+// Frame-driven: polled at twice the frame rate. step() never allocates.
+#include <cstdint>
+#include <vector>
+
+#include "app/robotd/loop_messages.hpp"
+#include "app/robotd/steering.hpp"
+#include "app/runtime/loop_body.hpp"
+#include "control/person_follower.hpp"
+#include "drivers/hal/camera_devices.hpp"
+#include "drivers/hal/mailbox.hpp"
+#include "estimation/moving_objects/moving_object_tracker.hpp"
+#include "estimation/render/camera_model.hpp"
+#include <Eigen/Geometry>
+
+namespace robot::app {
+
+struct FollowFrame {
+  std::int64_t timestamp_ns = 0;
+  moving_objects::TrackState state = moving_objects::TrackState::Searching;
+  bool healthy = false, fix = false;
+  double x_base_m = 0, y_base_m = 0;  // the person's centre estimate in base_link
+  double confidence = 0;
+  control::FollowMode mode = control::FollowMode::Waiting;
+  double linear_mps = 0, angular_radps = 0;
+};
+
+struct PersonFollowingParams {
+  moving_objects::MovingObjectParams tracker;
+  control::PersonFollowerParams follower;
+  double body_half_depth_m = 0.12;  // from the surface the stereo sees to the person's centre
+  std::size_t log_capacity = 20000;
+};
+
+class PersonFollowingLoop final : public runtime::LoopBody {
+ public:
+  PersonFollowingLoop(hal::StereoCameraDevice& camera, const render::CameraIntrinsics& k, double baseline_m,
+                      const Eigen::Isometry3d& base_to_optical, const PersonFollowingParams& p, WheelFeedQueue& wheels,
+                      hal::Mailbox<SteeringCommand>& steering, double wheel_radius_m);
+  void step(hal::timestamp_ns now) noexcept override;
+
+  std::uint64_t frames() const { return frames_; }
+  const std::vector<FollowFrame>& log() const { return log_; }
+  std::uint64_t log_dropped() const { return dropped_; }
+
+ private:
+  hal::StereoCameraDevice& camera_;
+  PersonFollowingParams p_;
+  Eigen::Isometry3d base_to_optical_;
+  WheelFeedQueue& wheels_;
+  hal::Mailbox<SteeringCommand>& steering_;
+  double wheel_radius_m_;
+  moving_objects::MovingObjectTracker tracker_;
+  control::PersonFollower follower_;
+  control::FollowObservation last_obs_;
+  double robot_speed_mps_ = 0;
+  std::vector<FollowFrame> log_;
+  std::uint64_t frames_ = 0, dropped_ = 0;
+};
+
+}  // namespace robot::app

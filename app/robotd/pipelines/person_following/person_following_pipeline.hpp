@@ -1,0 +1,38 @@
+#pragma once
+// The person-following pipeline (estimators.person_following, robot file or scenario): the moving-
+// object tracker and the following law on every stereo pair (its own loop, frame-driven), steering
+// the robot through the steering hook. Report section "follow": frames, the time tracked and lost,
+// and in simulation the ground-truth figures (distance to the person and its error from the
+// desired distance, the tracked position's error, time on the wrong person, contacts of the robot's
+// footprint with people) and follow.png (both paths and the distance over time).
+// Not yet: recording the follow state, target estimate and motion mask to MCAP (robotd refuses to
+// record with this pipeline on, with a message).
+#include <memory>
+
+#include "app/robotd/pipelines/person_following/person_following_loop.hpp"
+#include "app/robotd/pipelines/pipeline.hpp"
+#include "hal_sim/world/actors.hpp"
+
+namespace robot::app {
+
+bool person_following_wanted(const RobotConfig& cfg, const DeviceSet& devices);
+std::unique_ptr<Pipeline> make_person_following_pipeline(const PipelineContext& ctx);
+
+class PersonFollowingPipeline final : public Pipeline {
+ public:
+  explicit PersonFollowingPipeline(const PipelineContext& ctx);
+  std::vector<runtime::LoopRunner*> runners() override { return {runner_.get()}; }
+  std::vector<runtime::LoopRunner*> watched() override { return {runner_.get()}; }
+  std::string attach_recording(PipelineRecording& rec) override;
+  void report(JsonWriter& j, const ReportView& view) const override;
+
+ private:
+  WheelFeedQueue wheel_q_;
+  PersonFollowingParams params_;
+  std::unique_ptr<sim::Actors> actors_;  // the scenario's people (ground truth for the report), when simulated
+  double footprint_radius_m_ = 0.3;
+  std::unique_ptr<PersonFollowingLoop> loop_;
+  std::unique_ptr<runtime::LoopRunner> runner_;
+};
+
+}  // namespace robot::app
