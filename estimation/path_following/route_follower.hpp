@@ -39,7 +39,7 @@ struct RepeatParams {
   int pose_iterations = 15;
   int lost_frames_to_relocalise = 1;  // frames without a pose before the SIFT search
   int min_localisation_matches = 12;
-  int relocalisation_window = 8;
+  int relocalisation_window = 20;
   double max_jump_fraction = 0.5;   // of the segment length: a pose further from the prediction is degraded
   double backward_hysteresis = 0.25;  // progress below -this switches to the segment behind  // key images either side of the last segment searched when re-localising
   double sift_ratio = 0.6;
