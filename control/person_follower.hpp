@@ -2,7 +2,8 @@
 // The person-following law: v = k1 (d - d_desired), omega = k2 phi on the tracked person's
 // distance d and bearing phi (base frame), as published, plus a feed-forward of the person's own
 // speed along the line of sight (the published law alone lags a walker by v / k1: 1 m at 0.8 m/s
-// with k1 = 0.8). The result is a wish; the unicycle controller's limits and the safety supervisor
+// with k1 = 0.8), capped so that the robot could still stop at the desired distance (a person who
+// stops dead is not run up to: the robot cannot back away). The result is a wish; the unicycle controller's limits and the safety supervisor
 // shape it downstream.
 // It never drives towards a target it is not confident about: an observation that is missing,
 // stale or under min_confidence holds the forward speed at zero. Lost (no confident observation
@@ -18,7 +19,8 @@ struct PersonFollowerParams {
   double k_distance_per_s = 0.8;   // k1
   double k_bearing_per_s = 2.0;    // k2
   double feed_forward = 1.0;       // x the person's estimated radial speed (0: the published law)
-  double speed_filter_s = 0.6;     // time constant of that estimate
+  double speed_filter_s = 0.3;     // time constant of that estimate
+  double braking_decel_mps2 = 0.6; // the approach is capped so the robot can stop at d_desired if the person stops
   double min_confidence = 0.6;
   double lost_after_s = 0.5;
   double lost_turn_rate_radps = 0.5;
