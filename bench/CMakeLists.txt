@@ -30,3 +30,11 @@ if(TARGET OpenCV::imgproc)
   target_link_libraries(bench_articulated PRIVATE robot::robotd_core robot::estimation_articulated OpenCV::imgproc OpenCV::core
                         benchmark::benchmark benchmark::benchmark_main)
 endif()
+
+# The moving-object pipeline per 320 x 240 frame, and its homography beside OpenCV's findHomography.
+if(TARGET OpenCV::calib3d)
+  add_executable(bench_moving_objects moving_objects_bench.cpp)
+  robot_set_warnings(bench_moving_objects)
+  target_link_libraries(bench_moving_objects PRIVATE robot::estimation_moving_objects OpenCV::calib3d OpenCV::core
+                        benchmark::benchmark benchmark::benchmark_main)
+endif()
