@@ -114,7 +114,8 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
 RobotSystem::~RobotSystem() = default;
 
 void RobotSystem::build_pipelines() {
-  const PipelineContext ctx{cfg_, device_set_, imu_loop_.get(), *base_io_, steering_, obstacles_};
+  DeviceReaders readers;
+  const PipelineContext ctx{cfg_, device_set_, imu_loop_.get(), *base_io_, steering_, obstacles_, readers};
   for (const PipelineEntry& e : pipeline_registry()) {
     if (!e.wanted(cfg_, device_set_)) {
       pipelines_.push_back(nullptr);

@@ -10,7 +10,9 @@
 #include "app/config/robot_config.hpp"
 #include "app/recording/ros_messages.hpp"
 #include "app/report/json_writer.hpp"
+#include "app/config/config_error.hpp"
 #include "app/robotd/device_set.hpp"
+#include "app/robotd/pipelines/device_readers.hpp"
 #include "app/robotd/steering.hpp"
 #include "app/robotd/trajectory_log.hpp"
 #include "control/obstacle_guard.hpp"
@@ -31,7 +33,17 @@ struct PipelineContext {
   SteeringClaim& steering;  // a pipeline that drives the robot claims it (steering.hpp)
   // A pipeline that sees obstacles ahead feeds the safety supervisor's obstacle stop through it.
   ClaimedMailbox<control::ObstacleAhead>& obstacles;
+  DeviceReaders& readers;  // claim each camera the pipeline reads
 };
+
+// Claims `device` for `pipeline`; throws the configuration error naming both pipelines if taken.
+inline void claim_reader(const PipelineContext& ctx, const void* device, const char* pipeline, const char* what) {
+  const std::string owner = ctx.readers.claim(device, pipeline);
+  if (!owner.empty())
+    throw ConfigError(ctx.cfg.source_file, 0, 0, "estimators",
+                      std::string(pipeline) + " and " + owner + " would both read the " + what +
+                          " (each frame goes to one reader); switch one of them off");
+}
 
 // The recorder's side of a pipeline's recorded channels (it owns the MCAP file and its buffer).
 class RecordingChannels {
@@ -71,7 +83,6 @@ class PipelineRecording {
 struct ReportView {
   const sim::GroundTruth* truth = nullptr;  // the simulator's, at the end (null on the robot)
   const TrajectoryLog* trajectory = nullptr;  // the run's true path (null without a ground truth)
-  std::string report_dir;  // where report.json goes: a pipeline may put its plots beside it (empty: none)
   std::string report_dir;  // where report.json goes: a pipeline may put its plots beside it (empty: none)
 };
 

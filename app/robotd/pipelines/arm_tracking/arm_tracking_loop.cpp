@@ -1,5 +1,7 @@
 #include "app/robotd/pipelines/arm_tracking/arm_tracking_loop.hpp"
 
+#include "app/robotd/frame_copy.hpp"
+
 namespace robot::app {
 
 ArmTrackingLoop::ArmTrackingLoop(hal::CameraDevice& camera, const articulated::ArmModel& model, const double* q0,
@@ -15,6 +17,7 @@ void ArmTrackingLoop::step(hal::timestamp_ns) noexcept {
   hal::ImagePool::Lease lease;
   while (camera_.read(lease) == hal::Status::Ok) {
     const hal::ImageFrame& f = lease.meta();
+    if (record_) copy_frame_into(*record_, lease);
     if (f.image.format != hal::PixelFormat::Mono8 || f.image.width != k.width || f.image.height != k.height) {
       ++r_.skipped_frames;
       continue;

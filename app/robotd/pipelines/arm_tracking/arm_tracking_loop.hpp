@@ -28,8 +28,11 @@ class ArmTrackingLoop final : public runtime::LoopBody {
   // Throws std::invalid_argument for a model the tracker cannot use.
   ArmTrackingLoop(hal::CameraDevice& camera, const articulated::ArmModel& model, const double* q0, hal::Mailbox<ArmTrackingReport>& out);
   void step(hal::timestamp_ns now) noexcept override;
+  // Start-up, when recording: a copy of every frame read goes here (the recorder's source).
+  void set_recording_pool(hal::ImagePool* pool) { record_ = pool; }
 
  private:
+  hal::ImagePool* record_ = nullptr;
   hal::CameraDevice& camera_;
   articulated::ArticulatedTracker tracker_;
   hal::Mailbox<ArmTrackingReport>& out_;

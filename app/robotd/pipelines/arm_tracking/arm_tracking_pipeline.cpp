@@ -15,6 +15,8 @@ std::unique_ptr<Pipeline> make_arm_tracking_pipeline(const PipelineContext& ctx)
 
 ArmTrackingPipeline::ArmTrackingPipeline(const PipelineContext& ctx) {
   const CameraSlot& mono = ctx.devices.mono;
+  claim_reader(ctx, mono.device, "arm_tracking", "mono camera");
+  frame_bytes_ = static_cast<std::size_t>(mono.calibration.intrinsics.width) * static_cast<std::size_t>(mono.calibration.intrinsics.height);
   articulated::ArmModel model;
   double q0[articulated::kMaxJoints] = {};
   if (!ctx.cfg.arm_tracking_model.empty()) {
@@ -39,9 +41,11 @@ ArmTrackingPipeline::ArmTrackingPipeline(const PipelineContext& ctx) {
   runner_ = std::make_unique<runtime::LoopRunner>(*loop_, pipeline_loop_config(ctx.cfg, "arm_tracking", 2.0 * mono.rate_hz, false));
 }
 
-std::string ArmTrackingPipeline::attach_recording(PipelineRecording&) {
-  return "arm_tracking: recording while the pipeline reads the mono camera is not supported yet (the recorder would take half "
-         "of its frames); run without --record, or set estimators.arm_tracking: false";
+std::string ArmTrackingPipeline::attach_recording(PipelineRecording& rec) {
+  if (record_pool_.configure(8, frame_bytes_) != hal::Status::Ok) return "cannot allocate the mono camera's recording pool";
+  loop_->set_recording_pool(&record_pool_);
+  rec.take_camera_frames_from(PipelineRecording::Camera::Mono, record_pool_);
+  return {};
 }
 
 void ArmTrackingPipeline::report(JsonWriter& j, const ReportView&) const {

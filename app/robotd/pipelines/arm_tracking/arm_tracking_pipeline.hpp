@@ -3,8 +3,8 @@
 // arm's joint angles on every mono camera frame (its own loop, frame-driven). The model is
 // estimators.arm_tracking_model (a model file, robot track-arm's format) or, in simulation
 // without one, arm estimators.arm_tracking_arm of the scenario seen by the mono camera, started at
-// the scenario's joint angles at time 0. Reports "arm_tracking". Not yet: recording with it on
-// (the recorder reads the simulated camera itself; two readers would split its frames).
+// the scenario's joint angles at time 0. Reports "arm_tracking". When recording, the recorder
+// takes copies of the frames it reads (it is the camera's only reader).
 #include <memory>
 
 #include "app/robotd/pipelines/arm_tracking/arm_tracking_loop.hpp"
@@ -25,6 +25,8 @@ class ArmTrackingPipeline final : public Pipeline {
 
  private:
   mutable hal::Mailbox<ArmTrackingReport> out_;
+  hal::ImagePool record_pool_;
+  std::size_t frame_bytes_ = 0;
   std::unique_ptr<ArmTrackingLoop> loop_;
   std::unique_ptr<runtime::LoopRunner> runner_;
 };

@@ -16,6 +16,7 @@ std::unique_ptr<Pipeline> make_scene_reconstruction_pipeline(const PipelineConte
 
 SceneReconstructionPipeline::SceneReconstructionPipeline(const PipelineContext& ctx) {
   const CameraSlot& mono = ctx.devices.mono;
+  claim_reader(ctx, mono.device, "scene_reconstruction", "mono camera");
   SceneLoopParams p;
   p.odometry.wheel_radius_m = ctx.cfg.base.wheel_radius_m;
   p.odometry.wheel_separation_m = ctx.cfg.base.wheel_separation_m;

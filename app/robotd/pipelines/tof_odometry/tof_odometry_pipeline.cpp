@@ -16,6 +16,7 @@ bool tof_odometry_wanted(const RobotConfig& cfg, const DeviceSet& devices) {
 std::unique_ptr<Pipeline> make_tof_odometry_pipeline(const PipelineContext& ctx) { return std::make_unique<TofOdometryPipeline>(ctx); }
 
 TofOdometryPipeline::TofOdometryPipeline(const PipelineContext& ctx) : tof_(ctx.devices.tof) {
+  claim_reader(ctx, tof_.device, "tof_odometry", "ToF camera");
   const render::CameraIntrinsics& k = tof_.calibration.intrinsics;
   tof::TofOdometryParams p;
   p.intrinsics = {k.width, k.height, k.fx, k.fy, k.cx, k.cy};
