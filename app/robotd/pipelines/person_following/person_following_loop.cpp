@@ -1,5 +1,7 @@
 #include "app/robotd/pipelines/person_following/person_following_loop.hpp"
 
+#include "app/robotd/frame_copy.hpp"
+
 #include <cmath>
 
 namespace robot::app {
@@ -20,6 +22,7 @@ void PersonFollowingLoop::step(hal::timestamp_ns now) noexcept {
   while (camera_.read(lease) == hal::Status::Ok) {
     const hal::StereoFrame& f = lease.meta();
     ++frames_;
+    if (record_) copy_frame_into(*record_, lease);
     if (f.left.format != hal::PixelFormat::Mono8 || f.right.format != hal::PixelFormat::Mono8 || f.left.stride_bytes != f.right.stride_bytes)
       continue;
     const moving_objects::TargetObservation& o = tracker_.step(f.timestamp_ns, f.left.data, f.right.data, f.left.stride_bytes);

@@ -44,6 +44,8 @@ class PersonFollowingLoop final : public runtime::LoopBody {
                       const Eigen::Isometry3d& base_to_optical, const PersonFollowingParams& p, WheelFeedQueue& wheels,
                       hal::Mailbox<SteeringCommand>& steering, double wheel_radius_m);
   void step(hal::timestamp_ns now) noexcept override;
+  // Start-up, when recording: a copy of every pair read goes here (the recorder's source).
+  void set_recording_pool(hal::StereoPool* pool) { record_ = pool; }
 
   std::uint64_t frames() const { return frames_; }
   const std::vector<FollowFrame>& log() const { return log_; }
@@ -51,6 +53,7 @@ class PersonFollowingLoop final : public runtime::LoopBody {
 
  private:
   hal::StereoCameraDevice& camera_;
+  hal::StereoPool* record_ = nullptr;
   PersonFollowingParams p_;
   Eigen::Isometry3d base_to_optical_;
   WheelFeedQueue& wheels_;

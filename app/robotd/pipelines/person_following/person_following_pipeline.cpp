@@ -17,6 +17,8 @@ std::unique_ptr<Pipeline> make_person_following_pipeline(const PipelineContext& 
 
 PersonFollowingPipeline::PersonFollowingPipeline(const PipelineContext& ctx) {
   const StereoSlot& st = ctx.devices.stereo;
+  claim_reader(ctx, st.device, "person_following", "stereo camera");
+  pair_bytes_ = 2 * static_cast<std::size_t>(st.left.intrinsics.width) * static_cast<std::size_t>(st.left.intrinsics.height);
   hal::Mailbox<SteeringCommand>* steering = ctx.steering.claim("person_following");
   if (!steering)
     throw ConfigError(ctx.cfg.scenario, 0, 0, "estimators.person_following",
@@ -32,9 +34,11 @@ PersonFollowingPipeline::PersonFollowingPipeline(const PipelineContext& ctx) {
   footprint_radius_m_ = 0.5 * ctx.cfg.base.wheel_separation_m + 0.05;
 }
 
-std::string PersonFollowingPipeline::attach_recording(PipelineRecording&) {
-  return "person_following: recording while the pipeline reads the stereo camera is not supported yet (the recorder would "
-         "take half of its frames); run without --record, or set estimators.person_following: false";
+std::string PersonFollowingPipeline::attach_recording(PipelineRecording& rec) {
+  if (record_pool_.configure(8, pair_bytes_) != hal::Status::Ok) return "cannot allocate the stereo camera's recording pool";
+  loop_->set_recording_pool(&record_pool_);
+  rec.take_stereo_frames_from(record_pool_);
+  return {};
 }
 
 void PersonFollowingPipeline::report(JsonWriter& j, const ReportView& view) const {

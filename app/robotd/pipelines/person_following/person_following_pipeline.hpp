@@ -28,6 +28,8 @@ class PersonFollowingPipeline final : public Pipeline {
 
  private:
   WheelFeedQueue wheel_q_;
+  hal::StereoPool record_pool_;
+  std::size_t pair_bytes_ = 0;
   PersonFollowingParams params_;
   std::unique_ptr<sim::Actors> actors_;  // the scenario's people (ground truth for the report), when simulated
   double footprint_radius_m_ = 0.3;

@@ -1,5 +1,7 @@
 #include "app/robotd/pipelines/teach_repeat/teach_repeat_loop.hpp"
 
+#include "app/robotd/frame_copy.hpp"
+
 namespace robot::app {
 
 TeachLoop::TeachLoop(hal::CameraDevice& camera, const path_following::PinholeCamera& cam, hal::Mailbox<TeachRepeatStatus>& status)
@@ -11,6 +13,7 @@ void TeachLoop::step(hal::timestamp_ns) noexcept {
   hal::ImagePool::Lease lease;
   while (camera_.read(lease) == hal::Status::Ok) {
     const hal::ImageFrame& f = lease.meta();
+    if (record_) copy_frame_into(*record_, lease);
     if (f.image.format != hal::PixelFormat::Mono8) continue;
     builder_.step(f.image.data, f.image.stride_bytes, static_cast<std::int64_t>(s_.frames), f.timestamp_ns);
     ++s_.frames;
@@ -36,6 +39,7 @@ void RepeatLoop::step(hal::timestamp_ns) noexcept {
   hal::ImagePool::Lease lease;
   while (camera_.read(lease) == hal::Status::Ok) {
     const hal::ImageFrame& f = lease.meta();
+    if (record_) copy_frame_into(*record_, lease);
     if (f.image.format != hal::PixelFormat::Mono8) continue;
     const path_following::RepeatOutput& o = follower_.step(f.image.data, f.image.stride_bytes);
     control::ImageSteeringInput in;

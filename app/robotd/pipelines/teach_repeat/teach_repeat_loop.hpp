@@ -38,6 +38,13 @@ class TeachLoop final : public runtime::LoopBody {
  private:
   hal::CameraDevice& camera_;
   path_following::MapBuilder builder_;
+
+ public:
+  // Start-up, when recording: a copy of every frame read goes here (the recorder's source).
+  void set_recording_pool(hal::ImagePool* pool) { record_ = pool; }
+
+ private:
+  hal::ImagePool* record_ = nullptr;
   hal::Mailbox<TeachRepeatStatus>& status_;
   TeachRepeatStatus s_;
 };
@@ -52,6 +59,12 @@ class RepeatLoop final : public runtime::LoopBody {
  private:
   hal::CameraDevice& camera_;
   const path_following::KeyImageMap& map_;
+
+ public:
+  void set_recording_pool(hal::ImagePool* pool) { record_ = pool; }
+
+ private:
+  hal::ImagePool* record_ = nullptr;
   path_following::RouteFollower follower_;
   control::ImageSteeringParams sp_;
   hal::Mailbox<SteeringCommand>& steering_;

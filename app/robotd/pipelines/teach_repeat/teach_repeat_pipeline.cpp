@@ -41,6 +41,8 @@ TeachRepeatPipeline::TeachRepeatPipeline(const PipelineContext& ctx) {
   dir_ = teach_ ? ctx.cfg.teach_map_dir : ctx.cfg.repeat_map_dir;
   const char* flag = teach_ ? "--teach" : "--repeat";
   if (!fwd.device) throw ConfigError(dir_, 0, 0, flag, "visual teach and repeat needs the forward camera (sensors.forward_camera)");
+  claim_reader(ctx, fwd.device, "teach_repeat", "forward camera");
+  frame_bytes_ = static_cast<std::size_t>(fwd.calibration.intrinsics.width) * static_cast<std::size_t>(fwd.calibration.intrinsics.height);
   const path_following::PinholeCamera cam = pinhole(fwd.calibration.intrinsics);
   if (teach_) {
     teach_loop_ = std::make_unique<TeachLoop>(*fwd.device, cam, status_);
@@ -70,9 +72,12 @@ TeachRepeatPipeline::~TeachRepeatPipeline() {
   }
 }
 
-std::string TeachRepeatPipeline::attach_recording(PipelineRecording&) {
-  return "teach_repeat: recording while the pipeline reads the forward camera is not supported yet (the recorder would "
-         "take half of its frames); run without --record";
+std::string TeachRepeatPipeline::attach_recording(PipelineRecording& rec) {
+  if (record_pool_.configure(8, frame_bytes_) != hal::Status::Ok) return "cannot allocate the forward camera's recording pool";
+  if (teach_loop_) teach_loop_->set_recording_pool(&record_pool_);
+  if (repeat_loop_) repeat_loop_->set_recording_pool(&record_pool_);
+  rec.take_camera_frames_from(PipelineRecording::Camera::Forward, record_pool_);
+  return {};
 }
 
 void TeachRepeatPipeline::write_teach_map(const TrajectoryLog* truth) const {

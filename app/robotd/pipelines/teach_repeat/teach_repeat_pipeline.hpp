@@ -37,6 +37,8 @@ class TeachRepeatPipeline final : public Pipeline {
   std::uint64_t map_bytes_ = 0;
   mutable hal::Mailbox<TeachRepeatStatus> status_;
   mutable TeachRepeatStatus last_;
+  hal::ImagePool record_pool_;
+  std::size_t frame_bytes_ = 0;
   std::unique_ptr<TeachLoop> teach_loop_;
   std::unique_ptr<RepeatLoop> repeat_loop_;
   std::unique_ptr<runtime::LoopRunner> runner_;
