@@ -44,31 +44,12 @@ RelativePose estimate_relative_pose(const PinholeCamera& cam, std::span<const Ei
   cv::cv2eigen(Rcv, out.R);
   cv::cv2eigen(tcv, out.t);
   out.t.normalize();
-  double ss = 0;
-  int terms = 0;
-  const double cos_min = std::cos(p.min_parallax_deg * M_PI / 180.0);
-  const Eigen::Vector3d cb = -out.R.transpose() * out.t;  // second centre in the first frame
+  out.inliers = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (mask.at<std::uint8_t>(static_cast<int>(i)) == 0) continue;
-    out.inlier[i] = 1;
-    ++out.inliers;
-    Eigen::Vector3d X;
-    if (!triangulate(cam, out.R, out.t, a[i], b[i], X)) continue;
-    const Eigen::Vector3d Xb = out.R * X + out.t;
-    Eigen::Vector2d qa, qb;
-    if (!cam.project(X, qa) || !cam.project(Xb, qb)) continue;
-    const double ea = (qa - a[i]).squaredNorm(), eb = (qb - b[i]).squaredNorm();
-    if (ea > p.max_reprojection_px * p.max_reprojection_px || eb > p.max_reprojection_px * p.max_reprojection_px) continue;
-    const double c = X.normalized().dot((X - cb).normalized());
-    if (c > cos_min) continue;
-    out.points[i] = X;
-    out.good[i] = 1;
-    ++out.good_points;
-    ss += ea + eb;
-    terms += 2;
+    out.inlier[i] = mask.at<std::uint8_t>(static_cast<int>(i)) != 0 ? 1 : 0;
+    out.inliers += out.inlier[i];
   }
-  out.reprojection_rms_px = terms > 0 ? std::sqrt(ss / terms) : 0;
-  out.ok = out.good_points >= 8;
+  finish_two_view(cam, a, b, p, out);  // triangulation and checks shared with the 8-point solver
   return out;
 }
 
