@@ -76,11 +76,7 @@ int homography_command(int argc, char** argv) {
       else files.push_back(a);
     }
     if (files.size() != 2) throw ToolInputError{"two images are needed (IMG_A IMG_B)"};
-    const cv::Mat a = moving_objects_tools::load_grey(files[0]);
-    const cv::Mat b = moving_objects_tools::load_grey(files[1]);
-    if (a.size() != b.size())
-      throw ToolInputError{files[1] + ": " + std::to_string(b.cols) + "x" + std::to_string(b.rows) + " differs from " + files[0] + "'s " +
-                           std::to_string(a.cols) + "x" + std::to_string(a.rows)};
+    const auto [a, b] = moving_objects_tools::load_grey_pair(files[0], files[1]);
     mo::EgoMotion ego;
     ego.configure(a.cols, a.rows, p);
     const auto t0 = std::chrono::steady_clock::now();

@@ -44,11 +44,7 @@ int stereo_command(int argc, char** argv) {
       else files.push_back(a);
     }
     if (files.size() != 2) throw ToolInputError{"a rectified pair is needed (LEFT RIGHT)"};
-    const cv::Mat l = moving_objects_tools::load_grey(files[0]);
-    const cv::Mat r = moving_objects_tools::load_grey(files[1]);
-    if (l.size() != r.size())
-      throw ToolInputError{files[1] + ": " + std::to_string(r.cols) + "x" + std::to_string(r.rows) + " differs from " + files[0] + "'s " +
-                           std::to_string(l.cols) + "x" + std::to_string(l.rows)};
+    const auto [l, r] = moving_objects_tools::load_grey_pair(files[0], files[1]);
     robot::moving_objects::BlockMatcher bm;
     bm.configure(l.cols, l.rows, p);
     cv::Mat disp(l.rows, l.cols, CV_16U);

@@ -23,6 +23,14 @@ std::string truncation(const std::string& path) {
   return {};
 }
 
+std::pair<cv::Mat, cv::Mat> load_grey_pair(const std::string& first, const std::string& second) {
+  cv::Mat a = load_grey(first), b = load_grey(second);
+  if (a.size() != b.size())
+    throw ToolInputError{second + ": " + std::to_string(b.cols) + "x" + std::to_string(b.rows) + " differs from " + first + "'s " +
+                         std::to_string(a.cols) + "x" + std::to_string(a.rows)};
+  return {a, b};
+}
+
 cv::Mat load_grey(const std::string& path) {
   struct stat st{};
   if (stat(path.c_str(), &st) != 0) throw ToolInputError{path + ": no such file"};

@@ -3,6 +3,7 @@
 // every failure names the file and what is wrong, and becomes exit code 2 at the command.
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <opencv2/core.hpp>
 
@@ -14,6 +15,8 @@ struct ToolInputError : std::runtime_error {
 
 // An 8-bit grey image (colour is converted); missing, unreadable or truncated: ToolInputError.
 cv::Mat load_grey(const std::string& path);
+// Two images of one size (a pair or two frames), grey; names both files if the sizes differ.
+std::pair<cv::Mat, cv::Mat> load_grey_pair(const std::string& first, const std::string& second);
 
 // Why a JPEG/PNG is cut off (OpenCV decodes such a file as far as it goes and only warns), or "".
 std::string truncation(const std::string& path);
