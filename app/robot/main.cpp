@@ -134,6 +134,11 @@ int sim(const std::string& scenario, double seconds, long long seed, const std::
     return 2;
   }
   if (seed >= 0) cfg.sim.seed = cfg.sim.base.seed = static_cast<std::uint64_t>(seed);
+  if (!preview.empty()) {
+    // The preview reads the cameras itself; each estimator pipeline is its camera's one reader and
+    // would take the frames (a scenario may switch one on): they are off for a preview.
+    cfg.tof_odometry = cfg.scene_reconstruction = cfg.person_following = cfg.arm_tracking = false;
+  }
   robot::app::RunOptions opt;
   opt.print_status = false;
   opt.duration_s = seconds;
