@@ -45,7 +45,11 @@ std::string load_arm_recording(const std::string& path, int arm, const std::stri
   if (!problem.empty()) return problem;
   if (out.truth.empty())
     return path + ": no joint angles for arm " + std::to_string(arm) + " (" + joints_topic + "); the recording has " +
-           std::to_string(out.arms_recorded) + " arm(s)";
+           std::to_string(out.arms_recorded) + " arm(s)" +
+           (reader.summary().truncated ? " in what is left of it: the file is cut off after " +
+                                             std::to_string(reader.summary().bytes_readable) + " of " + std::to_string(reader.summary().bytes) +
+                                             " bytes"
+                                       : "");
   std::stable_sort(out.truth.begin(), out.truth.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
   try {
     if (!model_file.empty()) {
