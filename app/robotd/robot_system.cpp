@@ -268,6 +268,7 @@ void RobotSystem::run_realtime(const std::atomic<bool>& signal_stop, RunOutcome&
   hal::MonotonicClock clock;
   const hal::timestamp_ns now = clock.now();
   const hal::timestamp_ns start = realtime_start_ns_ > now ? realtime_start_ns_ : now + 20 * hal::kNsPerMs;  // let every thread get ready
+  sensors_->set_scenario_start(start);
   exec.start(start, stop);
   const hal::timestamp_ns end = opt_.duration_s > 0 ? start + hal::from_seconds(opt_.duration_s) : INT64_MAX;
   while (!signal_stop.load() && clock.now() < end && !devices_->fatal_error())

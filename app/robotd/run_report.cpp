@@ -95,7 +95,8 @@ void loop_section(JsonWriter& j, const char* key, const runtime::LoopRunner& r, 
 // Each registered pipeline: its loops' sections and its own, null when it does not run.
 void pipeline_sections(JsonWriter& j, const RobotSystem& sys, const HousekeepingLoop& hk, const std::string& report_dir) {
   const auto& registry = pipeline_registry();
-  const ReportView view{hk.has_truth() ? &hk.truth() : nullptr, hk.has_truth() ? &sys.trajectory() : nullptr, report_dir};
+  const ReportView view{hk.has_truth() ? &hk.truth() : nullptr, hk.has_truth() ? &sys.trajectory() : nullptr, report_dir,
+                        sys.sensors().context().start_ns};
   for (std::size_t i = 0; i < registry.size(); ++i) {
     const Pipeline* p = sys.pipelines()[i].get();
     for (const char* loop : registry[i].loop_names) {

@@ -41,6 +41,9 @@ class SimSensorSuite {
   const render::Scene& scene() const { return scene_; }
   const sim::Actors& actors() const { return *actors_; }
   const sim::SimContext& context() const { return ctx_; }
+  // Real time: the scenario starts with the loops (its actors and lighting run on scenario time);
+  // before any sensor loop runs.
+  void set_scenario_start(hal::timestamp_ns t) { ctx_.start_ns = t; }
   // Ground truth of the robot's footprint touching the world (checked on the physics thread).
   const sim::CollisionMonitor& collisions() const { return *collisions_; }
 

@@ -84,6 +84,7 @@ struct ReportView {
   const sim::GroundTruth* truth = nullptr;  // the simulator's, at the end (null on the robot)
   const TrajectoryLog* trajectory = nullptr;  // the run's true path (null without a ground truth)
   std::string report_dir;  // where report.json goes: a pipeline may put its plots beside it (empty: none)
+  std::int64_t scenario_start_ns = 0;  // the simulated scenario's time 0 on the robot clock (actors, lighting)
 };
 
 class Pipeline {

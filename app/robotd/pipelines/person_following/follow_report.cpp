@@ -28,13 +28,14 @@ bool true_pose_at(const TrajectoryLog& log, std::int64_t t, Pose& p) {
   return true;
 }
 
-void plot(const std::string& path, const TrajectoryLog& traj, const sim::Actors& actors, const std::vector<FollowFrame>& log, double desired) {
+void plot(const std::string& path, const TrajectoryLog& traj, const sim::Actors& actors, const std::vector<FollowFrame>& log, double desired,
+          std::int64_t start_ns) {
   const int W = 900, H = 420;
   Canvas c(W, H);
   // Left: paths in the world; right: distance over time.
   double xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
   auto grow = [&](double x, double y) { xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y); };
-  const double t_end = traj.size() ? 1e-9 * static_cast<double>(traj.at(traj.size() - 1).timestamp_ns) : 1.0;
+  const double t_end = traj.size() ? 1e-9 * static_cast<double>(traj.at(traj.size() - 1).timestamp_ns - start_ns) : 1.0;
   for (std::size_t i = 0; i < traj.size(); ++i) grow(traj.at(i).true_x_m, traj.at(i).true_y_m);
   for (std::size_t k = 0; k < actors.people(); ++k)
     for (double t = 0; t <= t_end; t += 0.2) {
@@ -77,7 +78,7 @@ void plot(const std::string& path, const TrajectoryLog& traj, const sim::Actors&
   double lt = -1, ld = 0;
   for (std::size_t i = 0; i < traj.size(); i += 5) {
     const TrajectorySample& sm = traj.at(i);
-    const double t = 1e-9 * static_cast<double>(sm.timestamp_ns);
+    const double t = 1e-9 * static_cast<double>(sm.timestamp_ns - start_ns);
     const auto st = actors.person(0, t);
     const double d = std::hypot(st.x_m - sm.true_x_m, st.y_m - sm.true_y_m);
     if (lt >= 0) c.line(tx(lt), dy(ld), tx(t), dy(d), {30, 60, 220}, 2);
@@ -89,6 +90,8 @@ void plot(const std::string& path, const TrajectoryLog& traj, const sim::Actors&
 }  // namespace
 
 void write_follow_report(JsonWriter& j, const ReportView& view, const FollowReportInputs& in) {
+  // The actors move on scenario time: the clock's reading less the scenario's start (0 in lockstep).
+  const std::int64_t start_ns = view.scenario_start_ns;
   const std::vector<FollowFrame>& log = *in.log;
   j.begin_object("follow");
   j.value("frames", in.frames);
@@ -96,7 +99,7 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
   bool acquired = false;
   std::uint64_t healthy = 0;
   for (const FollowFrame& f : log) {
-    const double t = 1e-9 * static_cast<double>(f.timestamp_ns);
+    const double t = 1e-9 * static_cast<double>(f.timestamp_ns - start_ns);
     const double dt = prev_t < 0 ? 0.0 : t - prev_t;
     prev_t = t;
     acquired = acquired || f.state == moving_objects::TrackState::Tracking;
@@ -121,7 +124,7 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
   for (std::size_t i = 0; i < traj.size(); ++i) {
     const TrajectorySample& s = traj.at(i);
     if (!s.has_truth) continue;
-    const double t = 1e-9 * static_cast<double>(s.timestamp_ns);
+    const double t = 1e-9 * static_cast<double>(s.timestamp_ns - start_ns);
     const auto p0 = in.actors->person(0, t);
     const double d = std::hypot(p0.x_m - s.true_x_m, p0.y_m - s.true_y_m);
     min_d = std::min(min_d, d);
@@ -148,7 +151,7 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
   double wrong_s = 0;
   prev_t = -1;
   for (const FollowFrame& f : log) {
-    const double t = 1e-9 * static_cast<double>(f.timestamp_ns);
+    const double t = 1e-9 * static_cast<double>(f.timestamp_ns - start_ns);
     const double dt = prev_t < 0 ? 0.0 : t - prev_t;
     prev_t = t;
     Pose p;
@@ -175,7 +178,7 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
   j.value("person_contacts", contacts);
   j.value("person_contact_s", contact_s);
   if (!view.report_dir.empty()) {
-    plot(view.report_dir + "/follow.png", traj, *in.actors, log, desired);
+    plot(view.report_dir + "/follow.png", traj, *in.actors, log, desired, start_ns);
     j.value("plot", "follow.png");
   }
   j.end_object();
