@@ -43,7 +43,13 @@ class SimSensorSuite {
   const sim::SimContext& context() const { return ctx_; }
   // Real time: the scenario starts with the loops (its actors and lighting run on scenario time);
   // before any sensor loop runs.
-  void set_scenario_start(hal::timestamp_ns t) { ctx_.start_ns = t; }
+  void set_scenario_start(hal::timestamp_ns t) {
+    ctx_.start_ns = t;
+    for (sim::SimCamera* c : {mono_.get(), forward_.get()})
+      if (c) c->set_scenario_start(t);
+    if (stereo_) stereo_->set_scenario_start(t);
+    if (tof_) tof_->set_scenario_start(t);
+  }
   // Ground truth of the robot's footprint touching the world (checked on the physics thread).
   const sim::CollisionMonitor& collisions() const { return *collisions_; }
 

@@ -30,6 +30,8 @@ class SimCamera final : public hal::DeviceBase<hal::CameraDevice> {
   // Camera poses at capture (for /ground_truth); one reader.
   hal::SpscQueue<SensorTruth, 64>& truth_out() { return truth_out_; }
   const CameraSpec& spec() const { return spec_; }
+  // Real time: scenario time 0 on the robot clock (start-up only, before the sensor's loop runs).
+  void set_scenario_start(hal::timestamp_ns t) { ctx_.start_ns = t; }
   const render::Renderer& renderer() const { return renderer_; }
 
  private:

@@ -26,6 +26,8 @@ class SimStereoCamera final : public hal::DeviceBase<hal::StereoCameraDevice> {
   void capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept;
   hal::SpscQueue<SensorTruth, 64>& truth_out() { return truth_out_; }  // left camera poses
   const StereoSpec& spec() const { return spec_; }
+  // Real time: scenario time 0 on the robot clock (start-up only, before the sensor's loop runs).
+  void set_scenario_start(hal::timestamp_ns t) { ctx_.start_ns = t; }
   render::CameraIntrinsics intrinsics() const;
 
  private:

@@ -33,6 +33,8 @@ class SimTof final : public hal::DeviceBase<hal::TofDevice> {
   void capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept;
   hal::SpscQueue<SensorTruth, 64>& truth_out() { return truth_out_; }
   const TofSpec& spec() const { return spec_; }
+  // Real time: scenario time 0 on the robot clock (start-up only, before the sensor's loop runs).
+  void set_scenario_start(hal::timestamp_ns t) { ctx_.start_ns = t; }
   render::CameraIntrinsics intrinsics() const;
   double wrap_distance_m() const { return kSpeedOfLight / (2.0 * spec_.modulation_hz); }
   // The noise-free z depth of the last capture (ground truth depth map).
