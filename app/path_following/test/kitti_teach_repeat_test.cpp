@@ -10,17 +10,16 @@
 
 #include "app/path_following/path_following_commands.hpp"
 
+#include "tests/support/shared_data.hpp"
+
 namespace robot::app {
 namespace {
 
-std::string data_dir() { return std::string(ROBOT_SHARED_DATA_DIR) + "/kitti_seq_a"; }
+std::string data_dir() { return test::kitti_seq_a_dir(); }
 
 TEST(KittiTeachRepeat, RightCameraLocalisedBetweenTheRightKeyImages) {
   const std::string d = data_dir();
-  if (!std::filesystem::is_directory(d + "/image_0") || !std::filesystem::is_directory(d + "/image_1")) {
-    std::printf("needs %s (image_0, image_1, calib.txt)\n", d.c_str());
-    GTEST_SKIP();
-  }
+  if (const std::string missing = test::kitti_seq_a_missing(); !missing.empty()) GTEST_SKIP() << missing;
   const std::string map_dir = (std::filesystem::temp_directory_path() / ("kitti_map_" + std::to_string(::getpid()))).string();
   TeachRun t;
   bool input_error = false;

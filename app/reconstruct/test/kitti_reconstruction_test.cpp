@@ -9,17 +9,16 @@
 
 #include "app/reconstruct/kitti_sequence.hpp"
 
+#include "tests/support/shared_data.hpp"
+
 namespace robot::app {
 namespace {
 
-std::string data_dir() { return std::string(ROBOT_SHARED_DATA_DIR) + "/kitti_seq_a"; }
+std::string data_dir() { return test::kitti_seq_a_dir(); }
 
 TEST(KittiReconstruction, DepthsAgreeWithTheStereoPair) {
   const std::string d = data_dir();
-  if (!std::filesystem::is_directory(d + "/image_0") || !std::filesystem::is_directory(d + "/image_1")) {
-    std::printf("needs %s (image_0, image_1, poses.txt, calib.txt)\n", d.c_str());
-    GTEST_SKIP();
-  }
+  if (const std::string missing = test::kitti_seq_a_missing(); !missing.empty()) GTEST_SKIP() << missing;
   KittiRunResult r;
   const std::string err = run_kitti_sequence(d + "/image_0", d + "/poses.txt", d + "/calib.txt", KittiRunOptions{}, r);
   ASSERT_TRUE(err.empty()) << err;
