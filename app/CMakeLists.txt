@@ -1,6 +1,7 @@
 add_subdirectory(runtime)
 add_subdirectory(config)
 add_subdirectory(recording)
+add_subdirectory(bridge)
 
 robot_library(report
   SOURCES report/json_writer.cpp report/canvas.cpp report/plot_frame.cpp report/font5x7.cpp report/process_memory.cpp
@@ -21,7 +22,7 @@ robot_library(robotd_core
           robotd/pipelines/arm_tracking/arm_tracking_loop.cpp robotd/pipelines/arm_tracking/arm_tracking_pipeline.cpp
           robotd/operator_reset_server.cpp robotd/status_writer.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
-       robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::estimation_scene robot::estimation_moving_objects robot::replay_log)
+       robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::estimation_scene robot::estimation_moving_objects robot::replay_log robot::bridge)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOT_WITH_GPIOD=$<BOOL:${ROBOT_WITH_GPIOD}>)
 

@@ -333,6 +333,20 @@ std::vector<double> ConfigMap::number_list(const std::string& key, std::size_t m
   return out;
 }
 
+std::vector<std::string> ConfigMap::string_list(const std::string& key, const std::vector<std::string>& def,
+                                                std::size_t max_count) {
+  const YAML::Node n = child(key);
+  if (!n.IsDefined() || n.IsNull()) return def;
+  if (!n.IsSequence() || n.size() > max_count)
+    fail_at(n, key, "must be a list of at most " + std::to_string(max_count) + " strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) fail_at(n[i], key, "item " + std::to_string(i) + " must be a string");
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
 ConfigMap ConfigMap::map(const std::string& key, bool required) {
   const YAML::Node n = child(key);
   if (required && (!n.IsDefined() || n.IsNull())) fail(key, "required section is missing");

@@ -34,6 +34,8 @@ class ConfigMap {
   // A list of between min_count and max_count numbers (required when min_count > 0).
   std::vector<double> number_list(const std::string& key, std::size_t min_count, std::size_t max_count, double min,
                                   double max);
+  // A list of up to max_count strings (absent: def).
+  std::vector<std::string> string_list(const std::string& key, const std::vector<std::string>& def, std::size_t max_count);
   ConfigMap map(const std::string& key, bool required = false);
   // A list of mappings (each read with its own ConfigMap).
   std::vector<ConfigMap> maps(const std::string& key, std::size_t max_count);

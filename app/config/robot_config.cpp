@@ -328,6 +328,7 @@ RobotConfig load_robot_config(const std::string& file) {
   }
   read_mission(root.map("mission"), cfg, /*required=*/false);
   {
+  cfg.network = read_network_config(root.map("network"), cfg.network);
     ConfigMap m = root.map("loops");
     cfg.control_loop = read_loop(m, "control", cfg.control_loop, 1000);
     cfg.base_io_loop = read_loop(m, "base_io", cfg.base_io_loop, 1000);

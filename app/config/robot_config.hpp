@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/config/driver_config.hpp"
+#include "app/config/network_config.hpp"
 #include "control/safety_supervisor.hpp"
 #include "control/unicycle_controller.hpp"
 #include "control/waypoint_mission.hpp"
@@ -59,6 +60,7 @@ struct RobotConfig {
   control::SafetyLimits safety;
   bool obstacle_stop = true;  // obstacle_stop.enabled: the safety supervisor stops for what a pipeline sees ahead
   double steering_timeout_s = 0.5;  // steering.timeout_s: a pipeline's command older than this stops the robot
+  NetworkConfig network;            // network: the live Foxglove view and the ROS 2 link (both off by default)
   control::MissionParams mission;
   std::vector<control::Waypoint> waypoints;
   control::WheelOdometryParams odometry;

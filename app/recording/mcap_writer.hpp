@@ -11,23 +11,24 @@
 #include <vector>
 
 #include "app/recording/crc32.hpp"
+#include "app/recording/message_sink.hpp"
 
 namespace robot::recording {
 
-class McapWriter {
+class McapWriter final : public MessageSink {
  public:
   McapWriter() = default;
   McapWriter(const McapWriter&) = delete;
   McapWriter& operator=(const McapWriter&) = delete;
-  ~McapWriter();
+  ~McapWriter() override;
 
   // Returns an empty string or why the file cannot be written.
   std::string open(const std::string& path, const std::string& profile = "ros2", std::size_t chunk_bytes = 1 << 20);
-  std::uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data);
-  std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding);
+  std::uint16_t add_schema(const std::string& name, const std::string& encoding, const std::string& data) override;
+  std::uint16_t add_channel(std::uint16_t schema_id, const std::string& topic, const std::string& message_encoding) override;
   // False once a write has failed (disk full, ...); the error is kept in error().
   bool write(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
-             const std::uint8_t* data, std::size_t size);
+             const std::uint8_t* data, std::size_t size) override;
   // Finishes the file (last chunk, data end, summary, footer). Returns an empty string or the error.
   std::string close();
 

@@ -30,6 +30,7 @@ constexpr int kExitConfig = 2;
 const char* kUsage =
     "usage: robotd --sim [SCENARIO] | --config FILE | --replay FILE.mcap\n"
     "              [--duration S] [--seed N] [--report DIR] [--record FILE.mcap] [--realtime] [--quiet]\n"
+    "              [--foxglove [ADDR:]PORT] [--ros2 [DOMAIN]]\n"
     "  --sim [SCENARIO]  simulated robot (app/config/sim.yaml) on the lockstep clock\n"
     "  --config FILE     the robot described by FILE, on the wall clock with real-time threads\n"
     "  --replay FILE     feed a recording's sensor messages through the loops on the lockstep clock\n"
@@ -40,6 +41,8 @@ const char* kUsage =
     "  --repeat DIR      follow the map in DIR with the forward camera (no waypoints, no odometry)\n"
     "  --realtime        run the simulation on the wall clock with real threads\n"
     "  --quiet           no live status line\n"
+    "  --foxglove [ADDR:]PORT  serve the live view to Foxglove (WebSocket; ADDR default 127.0.0.1)\n"
+    "  --ros2 [DOMAIN]   publish the robot's topics to ROS 2 over DDS (domain default 0)\n"
     "  --control-socket PATH  where `robot reset` reaches this robotd (default with --config:\n"
     "                    $RUNTIME_DIRECTORY/control.sock, $XDG_RUNTIME_DIR/robotd.sock or /tmp/robotd-UID.sock)\n"
     "  SIGUSR1           operator reset request, as `robot reset`\n"
@@ -59,6 +62,9 @@ struct Args {
   bool realtime = false;
   bool quiet = false;
   std::string control_socket;
+  std::string foxglove;  // [ADDR:]PORT, or empty
+  bool ros2 = false;
+  std::string ros2_domain;
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
@@ -111,6 +117,11 @@ Args parse_args(int argc, char** argv) {
       a.realtime = true;
     } else if (arg == "--quiet") {
       a.quiet = true;
+    } else if (arg == "--foxglove") {
+      a.foxglove = next("--foxglove");
+    } else if (arg == "--ros2") {
+      a.ros2 = true;
+      if (i + 1 < argc && argv[i + 1][0] != '-') a.ros2_domain = argv[++i];
     } else if (arg == "--control-socket") {
       a.control_socket = next("--control-socket");
     } else {
@@ -120,6 +131,11 @@ Args parse_args(int argc, char** argv) {
   if (static_cast<int>(a.sim) + static_cast<int>(!a.config_file.empty()) + static_cast<int>(!a.replay_file.empty()) != 1)
     usage_error("give exactly one of --sim, --config FILE or --replay FILE.mcap");
   return a;
+}
+
+void apply_network_flags(const Args& args, robot::app::RobotConfig& cfg) {
+  if (!args.foxglove.empty()) robot::app::apply_foxglove_flag(cfg.network, args.foxglove);
+  if (args.ros2) robot::app::apply_ros2_flag(cfg.network, args.ros2_domain);
 }
 
 // A recording's sensors through every loop and pipeline that would have read them, on the lockstep
@@ -147,6 +163,12 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
   }
   if (same_robot) cfg.sim.seed = info.seed;
   cfg.waypoints.clear();
+  try {
+    apply_network_flags(args, cfg);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
+    return kExitConfig;
+  }
   const auto& truth = recording.log().truth;
   if (!same_robot && !truth.empty()) cfg.sim.base.start = {truth.front().x_m, truth.front().y_m, truth.front().yaw_rad};
   robot::app::RunOptions opt;
@@ -218,6 +240,7 @@ int main(int argc, char** argv) {
     if (!args.teach_dir.empty() && !args.repeat_dir.empty()) throw std::runtime_error("--teach and --repeat exclude each other");
     cfg.teach_map_dir = args.teach_dir;
     cfg.repeat_map_dir = args.repeat_dir;
+    apply_network_flags(args, cfg);
   } catch (const robot::app::ConfigError& e) {
     std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
     return kExitConfig;

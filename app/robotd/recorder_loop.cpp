@@ -20,14 +20,14 @@ rec::Pose3 pose_of(const sim::SensorTruth& t) {
 }
 }  // namespace
 
-std::uint16_t RecorderLoop::channel(rec::McapWriter& w, const rec::RosSchema& s, const std::string& topic) {
+std::uint16_t RecorderLoop::channel(PublicationSink& w, const rec::RosSchema& s, const std::string& topic) {
   // One schema record per type, shared by its channels.
   auto it = schema_ids_.find(&s);
   if (it == schema_ids_.end()) it = schema_ids_.emplace(&s, w.add_schema(s.name, "ros2msg", s.text)).first;
   return w.add_channel(it->second, topic, "cdr");
 }
 
-RecorderLoop::RecorderLoop(rec::McapWriter& writer, SimSensorSuite& sensors, WheelQueue& wheels, SnapshotQueue& snapshots,
+RecorderLoop::RecorderLoop(PublicationSink& writer, SimSensorSuite& sensors, WheelQueue& wheels, SnapshotQueue& snapshots,
                            hal::Mailbox<sim::GroundTruth>& truth)
     : writer_(writer), sensors_(sensors), wheels_(wheels), snapshots_(snapshots), truth_(truth) {
   if (sensors.mono()) {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/recording/mcap_writer.hpp"
+#include "app/robotd/publication_sink.hpp"
 #include "app/recording/ros_messages.hpp"
 #include "app/robotd/loop_messages.hpp"
 #include "app/robotd/sim_sensor_suite.hpp"
@@ -26,7 +26,7 @@ using SnapshotQueue = hal::SpscQueue<ControlSnapshot, 512>;
 
 class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, public PipelineRecording {
  public:
-  RecorderLoop(recording::McapWriter& writer, SimSensorSuite& sensors, WheelQueue& wheels, SnapshotQueue& snapshots,
+  RecorderLoop(PublicationSink& writer, SimSensorSuite& sensors, WheelQueue& wheels, SnapshotQueue& snapshots,
                hal::Mailbox<sim::GroundTruth>& truth);
   void step(hal::timestamp_ns now) noexcept override;
   // Drains what is left (after the loops stopped) and finishes the file; empty string or the error.
@@ -52,7 +52,7 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   void write(std::uint16_t ch, std::int64_t stamp_ns) override;
 
  private:
-  std::uint16_t channel(recording::McapWriter& w, const recording::RosSchema& s, const std::string& topic);
+  std::uint16_t channel(PublicationSink& w, const recording::RosSchema& s, const std::string& topic);
   void record_poses(hal::SpscQueue<sim::SensorTruth, 64>& poses, std::uint16_t ch);
   void record_camera(sim::SimCamera* cam, hal::ImagePool* source, std::uint16_t ch, std::uint16_t pose_ch, const char* frame);
   void record_arms(const sim::SensorTruth& cam_pose);
@@ -61,7 +61,7 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   void record_calibration(hal::timestamp_ns now);
   void record_imu();
 
-  recording::McapWriter& writer_;
+  PublicationSink& writer_;
   SimSensorSuite& sensors_;
   WheelQueue& wheels_;
   SnapshotQueue& snapshots_;
@@ -90,7 +90,7 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   bool arm_models_written_ = false;
 };
 
-// Opens the writer for a robotd recording (schemas, channels) and returns an empty string or the error.
+// Opens the file of a robotd recording and returns an empty string or the error.
 std::string open_recording(recording::McapWriter& writer, const std::string& path);
 
 }  // namespace robot::app

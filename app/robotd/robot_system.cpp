@@ -105,13 +105,30 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
     housekeeping_->watch(*imu_runner_);
   }
   build_pipelines();
+  if (cfg_.network.teleop()) {
+    teleop_ = std::make_unique<TeleopInput>();
+    const std::string owner = teleop_->claim(steering_, driver_clock);
+    if (!owner.empty())
+      throw ConfigError(cfg_.source_file, 0, 0, "network", "teleoperation (network.foxglove.teleop / network.ros2.cmd_vel) and the " +
+                                                               owner + " pipeline both want to steer the robot: switch one off");
+  }
+  // The network servers exist from here (a server this build lacks is a configuration error);
+  // they start serving once the recorder has declared the channels (start_devices).
+  if (cfg_.network.any()) {
+    live_bus_ = std::make_unique<bridge::LiveBus>();
+    live_servers_ = bridge::make_live_servers({cfg_.network, *live_bus_, teleop_.get()});
+  }
   if (devices_->hil()) {
     hil_loop_ = std::make_unique<HilTwinLoop>(*devices_->hil());
     hil_runner_ = std::make_unique<runtime::LoopRunner>(*hil_loop_, loop_config("hil_twins", physics_settings, false));
   }
 }
 
-RobotSystem::~RobotSystem() = default;
+RobotSystem::~RobotSystem() { stop_live_servers(); }
+
+void RobotSystem::stop_live_servers() {
+  for (auto& s : live_servers_) s->stop();
+}
 
 void RobotSystem::build_pipelines() {
   DeviceReaders readers;
@@ -135,15 +152,30 @@ std::string RobotSystem::start_devices() {
     if (!err.empty()) return err;
   }
   const std::string sensors = sensors_->start();
-  if (!sensors.empty() || opt_.record_path.empty()) return sensors;
-  writer_ = std::make_unique<recording::McapWriter>();
-  const std::string err = open_recording(*writer_, opt_.record_path);
-  if (!err.empty()) return "recording: " + err;
+  if (!sensors.empty()) return sensors;
+  if (opt_.record_path.empty() && !cfg_.network.any()) return {};
+  const std::string err = start_recorder();
+  if (!err.empty()) return err;
+  // The servers start once the recorder has declared its channels (they advertise them).
+  for (auto& srv : live_servers_) {
+    const std::string serr = srv->start();
+    if (!serr.empty()) return std::string(srv->name()) + ": " + serr;
+  }
+  return {};
+}
+
+std::string RobotSystem::start_recorder() {
+  if (!opt_.record_path.empty()) {
+    writer_ = std::make_unique<recording::McapWriter>();
+    const std::string err = open_recording(*writer_, opt_.record_path);
+    if (!err.empty()) return "recording: " + err;
+  }
+  sink_ = std::make_unique<PublicationSink>(writer_.get(), live_bus_.get());
   wheel_feed_ = std::make_unique<WheelQueue>();
   snapshot_feed_ = std::make_unique<SnapshotQueue>();
   base_io_->set_recording_feed(wheel_feed_.get());
   control_->set_recording_feed(snapshot_feed_.get());
-  recorder_ = std::make_unique<RecorderLoop>(*writer_, *sensors_, *wheel_feed_, *snapshot_feed_,
+  recorder_ = std::make_unique<RecorderLoop>(*sink_, *sensors_, *wheel_feed_, *snapshot_feed_,
                                              replay_ ? replay_->recorder_truth() : world_->add_truth_subscriber());
   recorder_->set_run_info({cfg_.robot_name, cfg_.scenario, cfg_.sim.seed, !runs_on_hardware(cfg_)});
   if (imu_loop_ && sensors_->imu()) {
@@ -161,7 +193,7 @@ std::string RobotSystem::start_devices() {
   rc.name = "recorder";
   rc.rate_hz = opt_.record_rate_hz;
   rc.realtime_critical = false;
-  // The recorder writes files: it runs with housekeeping, under every pipeline.
+  // The recorder writes files and feeds the network: it runs with housekeeping, under every pipeline.
   rc.priority = cfg_.housekeeping_loop.priority;
   rc.cpu = cfg_.housekeeping_loop.cpu;
   recorder_runner_ = std::make_unique<runtime::LoopRunner>(*recorder_, rc);
@@ -291,8 +323,9 @@ void RobotSystem::finish_outputs(RunOutcome& out) {
   stop_base(out);
   if (recorder_) {
     out.recording_error = recorder_->finish(opt_.mode == ExecutionMode::Lockstep ? sim_clock_.now() : hal::MonotonicClock().now());
-    out.recorded_messages = recorder_->messages();
+    out.recorded_messages = sink_->records() ? recorder_->messages() : 0;
   }
+  stop_live_servers();
 }
 
 void RobotSystem::stop_base(RunOutcome& out) {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "app/bridge/live_server.hpp"
 #include "app/config/robot_config.hpp"
 #include "app/robotd/base_io_loop.hpp"
 #include "app/robotd/control_loop.hpp"
@@ -18,6 +19,7 @@
 #include "app/robotd/robot_devices.hpp"
 #include "app/robotd/sd_notify.hpp"
 #include "app/robotd/status_writer.hpp"
+#include "app/robotd/teleop_input.hpp"
 #include "app/robotd/sim_physics_loop.hpp"
 #include "app/robotd/sim_sensor_suite.hpp"
 #include "app/runtime/lockstep_executor.hpp"
@@ -107,6 +109,10 @@ class RobotSystem {
   SimSensorSuite& sensors() { return *sensors_; }
   const SimSensorSuite& sensors() const { return *sensors_; }
   const SdNotifier& notifier() const { return notifier_; }
+  // The live publication layer and its servers (network section), or null / empty.
+  const bridge::LiveBus* live_bus() const { return live_bus_.get(); }
+  const std::vector<std::unique_ptr<bridge::LiveServer>>& live_servers() const { return live_servers_; }
+  const TeleopInput* teleop() const { return teleop_.get(); }
 
  private:
   void run_lockstep(const std::atomic<bool>& signal_stop, RunOutcome& out);
@@ -152,12 +158,19 @@ class RobotSystem {
   std::unique_ptr<runtime::LoopRunner> base_io_runner_;
   std::unique_ptr<runtime::LoopRunner> control_runner_;
   std::unique_ptr<runtime::LoopRunner> housekeeping_runner_;
-  // Recording (only with a record path).
+  // Recording (with a record path) and the live publication layer (with a network server): both
+  // are written by the recorder loop.
   std::unique_ptr<recording::McapWriter> writer_;
+  std::unique_ptr<bridge::LiveBus> live_bus_;
+  std::unique_ptr<TeleopInput> teleop_;
+  std::unique_ptr<PublicationSink> sink_;
   std::unique_ptr<WheelQueue> wheel_feed_;
   std::unique_ptr<SnapshotQueue> snapshot_feed_;
   std::unique_ptr<RecorderLoop> recorder_;
   std::unique_ptr<runtime::LoopRunner> recorder_runner_;
+  std::vector<std::unique_ptr<bridge::LiveServer>> live_servers_;  // last: stopped and destroyed first
+  std::string start_recorder();
+  void stop_live_servers();
 };
 
 }  // namespace robot::app
