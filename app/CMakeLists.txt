@@ -20,16 +20,23 @@ robot_library(robotd_core
           robotd/pipelines/person_following/person_following_loop.cpp robotd/pipelines/person_following/person_following_pipeline.cpp
           robotd/pipelines/person_following/follow_report.cpp
           robotd/pipelines/arm_tracking/arm_tracking_loop.cpp robotd/pipelines/arm_tracking/arm_tracking_pipeline.cpp
-          robotd/operator_reset_server.cpp robotd/status_writer.cpp
+          robotd/operator_reset_server.cpp robotd/status_writer.cpp robotd/camera_drivers.cpp robotd/camera_plugin.cpp
   DEPS robot::runtime robot::config robot::control robot::hal_sim robot::hal_sim_twins robot::report robot::recording
        robot::driver_canopen robot::driver_xsens robot::driver_gpio robot::estimation_tof robot::estimation_scene robot::estimation_moving_objects robot::replay_log robot::bridge)
 target_compile_definitions(robot_robotd_core PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOT_WITH_GPIOD=$<BOOL:${ROBOT_WITH_GPIOD}>)
+# The camera roles' drivers: SR3000 (dlopens libmesasr) and V4L2 in-process; Aravis and dc1394
+# through their plugins (app/camera_plugins), so robotd never links their libraries.
+target_link_libraries(robot_robotd_core PUBLIC robot::driver_sr3000 robot::driver_v4l2 robot::driver_dc1394 ${CMAKE_DL_LIBS})
 
 add_executable(robotd robotd/main.cpp $<TARGET_OBJECTS:robot_alloc_hooks>)
 robot_set_warnings(robotd)
 target_link_libraries(robotd PRIVATE robot::robotd_core robot::replay)
+# `robotd --version`: the project version and the processor it was built for.
+target_compile_definitions(robotd PRIVATE ROBOT_VERSION="${PROJECT_VERSION}" ROBOT_TARGET_ARCH="${CMAKE_SYSTEM_PROCESSOR}")
 robot_static_runtime(robotd)
+add_subdirectory(camera_plugins)
+add_dependencies(robotd robot_fake_mesasr)  # the SR3000's HIL twin (lib/fake_mesasr/libmesasr.so)
 
 add_subdirectory(replay)
 add_subdirectory(robot)
@@ -75,13 +82,18 @@ robot_library(tof_tools
 
 # Offline scene reconstruction (`robot reconstruct`): the estimator beside its baselines and
 # OpenCV's pyramidal LK (the peer; robotd itself never links OpenCV).
-robot_library(reconstruct_tools
-  SOURCES reconstruct/reconstruct_eval.cpp reconstruct/reconstruct_outputs.cpp reconstruct/kitti_sequence.cpp
-          reconstruct/reconstruct_command.cpp
-  DEPS robot::replay robot::recording robot::report robot::estimation_scene robot::robotd_core robot::control
-       OpenCV::video OpenCV::imgcodecs OpenCV::core)
-if(ROBOT_BUILD_TESTS)
-  add_subdirectory(reconstruct/test)
+# (Natively OpenCV core/imgproc/imgcodecs are required; a cross build may lack them, see RobotOpenCV.)
+if(TARGET OpenCV::video AND TARGET OpenCV::imgcodecs)
+  robot_library(reconstruct_tools
+    SOURCES reconstruct/reconstruct_eval.cpp reconstruct/reconstruct_outputs.cpp reconstruct/kitti_sequence.cpp
+            reconstruct/reconstruct_command.cpp
+    DEPS robot::replay robot::recording robot::report robot::estimation_scene robot::robotd_core robot::control
+         OpenCV::video OpenCV::imgcodecs OpenCV::core)
+  if(ROBOT_BUILD_TESTS)
+    add_subdirectory(reconstruct/test)
+  endif()
+else()
+  message(WARNING "OpenCV video/imgcodecs not found: robot reconstruct is left out")
 endif()
 # Articulated tracking offline (`robot track-arm`): a recording's arm model, truth and images.
 robot_library(track_arm_tools

@@ -47,10 +47,11 @@ endfunction()
 
 # robot_tsan_test(NAME SOURCES... DEPS ...): the same test sources built with ThreadSanitizer, so
 # the lock-free handoffs are checked for races in every ordinary test run (not only in the tsan
-# preset). Skipped inside sanitizer presets, where the flags would clash.
+# preset). Skipped inside sanitizer presets, where the flags would clash, and in cross builds: their
+# tests run under qemu-user, where ThreadSanitizer's fixed shadow-memory layout cannot be mapped.
 function(robot_tsan_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  if(CMAKE_CXX_FLAGS MATCHES "sanitize" OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  if(CMAKE_CROSSCOMPILING OR CMAKE_CXX_FLAGS MATCHES "sanitize" OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     return()
   endif()
   robot_test(${name} SOURCES ${ARG_SOURCES} DEPS ${ARG_DEPS} LABELS unit PREFIX "tsan."

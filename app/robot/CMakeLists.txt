@@ -10,8 +10,12 @@ endif()
 add_executable(robot main.cpp sim_preview.cpp mcap_info.cpp hil_twins_command.cpp reset_command.cpp rt_check_command.cpp cpu_load.cpp
                      diff_command.cpp devices_command.cpp)
 robot_set_warnings(robot)
-target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::reconstruct_tools robot::device_discovery
+target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::device_discovery
                       robot::track_arm_tools)
+if(TARGET robot_reconstruct_tools)  # app/CMakeLists.txt: with OpenCV video and imgcodecs
+  target_link_libraries(robot PRIVATE robot::reconstruct_tools)
+  target_compile_definitions(robot PRIVATE ROBOT_WITH_RECONSTRUCT=1)
+endif()
 if(TARGET OpenCV::videoio AND TARGET OpenCV::calib3d)
   target_link_libraries(robot PRIVATE robot::moving_objects_tools)
   target_compile_definitions(robot PRIVATE ROBOT_WITH_MOVING_OBJECTS_TOOLS=1)

@@ -17,7 +17,9 @@
 #include "app/robotd/robot_system.hpp"
 #include "app/robotd/sim_config.hpp"
 #include "app/tof/tof_odometry_run.hpp"
+#if ROBOT_WITH_RECONSTRUCT
 #include "app/reconstruct/reconstruct_command.hpp"
+#endif
 #include "app/track_arm/track_arm_command.hpp"
 #include "app/robot/hil_twins_command.hpp"
 #include "app/robot/reset_command.hpp"
@@ -231,7 +233,9 @@ int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "rt-check") return robot::app::rt_check_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "diff") return robot::app::diff_command(argc - 1, argv + 1);
   if (argc > 1 && std::string(argv[1]) == "devices") return robot::app::devices_command(argc - 1, argv + 1);
+#if ROBOT_WITH_RECONSTRUCT
   if (argc > 1 && std::string(argv[1]) == "reconstruct") return robot::app::reconstruct_command(argc - 1, argv + 1);
+#endif
   if (argc > 1 && std::string(argv[1]) == "track-arm") return robot::app::track_arm_command(argc - 1, argv + 1);
 #if ROBOT_WITH_PATH_FOLLOWING
   if (argc > 1 && std::string(argv[1]) == "teach") return robot::app::teach_command(argc - 1, argv + 1);

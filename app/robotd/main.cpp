@@ -28,7 +28,7 @@ constexpr int kExitRuntime = 1;
 constexpr int kExitConfig = 2;
 
 const char* kUsage =
-    "usage: robotd --sim [SCENARIO] | --config FILE | --replay FILE.mcap\n"
+    "usage: robotd --sim [SCENARIO] | --config FILE | --replay FILE.mcap | --version\n"
     "              [--duration S] [--seed N] [--report DIR] [--record FILE.mcap] [--realtime] [--quiet]\n"
     "              [--foxglove [ADDR:]PORT] [--ros2 [DOMAIN]]\n"
     "  --sim [SCENARIO]  simulated robot (app/config/sim.yaml) on the lockstep clock\n"
@@ -89,6 +89,10 @@ Args parse_args(int argc, char** argv) {
     };
     if (arg == "--help" || arg == "-h") {
       std::fputs(kUsage, stdout);
+      std::exit(kExitOk);
+    } else if (arg == "--version") {
+      // The project version and the architecture it was built for (a cross-built package says so).
+      std::printf("robotd %s (%s)\n", ROBOT_VERSION, ROBOT_TARGET_ARCH);
       std::exit(kExitOk);
     } else if (arg == "--sim") {
       a.sim = true;

@@ -20,7 +20,9 @@ struct NamedCounter {
 template <std::size_t N>
 class CounterSet {
  public:
-  explicit CounterSet(const std::array<const char*, N>& names) {
+  // By value: GCC 12 for aarch64 warns (-Wuninitialized, an error here) that a braced list bound to
+  // a const reference is read uninitialized once the constructor is inlined; a copy it does not.
+  explicit CounterSet(std::array<const char*, N> names) {
     for (std::size_t i = 0; i < N; ++i) counters_[i].name = names[i];
   }
   template <typename E>
