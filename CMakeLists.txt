@@ -62,3 +62,6 @@ if(ROBOT_BUILD_BENCHMARKS)
 endif()
 
 robot_print_hardware_summary()
+
+# `cpack`: the Debian package (robotd_<version>_<arch>.deb) of the install tree.
+include(RobotPackage)

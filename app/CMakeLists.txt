@@ -44,9 +44,13 @@ add_subdirectory(robot)
 # Installation. With the default prefix /usr (top-level CMakeLists.txt) the layout is the FHS one:
 #   /usr/bin/{robotd,robot}                    /usr/share/robotd/{config,scenarios}/*.yaml
 #   /etc/robotd/robot.yaml (the unit's file)    /usr/share/doc/robotd/README.md
-#   /usr/lib/systemd/system/robotd.service      /usr/lib/udev/rules.d/60-robotd.rules
-#   /usr/lib/sysusers.d/robotd.conf             (/lib is /usr/lib on Debian's merged /usr)
-# tests/check_install.sh installs into a temporary DESTDIR and checks that the pieces agree.
+#   /lib/systemd/system/robotd{,-can}.service   /lib/udev/rules.d/60-robotd.rules
+#   /usr/lib/sysusers.d/robotd.conf             /usr/libexec/robotd/can-up
+#   /usr/share/robotd/network/80-robotd-can0.network
+# (systemd's and udev's directories are /lib/... for the prefix /usr, as Debian 12's own packages
+# have them; /lib is /usr/lib on a merged /usr.) CPack makes the Debian package of the same tree
+# (cmake/RobotPackage.cmake). tests/check_install.sh installs into a temporary DESTDIR and checks
+# that the pieces agree; tests/check_deb.sh does the same for the package.
 set(ROBOT_CAN_INTERFACE can0 CACHE STRING "CAN interface robotd.service binds to (canopen.interface of the robot file)")
 set(ROBOT_SYSTEMD_UNIT_DIR lib/systemd/system CACHE STRING "systemd system unit directory (relative: under the prefix)")
 set(ROBOT_UDEV_RULES_DIR lib/udev/rules.d CACHE STRING "udev rules directory (relative: under the prefix)")
@@ -57,12 +61,14 @@ install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robotd/config FIL
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/hal_sim/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robotd/scenarios
   FILES_MATCHING PATTERN "*.yaml")
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(FILES udev/60-robotd.rules DESTINATION ${ROBOT_UDEV_RULES_DIR})
 install(FILES systemd/robotd.sysusers DESTINATION ${ROBOT_SYSUSERS_DIR} RENAME robotd.conf)
 # robotd.service and /etc/robotd/robot.yaml name other installed files, so they are written at
 # install time from the prefix the install uses (`cmake --install build --prefix DIR` included).
 install(CODE "
   set(ROBOT_UNIT_TEMPLATE \"${CMAKE_CURRENT_SOURCE_DIR}/systemd/robotd.service.in\")
+  set(ROBOT_SYSTEMD_SOURCE_DIR \"${CMAKE_CURRENT_SOURCE_DIR}/systemd\")
+  set(ROBOT_UDEV_RULES \"${CMAKE_CURRENT_SOURCE_DIR}/udev/60-robotd.rules\")
+  set(ROBOT_LIBEXECDIR \"${CMAKE_INSTALL_LIBEXECDIR}\")
   set(ROBOT_HIL_YAML \"${CMAKE_CURRENT_SOURCE_DIR}/config/hil.yaml\")
   set(ROBOT_WORK_DIR \"${CMAKE_CURRENT_BINARY_DIR}/install-files\")
   set(ROBOT_BINDIR \"${CMAKE_INSTALL_BINDIR}\")

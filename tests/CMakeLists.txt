@@ -34,3 +34,12 @@ set_tests_properties(integration.mcap_read_by_mcap_core PROPERTIES LABELS integr
 # and udev rules agree with what was installed (app/CMakeLists.txt, app/systemd/, app/udev/).
 add_test(NAME integration.install_tree COMMAND ${PROJECT_SOURCE_DIR}/tests/check_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND})
 set_tests_properties(integration.install_tree PROPERTIES LABELS integration TIMEOUT 300)
+
+# The udev rules parse, give nothing to the world, and cover the robot's devices (app/udev/).
+add_test(NAME deploy.udev_rules COMMAND ${PROJECT_SOURCE_DIR}/tests/check_udev_rules.sh ${PROJECT_SOURCE_DIR}/app/udev/60-robotd.rules)
+set_tests_properties(deploy.udev_rules PROPERTIES LABELS unit)
+# `cpack`'s Debian package: control data, files, the units through systemd-analyze verify; with
+# ROBOT_DEB_TEST_ROOT (a throw-away Debian root) installed there and robotd --version run from it.
+add_test(NAME integration.deb_package COMMAND ${PROJECT_SOURCE_DIR}/tests/check_deb.sh --build ${PROJECT_BINARY_DIR}
+  $ENV{ROBOT_DEB_TEST_ROOT})
+set_tests_properties(integration.deb_package PROPERTIES LABELS integration TIMEOUT 600)

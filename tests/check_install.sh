@@ -3,8 +3,10 @@
 # unit's ExecStart names an installed executable (and robot sits beside it), its --config names the
 # installed robot file (which `robot check-config` accepts), the CAN device it binds to is the
 # robot file's canopen.interface, its user comes from the installed sysusers.d file, the udev rules
-# give that group the GPIO chips and set the FTDI latency timer, and a reinstall keeps the robot's
-# own /etc file. Done for the configured prefix and for `--prefix /opt/robotd`.
+# give that group the GPIO chips and set the FTDI latency timer (tests/check_udev_rules.sh checks
+# the rest of them), robotd-can.service brings up the same interface with an installed script and
+# the robot file's bit rate, and a reinstall keeps the robot's own /etc file. Done for the
+# configured prefix and for `--prefix /opt/robotd`.
 # Usage: check_install.sh BUILD_DIR [CMAKE]
 set -euo pipefail
 build="${1:?usage: check_install.sh BUILD_DIR [CMAKE]}"
@@ -24,7 +26,9 @@ check_tree() {
   [ "$(printf '%s\n' "$units" | grep -c .)" -eq 1 ] || { bad "[$pfx] want one installed robotd.service, found: '$units'"; return; }
   local unit="$units"
   echo "[$pfx] unit: ${unit#"$root"}"
-  [ "${unit#"$root"}" = "$pfx/lib/systemd/system/robotd.service" ] || echo "  (unit directory overridden: ${unit#"$root"})"
+  local unit_dir="$pfx/lib/systemd/system"
+  [ "$pfx" = /usr ] && unit_dir=/lib/systemd/system  # Debian 12's systemdsystemunitdir
+  [ "${unit#"$root"}" = "$unit_dir/robotd.service" ] || echo "  (unit directory overridden: ${unit#"$root"})"
 
   local exec; exec="$(sed -n 's/^ExecStart=//p' "$unit")"
   [ "$(printf '%s\n' "$exec" | grep -c .)" -eq 1 ] || { bad "[$pfx] want one ExecStart=, got '$exec'"; return; }
@@ -68,6 +72,26 @@ check_tree() {
       bad "[$pfx] the udev rules do not set the FTDI latency timer"
   fi
 
+  # The CAN bring-up: the same interface, before robotd, with an installed script and the robot file.
+  local can_unit; can_unit="$(dirname "$unit")/robotd-can.service"
+  if [ ! -f "$can_unit" ]; then
+    bad "[$pfx] no robotd-can.service beside robotd.service"
+  else
+    grep -qx "BindsTo=sys-subsystem-net-devices-$binds.device" "$can_unit" || bad "[$pfx] robotd-can.service binds to another device than robotd.service"
+    grep -qx "Before=robotd.service" "$can_unit" || bad "[$pfx] robotd-can.service is not ordered before robotd.service"
+    grep -qx "After=robotd-can.service" "$unit" || bad "[$pfx] robotd.service is not ordered after robotd-can.service"
+    local can_exec; can_exec="$(sed -n 's/^ExecStart=//p' "$can_unit")"
+    local can_up; can_up="$(printf '%s\n' "$can_exec" | awk '{print $1}')"
+    { [ -f "$root$can_up" ] && [ -x "$root$can_up" ]; } || bad "[$pfx] robotd-can.service's $can_up is not an installed executable"
+    [ "$(printf '%s\n' "$can_exec" | awk '{print $2, $3}')" = "$binds $config" ] ||
+      bad "[$pfx] robotd-can.service runs '$can_exec', not for $binds and $config"
+    grep -qE '^  bitrate_bps: [0-9]+' "$root$config" || bad "[$pfx] the installed robot file has no canopen.bitrate_bps"
+    local network; network="$(find "$root" -name "80-robotd-$binds.network" | head -1)"
+    { [ -n "$network" ] && grep -qx "Name=$binds" "$network" &&
+      grep -qx "BitRate=$(awk '$1=="bitrate_bps:"{print $2; exit}' "$root$config")" "$network"; } ||
+      bad "[$pfx] no systemd-networkd file for $binds at the robot file's bit rate"
+  fi
+
   local doc; doc="$(sed -n 's|^Documentation=file://||p' "$unit")"
   [ -z "$doc" ] || [ -f "$root$doc" ] || bad "[$pfx] Documentation= names $doc, which is not installed"
   [ -d "$root$pfx/share/robotd/scenarios" ] && [ -f "$root$pfx/share/robotd/config/sim.yaml" ] ||
@@ -78,8 +102,9 @@ check_tree() {
   if command -v systemd-analyze >/dev/null; then
     mkdir -p "$root.verify"
     sed "s|^ExecStart=$bin|ExecStart=$root$bin|" "$unit" >"$root.verify/robotd.service"
-    local out rc=0; out="$(systemd-analyze verify --man=no "$root.verify/robotd.service" 2>&1)" || rc=$?
-    if [ "$rc" -ne 0 ] || printf '%s\n' "$out" | grep -q 'robotd\.service'; then bad "[$pfx] systemd-analyze verify: $out"; fi
+    [ ! -f "$can_unit" ] || sed -E "s#^ExecStart=(/[^ ]+)#ExecStart=$root\1#" "$can_unit" >"$root.verify/robotd-can.service"
+    local out rc=0; out="$(cd "$root.verify" && systemd-analyze verify --man=no ./*.service 2>&1)" || rc=$?
+    if [ "$rc" -ne 0 ] || printf '%s\n' "$out" | grep -q 'robotd'; then bad "[$pfx] systemd-analyze verify: $out"; fi
   fi
 }
 

@@ -12,6 +12,10 @@ void read_canopen(ConfigMap m, DriverSettings& d) {
   auto& w = d.wheels;
   d.can_interface = m.string("interface", d.can_interface);
   if (d.can_interface.empty() || d.can_interface == "unix:") m.fail("interface", "names no CAN interface (can0, or unix:PATH for robot hil-twins)");
+  // The bus's bit rate. robotd does not set it: the interface is up before robotd starts
+  // (robotd-can.service, or the systemd-networkd file made from this key, see README "Deploying
+  // on a robot"). Checked here all the same, so that a bad value is an error naming the line.
+  (void)m.integer("bitrate_bps", 500000, 10000, 1000000);
   w.left_node = static_cast<std::uint8_t>(m.integer("left_node", w.left_node, 1, 127));
   w.right_node = static_cast<std::uint8_t>(m.integer("right_node", w.right_node, 1, 127));
   if (w.left_node == w.right_node) m.fail("right_node", "must differ from left_node");

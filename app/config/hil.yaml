@@ -19,6 +19,7 @@ base:
 
 canopen:
   interface: can0           # SocketCAN interface on the robot
+  bitrate_bps: 500000       # the bus's bit rate: robotd-can.service brings the interface up at it
   left_node: 1
   right_node: 2
   vendor_id: 0x52425444     # the drives' identity (0x1018 sub 1, 2); robotd refuses another device
