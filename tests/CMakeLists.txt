@@ -26,6 +26,9 @@ add_dependencies(robotd_integration_test robotd robot)
 add_test(NAME architecture.dependency_rule COMMAND ${PROJECT_SOURCE_DIR}/tests/check_dependency_rule.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture.dependency_rule PROPERTIES LABELS unit)
 
+# robotd's ROS 2 link seen by a plain Cyclone DDS program built from the ROS 2 IDL (tests/ros2_dds).
+add_subdirectory(ros2_dds)
+
 # Our MCAP files read by the independent @mcap/core reader (installed by scripts/dev setup).
 add_test(NAME integration.mcap_read_by_mcap_core COMMAND ${PROJECT_SOURCE_DIR}/tests/mcap_js/run_check.sh $<TARGET_FILE:robot>)
 set_tests_properties(integration.mcap_read_by_mcap_core PROPERTIES LABELS integration TIMEOUT 300)
@@ -43,3 +46,20 @@ set_tests_properties(deploy.udev_rules PROPERTIES LABELS unit)
 add_test(NAME integration.deb_package COMMAND ${PROJECT_SOURCE_DIR}/tests/check_deb.sh --build ${PROJECT_BINARY_DIR}
   $ENV{ROBOT_DEB_TEST_ROOT})
 set_tests_properties(integration.deb_package PROPERTIES LABELS integration TIMEOUT 600)
+
+# The camera roles' driver keys (sensors.<role>.driver) in the robot file.
+robot_test(sensor_driver_config_test SOURCES app/sensor_driver_config_test.cpp DEPS robot::config robot_test_support)
+target_compile_definitions(sensor_driver_config_test PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# robotd's camera roles through the SR3000 driver on the fake libmesasr.so and the Aravis driver on
+# the fake GigE camera (app/config/hil_cameras.yaml). The fake camera listens on 127.0.0.1:3956:
+# one test at a time with the Aravis driver's own tests (RESOURCE_LOCK).
+add_executable(robotd_camera_hil_test integration/robotd_camera_hil_test.cpp)
+robot_set_warnings(robotd_camera_hil_test)
+target_link_libraries(robotd_camera_hil_test PRIVATE robot_test_support GTest::gtest GTest::gtest_main)
+set_target_properties(robotd_camera_hil_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+target_compile_definitions(robotd_camera_hil_test PRIVATE ROBOTD_BIN="$<TARGET_FILE:robotd>" ROBOT_BIN="$<TARGET_FILE:robot>"
+  ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROBOTD_PLUGIN_DIR="${PROJECT_BINARY_DIR}/lib/robotd")
+add_dependencies(robotd_camera_hil_test robotd robot)
+gtest_discover_tests(robotd_camera_hil_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 400
+  RESOURCE_LOCK arv_fake_gv_camera)

@@ -3,6 +3,7 @@
 // devices or, in a hardware-in-the-loop run, to hal_sim's byte-level twins.
 #include <string>
 
+#include "app/config/sensor_driver_config.hpp"
 #include "drivers/canopen/wheel_drives.hpp"
 #include "drivers/gpio/safety_io.hpp"
 #include "drivers/xsens/xsens_mti.hpp"
@@ -20,6 +21,7 @@ struct DriverSettings {
   std::string safety_driver = "sim";  // sim (the simulator's inputs) | gpio
   std::string gpio_chip = "gpiochip0";
   drivers::gpio::SafetyIoParams safety_io;
+  SensorDrivers sensors;  // sensors.<role>.driver: what feeds each camera role (sim: the simulated twin)
 };
 
 // `unix:PATH`: the CAN bus of drives in another process (`robot hil-twins`), over a UNIX socket.

@@ -53,7 +53,7 @@ sim::Mount read_mount_fields(ConfigMap& m, sim::Mount mount) {
   return mount;
 }
 
-void read_camera(ConfigMap m, sim::CameraSpec& c) {
+void read_camera(ConfigMap m, sim::CameraSpec& c, SensorRole role, SensorDrivers* drivers) {
   c.enabled = m.boolean("enabled", c.enabled);
   c.width = static_cast<int>(m.integer("width_px", c.width, 8, 8192));
   c.height = static_cast<int>(m.integer("height_px", c.height, 8, 8192));
@@ -68,6 +68,11 @@ void read_camera(ConfigMap m, sim::CameraSpec& c) {
   const auto d = m.numbers("distortion_k1_k2_p1_p2_k3", 5, {c.k1, c.k2, c.p1, c.p2, c.k3}, -5, 5);
   c.k1 = d[0]; c.k2 = d[1]; c.p1 = d[2]; c.p2 = d[3]; c.k3 = d[4];
   c.mount = read_mount_fields(m, c.mount);
+  if (drivers) {
+    const render::CameraIntrinsics k = c.intrinsics();
+    read_sensor_driver(m, role, {c.width, c.height, c.rate_hz, k.fx, k.fy, k.cx, k.cy, 0},
+                       role == SensorRole::Mono ? drivers->mono : drivers->forward);
+  }
   m.finish();
 }
 }  // namespace
@@ -213,10 +218,10 @@ void read_lighting(ConfigMap& m, std::vector<sim::LightKey>& keys) {
   }
 }
 
-void read_sensors(ConfigMap m, sim::SensorSpecs& s) {
-  if (m.has("mono_camera")) read_camera(m.map("mono_camera"), s.mono);
+void read_sensors(ConfigMap m, sim::SensorSpecs& s, SensorDrivers* drivers) {
+  if (m.has("mono_camera")) read_camera(m.map("mono_camera"), s.mono, SensorRole::Mono, drivers);
   else m.map("mono_camera").finish();
-  if (m.has("forward_camera")) read_camera(m.map("forward_camera"), s.forward);
+  if (m.has("forward_camera")) read_camera(m.map("forward_camera"), s.forward, SensorRole::Forward, drivers);
   else m.map("forward_camera").finish();
   {
     ConfigMap c = m.map("stereo");
@@ -229,6 +234,10 @@ void read_sensors(ConfigMap m, sim::SensorSpecs& s) {
     st.baseline_m = c.number("baseline_m", st.baseline_m, 0.01, 2);
     st.noise_std = c.number("noise_std", st.noise_std, 0, 50);
     st.mount = read_mount_fields(c, st.mount);
+    if (drivers) {
+      const render::CameraIntrinsics k = render::CameraIntrinsics::from_hfov(st.width, st.height, st.hfov_rad);
+      read_sensor_driver(c, SensorRole::Stereo, {st.width, st.height, st.rate_hz, k.fx, k.fy, k.cx, k.cy, 0}, drivers->stereo);
+    }
     c.finish();
   }
   {
@@ -245,6 +254,10 @@ void read_sensors(ConfigMap m, sim::SensorSpecs& s) {
     t.min_amplitude = c.number("min_amplitude", t.min_amplitude, 0, 65535);
     t.depth_noise_m = c.number("depth_noise_m", t.depth_noise_m, 0, 1);
     t.mount = read_mount_fields(c, t.mount);
+    if (drivers) {
+      const render::CameraIntrinsics k = t.intrinsics();
+      read_sensor_driver(c, SensorRole::Tof, {t.width, t.height, t.rate_hz, k.fx, k.fy, k.cx, k.cy, t.modulation_hz}, drivers->tof);
+    }
     std::vector<ConfigMap> eps = c.maps("episodes", 1000);
     if (c.has("episodes")) t.episodes.clear();
     for (ConfigMap& e : eps) {

@@ -38,7 +38,7 @@ sim::HilTwinParams hil_params(const RobotConfig& cfg) {
 }  // namespace
 
 RobotDevices::RobotDevices(const RobotConfig& cfg, sim::SimWorld& world, const hal::Clock& clock)
-    : cfg_(cfg), world_(world) {
+    : cfg_(cfg), world_(world), cameras_(cfg, world, clock) {
   const DriverSettings& d = cfg.drivers;
   if (d.hil) hil_ = std::make_unique<sim::HilTwins>(hil_params(cfg), world);
 
@@ -97,7 +97,7 @@ std::string RobotDevices::start() {
     if (s == hal::Status::Ok) s = dev->activate();
     if (s != hal::Status::Ok) return std::string(dev->name()) + ": " + hal::to_string(s);
   }
-  return {};
+  return cameras_.start();
 }
 
 bool RobotDevices::stop() {
@@ -108,6 +108,7 @@ bool RobotDevices::stop() {
   base_->deactivate();
   inputs_->deactivate();
   if (mti_) mti_->deactivate();
+  cameras_.stop();
   if (hil_) hil_->stop();
   return ok;
 }

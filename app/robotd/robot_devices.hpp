@@ -1,12 +1,14 @@
 #pragma once
 // The devices robotd drives, chosen by the robot file: the simulated base and inputs (`--sim`), or
-// the real drivers (CiA 402 wheels over SocketCAN, Xsens MTi over serial, GPIO safety lines) —
-// against real hardware, or, with `hil.enabled`, against hal_sim's byte-level twins.
+// the real drivers (CiA 402 wheels over SocketCAN, Xsens MTi over serial, GPIO safety lines, the
+// camera roles' drivers: CameraDrivers) — against real hardware, or, with `hil.enabled`, against
+// hal_sim's byte-level twins.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "app/config/robot_config.hpp"
+#include "app/robotd/camera_drivers.hpp"
 #include "drivers/canopen/wheel_drives.hpp"
 #include "drivers/gpio/gpio_lines.hpp"
 #include "drivers/gpio/safety_io.hpp"
@@ -40,6 +42,8 @@ class RobotDevices {
   const hal::Device* imu_device() const { return mti_.get(); }
   const hal::Device& input_device() const { return *inputs_; }
   drivers::canopen::WheelDrives* wheel_drives() { return wheels_.get(); }
+  CameraDrivers& cameras() { return cameras_; }
+  const CameraDrivers& cameras() const { return cameras_; }
   // A device that refused for good what the robot file describes (a drive with another identity):
   // why, or null. Read from any thread while the loops run; robotd stops with exit 1.
   const char* fatal_error() const { return wheels_ ? wheels_->refusal() : nullptr; }
@@ -55,6 +59,7 @@ class RobotDevices {
   std::unique_ptr<drivers::gpio::SafetyIo> safety_io_;
   hal::BaseDevice* base_ = nullptr;
   hal::DigitalInputDevice* inputs_ = nullptr;
+  CameraDrivers cameras_;
 };
 
 }  // namespace robot::app

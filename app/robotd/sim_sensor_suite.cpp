@@ -12,19 +12,21 @@ SimSensorSuite::SimSensorSuite(const RobotConfig& cfg, sim::SimWorld& world)
   ctx_.start_ns = 0;
   ctx_.seed = cfg.sim.seed;
   const sim::SensorSpecs& s = cfg.sensors;
-  if (s.mono.enabled) {
+  // A role fed by a real driver (sensors.<role>.driver) is not rendered here.
+  const SensorDrivers& d = cfg.drivers.sensors;
+  if (s.mono.enabled && d.mono.simulated()) {
     mono_ = std::make_unique<sim::SimCamera>(s.mono, ctx_);
     add_loop(*mono_, s.mono.rate_hz, world);
   }
-  if (s.forward.enabled) {
+  if (s.forward.enabled && d.forward.simulated()) {
     forward_ = std::make_unique<sim::SimCamera>(s.forward, ctx_);
     add_loop(*forward_, s.forward.rate_hz, world);
   }
-  if (s.stereo.enabled) {
+  if (s.stereo.enabled && d.stereo.simulated()) {
     stereo_ = std::make_unique<sim::SimStereoCamera>(s.stereo, ctx_);
     add_loop(*stereo_, s.stereo.rate_hz, world);
   }
-  if (s.tof.enabled) {
+  if (s.tof.enabled && d.tof.simulated()) {
     tof_ = std::make_unique<sim::SimTof>(s.tof, ctx_);
     add_loop(*tof_, s.tof.rate_hz, world);
   }

@@ -45,11 +45,16 @@ class SimSensorSuite {
   // before any sensor loop runs.
   void set_scenario_start(hal::timestamp_ns t) {
     ctx_.start_ns = t;
+    for (const auto& l : scenario_listeners_) l.fn(l.user, t);
     for (sim::SimCamera* c : {mono_.get(), forward_.get()})
       if (c) c->set_scenario_start(t);
     if (stereo_) stereo_->set_scenario_start(t);
     if (tof_) tof_->set_scenario_start(t);
   }
+  // Something outside the suite that renders the same world (a HIL twin inside another library,
+  // the fake libmesasr.so) and starts its scenario with the suite's. Start-up only.
+  using ScenarioStartListener = void (*)(void* user, hal::timestamp_ns start);
+  void on_scenario_start(ScenarioStartListener fn, void* user) { scenario_listeners_.push_back({fn, user}); }
   // Ground truth of the robot's footprint touching the world (checked on the physics thread).
   const sim::CollisionMonitor& collisions() const { return *collisions_; }
 
@@ -68,6 +73,11 @@ class SimSensorSuite {
   std::vector<std::unique_ptr<runtime::LoopBody>> bodies_;
   std::vector<std::unique_ptr<runtime::LoopRunner>> runners_;
   std::vector<hal::Device*> devices_;
+  struct Listener {
+    ScenarioStartListener fn;
+    void* user;
+  };
+  std::vector<Listener> scenario_listeners_;
 };
 
 }  // namespace robot::app

@@ -157,6 +157,14 @@ extern "C" __attribute__((visibility("default"))) int mesasr_fake_plug(const rob
   return 0;
 }
 
+extern "C" __attribute__((visibility("default"))) int mesasr_fake_set_scenario_start(robot::hal::timestamp_ns start_ns) {
+  FakeSr3000& f = fake();
+  std::lock_guard<std::mutex> lock(f.mutex);
+  f.cam.ctx.start_ns = start_ns;
+  if (f.tof) f.tof->set_scenario_start(start_ns);
+  return 0;
+}
+
 SR_EXPORT int SR_OpenUSB(void** cam, unsigned int serial) {
   FakeSr3000& f = fake();
   std::lock_guard<std::mutex> lock(f.mutex);

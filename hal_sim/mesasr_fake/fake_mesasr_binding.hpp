@@ -34,3 +34,10 @@ struct FakeMesaCamera {
 extern "C" int mesasr_fake_plug(const robot::sim::FakeMesaCamera* camera);
 using mesasr_fake_plug_t = int (*)(const robot::sim::FakeMesaCamera*);
 inline constexpr const char* kMesasrFakePlugSymbol = "mesasr_fake_plug";
+
+// Moves scenario time 0 of the plugged camera's world without unplugging it: robotd starts the
+// scenario (its actors, lighting and the sensor's distortion episodes) with its loops, after the
+// camera was plugged and opened. Returns 0.
+extern "C" int mesasr_fake_set_scenario_start(robot::hal::timestamp_ns start_ns);
+using mesasr_fake_set_scenario_start_t = int (*)(robot::hal::timestamp_ns);
+inline constexpr const char* kMesasrFakeScenarioStartSymbol = "mesasr_fake_set_scenario_start";

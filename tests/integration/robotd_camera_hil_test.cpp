@@ -1,0 +1,135 @@
+// robotd's camera roles through real drivers on their twins (app/config/hil_cameras.yaml): the
+// ToF odometry pipeline fed by the SR3000 driver on hal_sim's fake libmesasr.so, against the same
+// run with the simulated ToF device (driver: sim); the mono camera role fed by the Aravis driver
+// (its plugin) on Aravis's fake GigE camera, which this test starts; a missing vendor library.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+#include "drivers/aravis/test/fake_gv_camera.hpp"
+#include "tests/support/mini_json.hpp"
+#include "tests/support/run_process.hpp"
+
+using robot::test::Json;
+using robot::test::JsonParser;
+
+namespace {
+
+constexpr const char* kSr3000Lines = "    driver: sr3000\n    sr3000: {library: libmesasr.so, integration_time_ms: 10, amplitude_threshold: 300}\n";
+constexpr const char* kAravisLines = "    enabled: true\n    driver: aravis\n";
+constexpr int kDurationS = 40;
+
+std::string hil_cameras_file(const std::string& dir, const std::string& name, bool sim_tof, bool aravis,
+                             const std::string& library = "libmesasr.so") {
+  std::string cfg = robot::test::read_file(ROBOT_SOURCE_DIR "/app/config/hil_cameras.yaml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = cfg.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) cfg.replace(at, from.size(), to);
+  };
+  if (sim_tof) replace(kSr3000Lines, "    driver: sim\n");
+  if (library != "libmesasr.so") replace("library: libmesasr.so", "library: " + library);
+  if (!aravis) {
+    replace(kAravisLines, "    enabled: false\n");
+    replace("    aravis: {camera: 127.0.0.1, pixel_format: Mono8, stream_buffers: 8, pool_slots: 4}\n", "");
+  }
+  const std::string path = dir + "/" + name + ".yaml";
+  robot::test::write_file(path, cfg);
+  return path;
+}
+
+Json run_robotd(const std::string& config, const std::string& dir) {
+  const auto p = robot::test::run_args({ROBOTD_BIN, "--config", config, "--duration", std::to_string(kDurationS), "--report", dir, "--quiet"});
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  const std::string text = robot::test::read_file(dir + "/report.json");
+  EXPECT_FALSE(text.empty()) << p.err;
+  return text.empty() ? Json{} : JsonParser::parse(text);
+}
+
+bool within(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)); }
+
+}  // namespace
+
+TEST(RobotdCameraHil, TofOdometryThroughTheSr3000DriverMatchesTheSimulatedDevice) {
+  const std::string dir = robot::test::make_temp_dir("camhil");
+  const Json drv = run_robotd(hil_cameras_file(dir, "sr3000", false, false), dir + "/sr3000");
+  const Json sim = run_robotd(hil_cameras_file(dir, "sim", true, false), dir + "/sim");
+  ASSERT_TRUE(drv.has("tof_odometry") && drv["tof_odometry"].has("frames"));
+  ASSERT_TRUE(sim.has("tof_odometry") && sim["tof_odometry"].has("frames"));
+  // The driver really fed the pipeline: its counters are in the report, the simulated device's not.
+  EXPECT_EQ(drv.at("camera_drivers.tof.driver").str, "sr3000");
+  EXPECT_GT(drv.at("camera_drivers.tof.frames").num, 0.8 * 25 * kDurationS);
+  EXPECT_EQ(drv.at("camera_drivers.tof.acquire_failures").num, 0.0);
+  EXPECT_FALSE(drv["sensors"].has("tof"));
+  EXPECT_TRUE(sim["sensors"].has("tof"));
+  const Json& a = drv["tof_odometry"];
+  const Json& b = sim["tof_odometry"];
+  std::printf("[ camera hil ] tof_odometry  sr3000 driver | simulated device (%d s, real time)\n", kDurationS);
+  for (const char* k : {"frames", "registrations", "invalid_registrations", "fused_registrations", "gated_registrations",
+                        "fused_final_error_m", "fused_yaw_error_deg", "camera_only_final_error_m", "camera_only_yaw_error_deg",
+                        "fused_position_sigma_m"})
+    std::printf("[ camera hil ]   %-28s %10.4f | %10.4f\n", k, a[k].num, b[k].num);
+  EXPECT_TRUE(within(a["frames"].num, b["frames"].num, 0.10));
+  EXPECT_TRUE(within(a["registrations"].num, b["registrations"].num, 0.10));
+  EXPECT_TRUE(within(a["fused_registrations"].num, b["fused_registrations"].num, 0.10));
+  EXPECT_TRUE(within(a["fused_position_sigma_m"].num, b["fused_position_sigma_m"].num, 0.10));
+  // The final errors are a few centimetres: 10 % of each, or 1 cm / 0.5 deg, whichever is larger.
+  EXPECT_LE(std::abs(a["fused_final_error_m"].num - b["fused_final_error_m"].num),
+            std::max(0.01, 0.10 * b["fused_final_error_m"].num));
+  EXPECT_LE(std::abs(a["fused_yaw_error_deg"].num - b["fused_yaw_error_deg"].num),
+            std::max(0.5, 0.10 * b["fused_yaw_error_deg"].num));
+  EXPECT_TRUE(drv.at("mission.complete").b);
+}
+
+TEST(RobotdCameraHil, MonoCameraRoleThroughTheAravisDriverOnTheFakeGigECamera) {
+  if (robot::test::find_fake_gv_camera().empty()) {
+    std::printf("needs arv-fake-gv-camera-0.8 (package aravis-tools, scripts/dev setup)\n");
+    std::exit(77);
+  }
+  if (::access(ROBOTD_PLUGIN_DIR "/librobotd_aravis.so", R_OK) != 0) {
+    std::printf("needs the Aravis camera plugin (robotd built with libaravis-dev)\n");
+    std::exit(77);
+  }
+  const std::string dir = robot::test::make_temp_dir("camhilgv");
+  robot::test::FakeGvCamera camera(dir + "/fake_gv.log");
+  ASSERT_TRUE(camera.start());
+  ::usleep(500'000);  // the fake camera answers discovery once its socket is bound
+  const Json j = run_robotd(hil_cameras_file(dir, "aravis", false, true), dir + "/run");
+  const Json& m = j.at("camera_drivers.mono_camera");
+  std::printf("[ camera hil ] mono_camera (aravis): %.0f frames in %d s (%.1f /s), failed %.0f, underruns %.0f, "
+              "missing packets %.0f, connects %.0f\n",
+              m["frames"].num, kDurationS, m["frames"].num / kDurationS, m["failed"].num, m["underruns"].num,
+              m["missing_packets"].num, m["connects"].num);
+  EXPECT_EQ(m["driver"].str, "aravis");
+  EXPECT_GT(m["frames"].num, 0.8 * 15 * kDurationS);  // 15 Hz asked of the camera
+  EXPECT_EQ(m["connects"].num, 1.0);
+  EXPECT_EQ(m["failed"].num, 0.0);
+  EXPECT_FALSE(j["sensors"].has("mono_camera"));
+  EXPECT_TRUE(j.has("tof_odometry"));  // the ToF through its driver beside it
+}
+
+TEST(RobotdCameraHil, MissingVendorLibraryIsAClearErrorNotACrash) {
+  const std::string dir = robot::test::make_temp_dir("camhilnolib");
+  const auto p = robot::test::run_args({ROBOTD_BIN, "--config", hil_cameras_file(dir, "nolib", false, false, "/nonexistent/libmesasr.so"),
+                                        "--duration", "5", "--quiet"});
+  EXPECT_EQ(p.term_signal, 0) << p.err;
+  EXPECT_EQ(p.exit_code, 1) << p.err;
+  EXPECT_NE(p.err.find("/nonexistent/libmesasr.so"), std::string::npos) << p.err;
+}
+
+TEST(RobotdCameraHil, CheckConfigRefusesADriverTheRoleCannotTake) {
+  const std::string dir = robot::test::make_temp_dir("camhilcheck");
+  std::string cfg = robot::test::read_file(ROBOT_SOURCE_DIR "/app/config/hil_cameras.yaml");
+  cfg.replace(cfg.find("    driver: aravis\n"), std::string("    driver: aravis\n").size(), "    driver: bumblebee2\n");
+  cfg.replace(cfg.find("    aravis: {camera"), cfg.find('\n', cfg.find("    aravis: {camera")) + 1 - cfg.find("    aravis: {camera"), "");
+  robot::test::write_file(dir + "/bad.yaml", cfg);
+  const auto p = robot::test::run_args({ROBOT_BIN, "check-config", dir + "/bad.yaml"});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("sensors.mono_camera.driver"), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("bumblebee2"), std::string::npos) << p.err;
+  const auto ok = robot::test::run_args({ROBOT_BIN, "check-config", ROBOT_SOURCE_DIR "/app/config/hil_cameras.yaml"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
