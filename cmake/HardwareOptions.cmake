@@ -41,6 +41,8 @@ robot_hardware_option(ROBOT_WITH_V4L2      libv4l2       "USB cameras through V4
 robot_hardware_option(ROBOT_WITH_DC1394    libdc1394-2   "FireWire IIDC cameras through libdc1394")
 robot_hardware_option(ROBOT_WITH_LIBUSB    libusb-1.0    "Mesa SR3000 ToF camera over USB")
 robot_hardware_option(ROBOT_WITH_GPIOD     libgpiod      "E-stop and enable lines through libgpiod")
+# Not hardware, but the same kind of optional library: ROS 2 over DDS (app/bridge/ros2).
+robot_hardware_option(ROBOT_WITH_CYCLONEDDS CycloneDDS  "ROS 2 topics over DDS through Eclipse Cyclone DDS")
 
 function(robot_print_hardware_summary)
   foreach(opt ${ROBOT_HARDWARE_LIBS})
