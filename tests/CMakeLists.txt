@@ -32,6 +32,13 @@ add_subdirectory(ros2_dds)
 # Our MCAP files read by the independent @mcap/core reader (installed by scripts/dev setup).
 add_test(NAME integration.mcap_read_by_mcap_core COMMAND ${PROJECT_SOURCE_DIR}/tests/mcap_js/run_check.sh $<TARGET_FILE:robot>)
 set_tests_properties(integration.mcap_read_by_mcap_core PROPERTIES LABELS integration TIMEOUT 300)
+# The live view through Foxglove's own client library (tests/foxglove_js): rates, decoding, a client
+# that stops reading, teleoperation through the steering timeout. Real-time runs: ~75 s.
+if(ROBOT_WITH_FOXGLOVE)
+  add_test(NAME integration.foxglove_live_view COMMAND ${PROJECT_SOURCE_DIR}/tests/foxglove_js/run_live_check.sh
+    $<TARGET_FILE:robotd> $<TARGET_FILE:robot> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(integration.foxglove_live_view PROPERTIES LABELS integration TIMEOUT 400 RUN_SERIAL TRUE)
+endif()
 
 # `cmake --install` into a throw-away DESTDIR: the unit's ExecStart, robot file, CAN device, user
 # and udev rules agree with what was installed (app/CMakeLists.txt, app/systemd/, app/udev/).

@@ -1,7 +1,19 @@
 # The live publication layer (the recorder's channels offered to network servers) and the servers.
-robot_library(bridge
-  SOURCES live_bus.cpp live_servers.cpp
-  DEPS robot::config robot::report Threads::Threads)
+set(_bridge_sources live_bus.cpp live_servers.cpp)
+set(_bridge_deps robot::config robot::report Threads::Threads)
+if(ROBOT_WITH_FOXGLOVE)
+  # websocketpp 0.8 does not compile as C++20: its transport is a C++17 library of its own.
+  robot_library(bridge_ws_transport SOURCES foxglove/ws_transport.cpp DEPS Threads::Threads)
+  set_target_properties(robot_bridge_ws_transport PROPERTIES CXX_STANDARD 17)
+  target_include_directories(robot_bridge_ws_transport SYSTEM PRIVATE ${ROBOT_WEBSOCKETPP_INCLUDE} ${ROBOT_ASIO_INCLUDE})
+  list(APPEND _bridge_sources foxglove/foxglove_server.cpp)
+  list(APPEND _bridge_deps robot::bridge_ws_transport)
+endif()
+robot_library(bridge SOURCES ${_bridge_sources} DEPS ${_bridge_deps})
+target_compile_definitions(robot_bridge PRIVATE ROBOT_WITH_FOXGLOVE=$<BOOL:${ROBOT_WITH_FOXGLOVE}>)
+if(ROBOT_WITH_FOXGLOVE)
+  target_include_directories(robot_bridge SYSTEM PRIVATE ${ROBOT_NLOHMANN_INCLUDE})
+endif()
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)
 endif()

@@ -28,6 +28,8 @@ class LiveServer {
   virtual void stop() noexcept = 0;      // idempotent; joins the server's threads
   // Its counters, as members of an object the caller opened (clients, sent, dropped, ...).
   virtual void write_report(app::JsonWriter& j) const = 0;
+  // Where a user connects, once started ("ws://127.0.0.1:8765"), for robotd's start-up line.
+  virtual std::string endpoint() const { return {}; }
 };
 
 struct LiveServerContext {

@@ -35,7 +35,7 @@ NetworkConfig read_network_config(ConfigMap m, const NetworkConfig& def) {
     s.enabled = f.boolean("enabled", s.enabled);
     s.address = f.string("address", s.address);
     if (!is_ipv4(s.address)) f.fail("address", "'" + s.address + "' is not an IPv4 address (127.0.0.1 for loopback)");
-    s.port = static_cast<int>(f.integer("port", s.port, 1, 65535));
+    s.port = static_cast<int>(f.integer("port", s.port, 0, 65535));
     s.teleop = f.boolean("teleop", s.teleop);
     s.image_rate_hz = f.number("image_rate_hz", s.image_rate_hz, 0.1, 1000);
     s.queue_mb = f.number("queue_mb", s.queue_mb, 1, 1024);
@@ -67,7 +67,7 @@ void apply_foxglove_flag(NetworkConfig& net, const std::string& value) {
     port = value.substr(colon + 1);
     if (!is_ipv4(address)) flag_error("--foxglove", "'" + address + "' is not an IPv4 address");
   }
-  net.foxglove.port = parse_int("--foxglove", port, 1, 65535);
+  net.foxglove.port = parse_int("--foxglove", port, 0, 65535);  // 0: any free port (printed at start-up)
   net.foxglove.address = address;
   net.foxglove.enabled = true;
 }

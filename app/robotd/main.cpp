@@ -289,6 +289,8 @@ int main(int argc, char** argv) {
       const std::string err = sys.open_control_socket(control_socket);
       if (!err.empty()) std::fprintf(stderr, "robotd: warning: %s; `robot reset` cannot reach this robotd (SIGUSR1 still resets)\n", err.c_str());
     }
+    for (const auto& srv : sys.live_servers())
+      if (!srv->endpoint().empty()) std::fprintf(stderr, "robotd: %s: serving on %s\n", srv->name(), srv->endpoint().c_str());
     std::fprintf(stderr, "robotd: %s '%s' scenario '%s' seed %llu, %s\n", args.sim ? "simulating" : "running",
                  cfg.robot_name.c_str(), cfg.scenario.c_str(), static_cast<unsigned long long>(cfg.sim.seed),
                  realtime ? "real time" : "lockstep");

@@ -125,6 +125,25 @@ void device_section(JsonWriter& j, const char* key, const hal::Device* d) {
   for (const hal::NamedCounter& c : d->counters()) j.value(c.name, c.get());
   j.end_object();
 }
+void network_section(JsonWriter& j, const RobotSystem& sys) {
+  // The live view and the ROS 2 link: null when neither runs (off by default).
+  const bridge::LiveBus* bus = sys.live_bus();
+  if (!bus) {
+    j.null("network");
+    return;
+  }
+  j.begin_object("network");
+  j.value("messages_offered", bus->offered());
+  j.value("messages_dropped", bus->dropped());  // a server's queue was full: it fell behind
+  if (const TeleopInput* t = sys.teleop()) j.value("teleop_commands", t->received()); else j.null("teleop_commands");
+  for (const auto& s : sys.live_servers()) {
+    j.begin_object(s->name());
+    s->write_report(j);
+    j.end_object();
+  }
+  j.end_object();
+}
+
 }  // namespace
 
 std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, const std::string& report_dir) {
@@ -241,6 +260,7 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, c
   j.value("trajectory_samples_overwritten", sys.trajectory().overwritten());
   // Rounded to 0.01 MB (a few pages): page-level noise between identical runs is not information.
   if (hk.rss_mb_sampled() >= 0) j.value("rss_mb_after_10s", round_to(hk.rss_mb_sampled(), 2)); else j.null("rss_mb_after_10s");
+  network_section(j, sys);
   j.value("rss_mb_at_end", round_to(outcome.rss_mb_at_end, 2));
   j.value("memory_locked", outcome.memory_lock_warning.empty() && sys.options().lock_memory);
   j.value("zero_command_sent_at_stop", outcome.zero_command_sent);
