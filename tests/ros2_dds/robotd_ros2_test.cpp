@@ -51,7 +51,7 @@ std::vector<OdomLine> read_odom_lines(const std::string& path) {
   return v;
 }
 
-struct Run {
+struct PeerRun {
   std::string dir;
   Json report;
   Json peer;
@@ -60,8 +60,8 @@ struct Run {
 };
 
 // Starts robotd with args, runs the peer beside it, waits for robotd to finish.
-Run run_with_peer(const std::vector<std::string>& robotd_args, const std::vector<std::string>& peer_args, const std::string& dir) {
-  Run r;
+PeerRun run_with_peer(const std::vector<std::string>& robotd_args, const std::vector<std::string>& peer_args, const std::string& dir) {
+  PeerRun r;
   r.dir = dir;
   ::setenv("CYCLONEDDS_URI", kLoopbackUri, 1);
   std::vector<std::string> argv = {ROBOTD_BIN};
@@ -124,7 +124,7 @@ double sim_decel_mps2() {
 TEST(RobotdRos2, OdomAndImuReachAPlainDdsProgramWithRos2NamesAndTypes) {
   const std::string dir = robot::test::make_temp_dir("ros2_topics");
   const int domain = test_domain(0);
-  const Run r = run_with_peer({"--sim", "patrol", "--realtime", "--duration", "14", "--ros2", std::to_string(domain), "--record",
+  const PeerRun r = run_with_peer({"--sim", "patrol", "--realtime", "--duration", "14", "--ros2", std::to_string(domain), "--record",
                                dir + "/run.mcap"},
                               {"--domain", std::to_string(domain), "--wait-s", "60", "--listen-s", "6"}, dir);
   ASSERT_TRUE(r.peer["matched"].b) << r.robotd_err;
@@ -199,7 +199,7 @@ TEST(RobotdRos2, CmdVelDrivesTheBaseWhenEnabledAndTheTimeoutStopsIt) {
   const std::string data = data_dir_with(dir, "network:\n  ros2:\n    cmd_vel: true\n    interface: 127.0.0.1\n"
                                               "steering:\n  timeout_s: 0.4\n");
   ::setenv("ROBOTD_DATA_DIR", data.c_str(), 1);
-  const Run r = run_with_peer({"--sim", "ros2_idle", "--realtime", "--duration", "12", "--ros2", std::to_string(domain)},
+  const PeerRun r = run_with_peer({"--sim", "ros2_idle", "--realtime", "--duration", "12", "--ros2", std::to_string(domain)},
                               {"--domain", std::to_string(domain), "--wait-s", "60", "--listen-s", "1", "--drive-s", "3",
                                "--linear", "0.3", "--angular", "0.2", "--silent-s", "3"},
                               dir);
@@ -240,7 +240,7 @@ TEST(RobotdRos2, CmdVelIsIgnoredUnlessTheRobotFileEnablesIt) {
   const int domain = test_domain(2);
   const std::string data = data_dir_with(dir, "network:\n  ros2:\n    interface: 127.0.0.1\n");
   ::setenv("ROBOTD_DATA_DIR", data.c_str(), 1);
-  const Run r = run_with_peer({"--sim", "ros2_idle", "--realtime", "--duration", "8", "--ros2", std::to_string(domain)},
+  const PeerRun r = run_with_peer({"--sim", "ros2_idle", "--realtime", "--duration", "8", "--ros2", std::to_string(domain)},
                               {"--domain", std::to_string(domain), "--wait-s", "60", "--listen-s", "1", "--drive-s", "3",
                                "--linear", "0.3", "--silent-s", "0.5"},
                               dir);
