@@ -14,6 +14,12 @@ target_compile_definitions(robot_bridge PRIVATE ROBOT_WITH_FOXGLOVE=$<BOOL:${ROB
 if(ROBOT_WITH_FOXGLOVE)
   target_include_directories(robot_bridge SYSTEM PRIVATE ${ROBOT_NLOHMANN_INCLUDE})
 endif()
+# ROS 2 over DDS (app/bridge/ros2) with Cyclone DDS (ROBOT_WITH_CYCLONEDDS, cmake/HardwareOptions.cmake).
+if(ROBOT_WITH_CYCLONEDDS)
+  target_sources(robot_bridge PRIVATE ros2/ros2_server.cpp ros2/ros2_mapping.cpp ros2/raw_cdr_type.cpp)
+  target_link_libraries(robot_bridge PRIVATE PkgConfig::ROBOT_WITH_CYCLONEDDS_PC)
+endif()
+target_compile_definitions(robot_bridge PRIVATE ROBOT_WITH_ROS2=$<BOOL:${ROBOT_WITH_CYCLONEDDS}>)
 if(ROBOT_BUILD_TESTS)
   add_subdirectory(test)
 endif()
