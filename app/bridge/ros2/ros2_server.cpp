@@ -257,6 +257,17 @@ void Ros2Server::stop() noexcept {
   }
 }
 
+std::string Ros2Server::endpoint() const {
+  if (!started_) return {};
+  std::string e = "ROS 2 domain " + std::to_string(settings_.domain_id);
+  if (!settings_.interface.empty()) e += " (interface " + settings_.interface + ")";
+  e += ":";
+  for (const auto& t : topics_)
+    if (t->problem.empty()) e += " " + t->dds_topic;
+  if (teleop_) e += ", subscribed to rt/cmd_vel";
+  return e;
+}
+
 void Ros2Server::write_report(app::JsonWriter& j) const {
   j.value("domain_id", settings_.domain_id);
   j.value("interface", settings_.interface);

@@ -30,6 +30,7 @@ class Ros2Server final : public LiveServer {
   std::string start() override;
   void stop() noexcept override;
   void write_report(app::JsonWriter& j) const override;
+  std::string endpoint() const override;  // "ROS 2 domain 42 (interface 127.0.0.1): rt/odom rt/imu"
 
  private:
   struct Topic {
