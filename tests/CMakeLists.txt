@@ -48,6 +48,9 @@ set_tests_properties(integration.install_tree PROPERTIES LABELS integration TIME
 # The udev rules parse, give nothing to the world, and cover the robot's devices (app/udev/).
 add_test(NAME deploy.udev_rules COMMAND ${PROJECT_SOURCE_DIR}/tests/check_udev_rules.sh ${PROJECT_SOURCE_DIR}/app/udev/60-robotd.rules)
 set_tests_properties(deploy.udev_rules PROPERTIES LABELS unit)
+# robotd-can.service's script: the robot file's bit rate and restart-ms, through a stand-in `ip`.
+add_test(NAME deploy.can_up COMMAND ${PROJECT_SOURCE_DIR}/tests/check_can_up.sh ${PROJECT_SOURCE_DIR}/app/systemd/robotd-can-up)
+set_tests_properties(deploy.can_up PROPERTIES LABELS unit)
 # `cpack`'s Debian package: control data, files, the units through systemd-analyze verify; with
 # ROBOT_DEB_TEST_ROOT (a throw-away Debian root) installed there and robotd --version run from it.
 add_test(NAME integration.deb_package COMMAND ${PROJECT_SOURCE_DIR}/tests/check_deb.sh --build ${PROJECT_BINARY_DIR}
