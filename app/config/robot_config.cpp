@@ -248,14 +248,16 @@ void check_real_devices(ConfigMap& root, const RobotConfig& cfg) {
   const struct {
     const char* key;
     bool enabled;
-  } sensors[] = {{"mono_camera", cfg.sensors.mono.enabled},     {"forward_camera", cfg.sensors.forward.enabled},
-                 {"stereo", cfg.sensors.stereo.enabled},        {"tof", cfg.sensors.tof.enabled},
+  } sensors[] = {{"mono_camera", cfg.sensors.mono.enabled && cfg.drivers.sensors.mono.simulated()},
+                 {"forward_camera", cfg.sensors.forward.enabled && cfg.drivers.sensors.forward.simulated()},
+                 {"stereo", cfg.sensors.stereo.enabled && cfg.drivers.sensors.stereo.simulated()},
+                 {"tof", cfg.sensors.tof.enabled && cfg.drivers.sensors.tof.simulated()},
                  {"imu", cfg.sensors.imu.enabled}};
   for (const auto& s : sensors)
     if (s.enabled)
       root.map("sensors").map(s.key).fail("enabled", std::string("a simulated ") + s.key +
-                                                          " on a robot with real drives: name its driver (imu: driver xsens) or "
-                                                          "set enabled: false (camera drivers: not yet available)");
+                                                          " on a robot with real drives: name its driver (imu: driver xsens; "
+                                                          "cameras: driver aravis, v4l2, dc1394, bumblebee2 or sr3000) or set enabled: false");
 }
 }  // namespace
 
@@ -346,7 +348,7 @@ RobotConfig load_robot_config(const std::string& file) {
     m.finish();
   }
   read_sim(root.map("sim"), cfg);
-  read_sensors(root.map("sensors"), cfg.sensors);
+  read_sensors(root.map("sensors"), cfg.sensors, &cfg.drivers.sensors);
   read_driver_sections(root, cfg.base.driver, cfg.drivers);
   check_real_devices(root, cfg);
   {

@@ -212,6 +212,10 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, c
   device_section(j, "base", &sys.devices().base_device());
   device_section(j, "imu", sys.devices().imu_device());
   device_section(j, "safety_io", &sys.devices().input_device());
+  // The camera roles fed by real drivers (sensors.<role>.driver), with their drivers' counters.
+  j.begin_object("camera_drivers");
+  for (const auto& [role, dev] : sys.devices().cameras().devices()) device_section(j, role, dev);
+  j.end_object();
 
   j.begin_object("allocation_counting");
   j.value("active", runtime::allocation_counting_active());
