@@ -114,4 +114,44 @@ hal::Status ReplayCameraDevice::read(hal::ImagePool::Lease& out) noexcept {
   return out.valid() ? hal::Status::Ok : hal::Status::NoData;
 }
 
+hal::Status ReplayStereoDevice::configure() noexcept {
+  if (width_ <= 0 || height_ <= 0) return hal::Status::InvalidArgument;
+  if (pool_.configure(4, 2 * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_)) != hal::Status::Ok)
+    return hal::Status::InvalidArgument;
+  return configured();
+}
+
+hal::Status ReplayStereoDevice::read(hal::StereoPool::Lease& out) noexcept {
+  if (!active()) return hal::Status::NotConfigured;
+  const hal::timestamp_ns now = clock_.now();
+  const auto w = static_cast<std::uint32_t>(width_), h = static_cast<std::uint32_t>(height_);
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  while (next_ < frames_.size() && frames_[next_].left.timestamp_ns <= now) {
+    const RecordedStereoFrame& f = frames_[next_++];
+    const std::uint8_t* l = rows(f.left, w, h, 1);
+    const std::uint8_t* r = rows(f.right, w, h, 1);
+    if (!l || !r) {
+      counters_.increment(1);
+      continue;
+    }
+    hal::StereoPool::Lease slot = pool_.acquire_for_write();
+    if (!slot.valid()) {
+      counters_.increment(2);
+      continue;
+    }
+    // The layout of the simulated and Bumblebee2 heads: left image, then right, in one buffer.
+    std::memcpy(slot.bytes(), l, n);
+    std::memcpy(slot.bytes() + n, r, n);
+    hal::StereoFrame& m = slot.meta();
+    m.timestamp_ns = f.left.timestamp_ns;
+    m.sequence = ++sequence_;
+    m.left = {slot.bytes(), width_, height_, width_, hal::PixelFormat::Mono8};
+    m.right = {slot.bytes() + n, width_, height_, width_, hal::PixelFormat::Mono8};
+    slot.commit();
+    counters_.increment(0);
+  }
+  out = pool_.acquire_oldest();
+  return out.valid() ? hal::Status::Ok : hal::Status::NoData;
+}
+
 }  // namespace robot::app

@@ -74,4 +74,24 @@ class ReplayCameraDevice final : public hal::DeviceBase<hal::CameraDevice> {
   hal::CounterSet<3> counters_{{"frames", "malformed", "dropped"}};
 };
 
+// A recorded stereo head: left and right mono8 images of one size, one exposure.
+class ReplayStereoDevice final : public hal::DeviceBase<hal::StereoCameraDevice> {
+ public:
+  ReplayStereoDevice(const std::vector<RecordedStereoFrame>& frames, int width, int height, const hal::Clock& clock)
+      : frames_(frames), width_(width), height_(height), clock_(clock) {}
+  const char* name() const noexcept override { return "replay_stereo_camera"; }
+  hal::Status configure() noexcept override;
+  std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
+  hal::Status read(hal::StereoPool::Lease& out) noexcept override;
+
+ private:
+  const std::vector<RecordedStereoFrame>& frames_;
+  int width_, height_;
+  const hal::Clock& clock_;
+  hal::StereoPool pool_;
+  std::size_t next_ = 0;
+  std::uint32_t sequence_ = 0;
+  hal::CounterSet<3> counters_{{"frames", "malformed", "dropped"}};
+};
+
 }  // namespace robot::app

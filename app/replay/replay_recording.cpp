@@ -15,12 +15,25 @@ Eigen::Isometry3d isometry_of(const rec::Pose3& p) {
   return T;
 }
 
+namespace {
+// Pairs the images of a and b (each in time order) that carry the same stamp; a half pair (a
+// cut-off file, a dropped message) is left out.
+template <typename Pair>
+void pair_by_stamp(const std::vector<RecordedImage>& a, const std::vector<RecordedImage>& b, std::vector<Pair>& out) {
+  std::size_t j = 0;
+  for (const RecordedImage& x : a) {
+    while (j < b.size() && b[j].timestamp_ns < x.timestamp_ns) ++j;
+    if (j < b.size() && b[j].timestamp_ns == x.timestamp_ns) out.push_back({x, b[j++]});
+  }
+}
+}  // namespace
+
 std::string ReplayRecording::open(const std::string& path) {
   std::string err = load_replay_log(path, log_);
   if (!err.empty()) return err;
   err = reader_.open(path);
   if (!err.empty()) return err;
-  std::vector<RecordedImage> depth, amplitude;
+  std::vector<RecordedImage> depth, amplitude, left, right;
   err = reader_.read([&](const rec::McapMessageView& m) {
     const std::string& topic = m.channel->topic;
     topics_.insert(topic);
@@ -34,14 +47,16 @@ std::string ReplayRecording::open(const std::string& path) {
         return true;
       }
       (topic == "/tof/depth" ? depth : amplitude).push_back({stamp, m.data, m.size});
-    } else if (topic == "/camera/mono/image" || topic == "/camera/forward/image") {
+    } else if (topic == "/camera/mono/image" || topic == "/camera/forward/image" || topic == "/stereo/left/image" ||
+               topic == "/stereo/right/image") {
       std::uint32_t w = 0, h = 0;
       std::string enc;
       if (!rec::decode_image_header(m.data, m.size, stamp, w, h, enc) || enc != "mono8") {
         ++log_.malformed;
         return true;
       }
-      (topic == "/camera/mono/image" ? mono_ : forward_).push_back({stamp, m.data, m.size});
+      auto& list = topic == "/camera/mono/image" ? mono_ : topic == "/camera/forward/image" ? forward_ : topic == "/stereo/left/image" ? left : right;
+      list.push_back({stamp, m.data, m.size});
     } else if (topic == "/camera/mono/camera_info") {
       if (rec::decode_camera_info(m.data, m.size, stamp, mono_cal_.info)) mono_cal_.have = true;
       else ++log_.malformed;
@@ -75,11 +90,11 @@ std::string ReplayRecording::open(const std::string& path) {
   std::stable_sort(amplitude.begin(), amplitude.end(), by_time);
   std::stable_sort(mono_.begin(), mono_.end(), by_time);
   std::stable_sort(forward_.begin(), forward_.end(), by_time);
-  std::size_t j = 0;
-  for (const RecordedImage& d : depth) {
-    while (j < amplitude.size() && amplitude[j].timestamp_ns < d.timestamp_ns) ++j;
-    if (j < amplitude.size() && amplitude[j].timestamp_ns == d.timestamp_ns) tof_.push_back({d, amplitude[j++]});
-  }
+  std::stable_sort(left.begin(), left.end(), by_time);
+  std::stable_sort(right.begin(), right.end(), by_time);
+  pair_by_stamp(depth, amplitude, tof_);
+  // Likewise a stereo frame is its left and right images of one exposure.
+  pair_by_stamp(left, right, stereo_);
   return {};
 }
 

@@ -29,6 +29,10 @@ struct RecordedTofFrame {
   RecordedImage depth, amplitude;
 };
 
+struct RecordedStereoFrame {
+  RecordedImage left, right;  // the two images of one exposure (same stamp)
+};
+
 struct RecordedCalibration {
   bool have = false;
   recording::CameraInfo info;
@@ -47,6 +51,8 @@ class ReplayRecording {
   const std::vector<RecordedImage>& mono_frames() const { return mono_; }
   const std::vector<RecordedImage>& forward_frames() const { return forward_; }
   const RecordedCalibration& mono_calibration() const { return mono_cal_; }
+  // The stereo pairs (/stereo/left/image and /stereo/right/image of one stamp), in time order.
+  const std::vector<RecordedStereoFrame>& stereo_frames() const { return stereo_; }
   bool has_imu_mount() const { return have_imu_mount_; }
   const Eigen::Isometry3d& base_to_imu() const { return base_to_imu_; }
   bool has_run_info() const { return have_run_info_; }
@@ -62,6 +68,7 @@ class ReplayRecording {
   std::vector<RecordedTofFrame> tof_;
   RecordedCalibration tof_cal_;
   std::vector<RecordedImage> mono_, forward_;
+  std::vector<RecordedStereoFrame> stereo_;
   RecordedCalibration mono_cal_;
   Eigen::Isometry3d base_to_imu_ = Eigen::Isometry3d::Identity();
   bool have_imu_mount_ = false;

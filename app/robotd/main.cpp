@@ -167,7 +167,11 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
   }
   if (same_robot) cfg.sim.seed = info.seed;
   cfg.waypoints.clear();
+  // Teach again from a recorded teach drive, or repeat a map against a recorded repeat drive.
+  cfg.teach_map_dir = args.teach_dir;
+  cfg.repeat_map_dir = args.repeat_dir;
   try {
+    if (!args.teach_dir.empty() && !args.repeat_dir.empty()) throw std::runtime_error("--teach and --repeat exclude each other");
     apply_network_flags(args, cfg);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "robotd: configuration error: %s\n", e.what());
@@ -181,6 +185,10 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
   opt.print_status = !args.quiet;
   opt.replay = &recording;
   opt.record_path = args.record_file;  // the pipelines' outputs (and the replayed wheels, odometry, truth)
+  if (const std::string missing = robot::app::replay_missing_channel(recording, cfg); !missing.empty()) {
+    std::fprintf(stderr, "robotd: replay: %s\n", missing.c_str());
+    return kExitConfig;
+  }
   try {
     robot::app::RobotSystem sys(cfg, opt);
     const std::string missing = sys.replay_missing_channel();

@@ -67,6 +67,8 @@ ReplayProvider::ReplayProvider(const ReplayRecording& recording, const RobotConf
   if (!recording.forward_frames().empty())
     forward_ = std::make_unique<ReplayCameraDevice>("replay_forward_camera", recording.forward_frames(), cfg.sensors.forward.width,
                                                     cfg.sensors.forward.height, clock);
+  if (!recording.stereo_frames().empty())
+    stereo_ = std::make_unique<ReplayStereoDevice>(recording.stereo_frames(), cfg.sensors.stereo.width, cfg.sensors.stereo.height, clock);
   truth_loop_ = std::make_unique<ReplayTruthLoop>(recording.log().truth, truth_, recorder_truth_);
 }
 
@@ -106,13 +108,21 @@ void ReplayProvider::fill(DeviceSet& d) {
     d.forward.calibration = {cfg_.sensors.forward.intrinsics(), cfg_.sensors.forward.mount.base_to_optical()};
   }
   d.stereo = {};
+  if (stereo_) {
+    // No stereo calibration channel is recorded: the head is the robot file's (for a simulated
+    // run, exactly what the live pipeline used).
+    const sim::StereoSpec& st = cfg_.sensors.stereo;
+    d.stereo = {stereo_.get(), {render::CameraIntrinsics::from_hfov(st.width, st.height, st.hfov_rad), st.mount.base_to_optical()},
+                st.baseline_m, st.rate_hz};
+  }
 }
 
 std::string ReplayProvider::start() {
   base_.configure();
   base_.activate();
   for (hal::Device* dev : {static_cast<hal::Device*>(imu_.get()), static_cast<hal::Device*>(tof_.get()),
-                           static_cast<hal::Device*>(mono_.get()), static_cast<hal::Device*>(forward_.get())}) {
+                           static_cast<hal::Device*>(mono_.get()), static_cast<hal::Device*>(forward_.get()),
+                           static_cast<hal::Device*>(stereo_.get())}) {
     if (!dev) continue;
     if (dev->configure() != hal::Status::Ok || dev->activate() != hal::Status::Ok)
       return std::string(dev->name()) + ": cannot start on " + recording_.path() + " (its calibration channel is missing or malformed)";
@@ -120,15 +130,29 @@ std::string ReplayProvider::start() {
   return {};
 }
 
-std::string ReplayProvider::missing_channel(const RobotConfig& cfg) const {
+std::string replay_missing_channel(const ReplayRecording& recording, const RobotConfig& cfg) {
   // The ToF odometry ran live when the robot had a ToF camera and an IMU: replayed, it needs them.
   if (cfg.tof_odometry && cfg.sensors.tof.enabled && cfg.sensors.imu.enabled) {
     for (const char* topic : {"/tof/depth", "/tof/amplitude", "/tof/camera_info", "/imu"})
-      if (!recording_.has_topic(topic))
-        return std::string("the tof_odometry pipeline needs ") + topic + ", which " + recording_.path() + " does not have";
+      if (!recording.has_topic(topic))
+        return std::string("the tof_odometry pipeline needs ") + topic + ", which " + recording.path() + " does not have";
   }
-  if (cfg.scene_reconstruction && cfg.sensors.mono.enabled && !recording_.has_topic("/camera/mono/image"))
-    return std::string("the scene_reconstruction pipeline needs /camera/mono/image, which ") + recording_.path() + " does not have";
+  // The camera pipelines: each needs its camera's images.
+  const struct {
+    bool runs;
+    const char* pipeline;
+    std::vector<const char*> topics;
+  } needs[] = {
+      {cfg.scene_reconstruction && cfg.sensors.mono.enabled, "scene_reconstruction", {"/camera/mono/image"}},
+      {cfg.arm_tracking && cfg.sensors.mono.enabled, "arm_tracking", {"/camera/mono/image"}},
+      {cfg.person_following && cfg.sensors.stereo.enabled, "person_following", {"/stereo/left/image", "/stereo/right/image"}},
+      {!cfg.teach_map_dir.empty() || !cfg.repeat_map_dir.empty(), "teach_repeat", {"/camera/forward/image"}},
+  };
+  for (const auto& n : needs)
+    if (n.runs)
+      for (const char* topic : n.topics)
+        if (!recording.has_topic(topic))
+          return std::string("the ") + n.pipeline + " pipeline needs " + topic + ", which " + recording.path() + " does not have";
   return {};
 }
 

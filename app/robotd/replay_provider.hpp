@@ -1,6 +1,6 @@
 #pragma once
 // The third device provider (beside the simulated world and the drivers): a recording's wheels,
-// IMU, ToF camera and grey cameras as HAL devices on the lockstep clock, and its ground truth published as the
+// IMU, ToF camera, grey cameras and stereo head as HAL devices on the lockstep clock, and its ground truth published as the
 // simulator would have. Calibration: the robot file the run used when the recording names a
 // simulated run (exactly what the live pipelines used), else the recording's calibration channels.
 #include <memory>
@@ -18,6 +18,10 @@
 
 namespace robot::app {
 
+// The recorded channel a pipeline of `cfg` needs and `recording` lacks, or empty: checked before
+// the pipelines are built (a pipeline refuses to start without its sensor, less precisely).
+std::string replay_missing_channel(const ReplayRecording& recording, const RobotConfig& cfg);
+
 class ReplayProvider {
  public:
   ReplayProvider(const ReplayRecording& recording, const RobotConfig& cfg, const hal::Clock& clock);
@@ -29,8 +33,8 @@ class ReplayProvider {
   hal::Mailbox<sim::GroundTruth>& truth() { return truth_; }
   hal::Mailbox<sim::GroundTruth>& recorder_truth() { return recorder_truth_; }  // a mailbox has one reader
   runtime::LoopBody& truth_loop() { return *truth_loop_; }
-  // The recorded channel a pipeline needs and the recording lacks, or empty (checked after fill).
-  std::string missing_channel(const RobotConfig& cfg) const;
+  // The recorded channel a pipeline needs and the recording lacks, or empty.
+  std::string missing_channel(const RobotConfig& cfg) const { return replay_missing_channel(recording_, cfg); }
 
  private:
   const ReplayRecording& recording_;
@@ -39,6 +43,7 @@ class ReplayProvider {
   std::unique_ptr<ReplayImuDevice> imu_;
   std::unique_ptr<ReplayTofDevice> tof_;
   std::unique_ptr<ReplayCameraDevice> mono_, forward_;
+  std::unique_ptr<ReplayStereoDevice> stereo_;
   hal::Mailbox<sim::GroundTruth> truth_, recorder_truth_;
   std::unique_ptr<runtime::LoopBody> truth_loop_;
 };

@@ -12,9 +12,9 @@
 namespace rec = robot::recording;
 
 namespace {
-// A recording of the tof_square scenario (a robot with a ToF camera and an IMU) holding wheels and
-// IMU samples but, if `with_tof` is false, no ToF channel.
-std::string write_recording(const std::string& path, bool with_tof) {
+// A recording of `scenario` (tof_square: a robot with a ToF camera and an IMU) holding wheels and
+// IMU samples but, if `with_tof` is false, no ToF channel, and no camera channel at all.
+std::string write_recording(const std::string& path, bool with_tof, const char* scenario = "tof_square") {
   rec::McapWriter w;
   std::string err = w.open(path);
   if (!err.empty()) return err;
@@ -25,7 +25,7 @@ std::string write_recording(const std::string& path, bool with_tof) {
   const std::uint16_t depth = with_tof ? channel(rec::kImageSchema, "/tof/depth") : 0;
   std::vector<std::uint8_t> buf;
   std::uint32_t seq = 0;
-  rec::encode_run_info(buf, 0, {"sim-diffbot", "tof_square", 3, true});
+  rec::encode_run_info(buf, 0, {"sim-diffbot", scenario, 3, true});
   w.write(info, ++seq, 0, 0, buf.data(), buf.size());
   const std::vector<std::string> names = {"left_wheel_joint", "right_wheel_joint"};
   for (int i = 1; i <= 100; ++i) {
@@ -62,4 +62,21 @@ TEST(ReplayChannels, ARecordingMissingOneOfTheToFChannelsIsRefusedNamingIt) {
   const auto p = robot::test::run_args({ROBOTD_BIN, "--replay", path, "--quiet"});
   EXPECT_EQ(p.exit_code, 2) << p.err;
   EXPECT_NE(p.err.find("/tof/amplitude"), std::string::npos) << p.err;
+}
+
+TEST(ReplayChannels, PersonFollowingOnARecordingWithoutTheStereoImagesIsRefusedNamingThem) {
+  const std::string path = robot::test::make_temp_dir("replaych") + "/no_stereo.mcap";
+  ASSERT_EQ(write_recording(path, false, "follow"), "");
+  const auto p = robot::test::run_args({ROBOTD_BIN, "--replay", path, "--quiet"});
+  EXPECT_EQ(p.exit_code, 2) << p.err;
+  EXPECT_NE(p.err.find("the person_following pipeline needs /stereo/left/image, which " + path + " does not have"), std::string::npos)
+      << p.err;
+}
+
+TEST(ReplayChannels, TeachingFromARecordingWithoutTheForwardCameraIsRefusedNamingIt) {
+  const std::string dir = robot::test::make_temp_dir("replaych");
+  ASSERT_EQ(write_recording(dir + "/no_fwd.mcap", false, "teach_repeat"), "");
+  const auto p = robot::test::run_args({ROBOTD_BIN, "--replay", dir + "/no_fwd.mcap", "--teach", dir + "/map", "--quiet"});
+  EXPECT_EQ(p.exit_code, 2) << p.err;
+  EXPECT_NE(p.err.find("the teach_repeat pipeline needs /camera/forward/image"), std::string::npos) << p.err;
 }

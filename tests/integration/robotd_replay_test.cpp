@@ -2,6 +2,9 @@
 // pipelines, and the pipelines' outputs come out bit for bit as they did live.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "tests/support/mini_json.hpp"
@@ -91,4 +94,93 @@ TEST(RobotdReplay, TheSceneReconstructionOfARecordedMonoCameraEqualsTheLiveOne) 
   ASSERT_NE(line, std::string::npos) << info.out;
   const std::string row = info.out.substr(line, info.out.find('\n', line) - line);
   EXPECT_NE(row.find(" 90 msgs"), std::string::npos) << row;
+}
+
+TEST(RobotdReplay, PersonFollowingOnARecordedStereoHeadEqualsTheLiveRun) {
+  // Live, the pipeline reads the stereo head and steers; replayed, the base is the recording's
+  // and the pipeline sees the same pairs at the same times.
+  const std::string dir = robot::test::make_temp_dir("replay_follow");
+  const auto live = run_args({ROBOTD_BIN, "--sim", "follow", "--duration", "8", "--seed", "4", "--record", dir + "/f.mcap", "--report",
+                              dir + "/live", "--quiet"});
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/f.mcap", "--report", dir + "/rep", "--quiet"});
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const std::string a = robot::test::read_file(dir + "/live/report.json");
+  const std::string b = robot::test::read_file(dir + "/rep/report.json");
+  const auto ja = robot::test::JsonParser::parse(a);
+  EXPECT_GT(ja["follow"]["frames"].num, 90);  // 12.5 Hz for 8 s
+  EXPECT_GT(ja["follow"]["healthy_frames"].num, 60);
+  EXPECT_EQ(section(a, "follow"), section(b, "follow"));
+}
+
+namespace {
+// map.yaml with each true_pose (the simulator's ground truth, not an estimate) replaced by a
+// placeholder, and the largest difference between the two files' true poses.
+std::string without_true_poses(const std::string& yaml, std::vector<double>& poses) {
+  std::istringstream in(yaml);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    const std::size_t at = line.find("true_pose: [");
+    if (at != std::string::npos) {
+      std::istringstream nums(line.substr(at + 12));
+      double v;
+      char sep;
+      while (nums >> v) {
+        poses.push_back(v);
+        nums >> sep;
+      }
+      line = line.substr(0, at) + "true_pose: <truth>";
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+}  // namespace
+
+TEST(RobotdReplay, TeachingAgainFromARecordedTeachDriveGivesTheSameMap) {
+  const std::string dir = robot::test::make_temp_dir("replay_teach");
+  const auto live = run_args({ROBOTD_BIN, "--sim", "teach_repeat", "--duration", "10", "--seed", "5", "--teach", dir + "/map", "--record",
+                              dir + "/t.mcap", "--report", dir + "/live", "--quiet"});
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/t.mcap", "--teach", dir + "/map2", "--report", dir + "/rep", "--quiet"});
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const auto a = robot::test::JsonParser::parse(robot::test::read_file(dir + "/live/report.json"));
+  const auto b = robot::test::JsonParser::parse(robot::test::read_file(dir + "/rep/report.json"));
+  EXPECT_EQ(a["teach"]["frames"].num, 150);
+  EXPECT_GT(a["teach"]["key_images"].num, 3);
+  for (const char* k : {"frames", "key_images", "segment_points", "failed_segments", "mean_tracked_points", "map_bytes", "path_length_m"})
+    EXPECT_EQ(a["teach"][k].num, b["teach"][k].num) << k;
+  // The estimator's map is the same to the bit; the true poses stored beside it come back from the
+  // recorded quaternions, so their yaw may differ in the last digit.
+  std::vector<double> pa, pb;
+  const std::string ya = without_true_poses(robot::test::read_file(dir + "/map/map.yaml"), pa);
+  const std::string yb = without_true_poses(robot::test::read_file(dir + "/map2/map.yaml"), pb);
+  EXPECT_EQ(ya, yb);
+  ASSERT_EQ(pa.size(), pb.size());
+  ASSERT_FALSE(pa.empty());
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_NEAR(pa[i], pb[i], 1e-12) << i;
+  for (int k = 0; k < a["teach"]["key_images"].num; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/key_%04d.png", k);
+    EXPECT_EQ(robot::test::read_file(dir + "/map" + name), robot::test::read_file(dir + "/map2" + name)) << name;
+  }
+}
+
+TEST(RobotdReplay, ArmTrackingOnARecordedMonoCameraEqualsTheLiveRun) {
+  const std::string dir = robot::test::make_temp_dir("replay_arm");
+  const auto live = run_args({ROBOTD_BIN, "--sim", "arm_tracking", "--duration", "4", "--seed", "8", "--record", dir + "/a.mcap",
+                              "--report", dir + "/live", "--quiet"});
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/a.mcap", "--report", dir + "/rep", "--quiet"});
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const std::string a = robot::test::read_file(dir + "/live/report.json");
+  const std::string b = robot::test::read_file(dir + "/rep/report.json");
+  EXPECT_EQ(robot::test::JsonParser::parse(a)["arm_tracking"]["frames"].num, 60);
+  // The section holds arrays (joint angles and their sigmas): compare up to the section's end.
+  const auto cut = [](const std::string& r) {
+    const std::size_t at = r.find("\"arm_tracking\": {");
+    return at == std::string::npos ? std::string() : r.substr(at, r.find("\n  }", at) - at);
+  };
+  ASSERT_FALSE(cut(a).empty());
+  EXPECT_EQ(cut(a), cut(b));
 }
