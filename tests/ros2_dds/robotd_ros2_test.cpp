@@ -185,7 +185,7 @@ TEST(RobotdRos2, OdomAndImuReachAPlainDdsProgramWithRos2NamesAndTypes) {
   EXPECT_TRUE(ros2.at("topics./odom.published").b);
   EXPECT_GE(ros2.at("topics./odom.sent").num, r.peer["odom_received"].num);
   EXPECT_GE(ros2.at("topics./odom.matched_readers").num, 1.0);
-  EXPECT_FALSE(ros2.at("topics./tof_odometry/odom.published").b);  // no ToF odometry in patrol
+  EXPECT_GT(ros2.at("topics./tof_odometry/odom.sent").num, 0.0);  // patrol runs the ToF odometry
   EXPECT_EQ(ros2["dropped"].num, 0.0);
   EXPECT_FALSE(ros2.at("cmd_vel.enabled").b);
   EXPECT_EQ(r.report.at("mission.steered_by").str, "waypoints");
