@@ -34,7 +34,8 @@ constexpr const char* kLoopbackUri =
     "</Domain></CycloneDDS>";
 
 // A domain of its own per test process, so parallel runs and other DDS users do not meet.
-int test_domain(int offset) { return 20 + static_cast<int>((::getpid() * 7 + offset) % 200); }
+// Domains 20-119 (app/bridge/test takes 120-219: the two never meet in a parallel ctest run).
+int test_domain(int offset) { return 20 + static_cast<int>((::getpid() * 7 + offset) % 100); }
 
 struct OdomLine {
   long long stamp_ns = 0, rx_ns = 0;
@@ -213,6 +214,8 @@ TEST(RobotdRos2, CmdVelDrivesTheBaseWhenEnabledAndTheTimeoutStopsIt) {
   EXPECT_EQ(r.report.at("mission.steered_by").str, "teleop");
   EXPECT_GE(r.report.at("mission.steering_timeouts").num, 1.0);
   EXPECT_GT(r.report["distance_travelled_m"].num, 0.4);  // 3 s at up to 0.3 m/s
+  std::printf("teleop: distance travelled %.2f m, steering timeouts %.0f\n", r.report["distance_travelled_m"].num,
+              r.report.at("mission.steering_timeouts").num);
 
   // From the /odom the peer received: moving while commanded, standing still soon after silence.
   const long long last_cmd = static_cast<long long>(r.peer["last_cmd_ns"].num);
@@ -252,5 +255,6 @@ TEST(RobotdRos2, CmdVelIsIgnoredUnlessTheRobotFileEnablesIt) {
   EXPECT_EQ(r.report.at("network.ros2.cmd_vel.received").num, 0.0);
   EXPECT_EQ(r.report.at("mission.steered_by").str, "waypoints");
   EXPECT_LT(r.report["distance_travelled_m"].num, 0.05);
+  std::printf("cmd_vel disabled: distance travelled %.3f m\n", r.report["distance_travelled_m"].num);
   for (const OdomLine& o : r.odom) EXPECT_LT(std::fabs(o.vx), 0.01);
 }

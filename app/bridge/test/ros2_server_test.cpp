@@ -72,7 +72,7 @@ bool eventually(F f, double seconds = 10) {
 app::Ros2Settings loopback_settings(bool cmd_vel) {
   app::Ros2Settings s;
   s.enabled = true;
-  s.domain_id = 30 + static_cast<int>(::getpid() % 150);
+  s.domain_id = 120 + static_cast<int>(::getpid() % 98);  // 120-219: tests/ros2_dds takes 20-119
   s.interface = "127.0.0.1";
   s.topics = {"/odom", "/absent"};
   s.cmd_vel = cmd_vel;
