@@ -42,6 +42,10 @@ const RosSchema kOdometrySchema{"nav_msgs/msg/Odometry",
                                 "MSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n"};
 const RosSchema kPoseStampedSchema{"geometry_msgs/msg/PoseStamped",
                                    "std_msgs/Header header\nPose pose\n" ROBOT_HEADER_DEPS ROBOT_POSE_DEPS};
+const RosSchema kTwistStampedSchema{"geometry_msgs/msg/TwistStamped",
+                                    "std_msgs/Header header\nTwist twist\n" ROBOT_HEADER_DEPS ROBOT_SEP
+                                    "MSG: geometry_msgs/Twist\nVector3 linear\nVector3 angular\n" ROBOT_SEP
+                                    "MSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n"};
 const RosSchema kJointStateSchema{"sensor_msgs/msg/JointState",
                                   "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
                                   ROBOT_HEADER_DEPS};
@@ -130,6 +134,13 @@ void encode_pose_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, 
   CdrWriter w(out);
   header(w, stamp_ns, frame_id);
   pose(w, p);
+}
+
+void encode_twist_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, double linear_x,
+                          double angular_z) {
+  CdrWriter w(out);
+  header(w, stamp_ns, frame_id);
+  for (double v : {linear_x, 0.0, 0.0, 0.0, 0.0, angular_z}) w.put<double>(v);
 }
 
 void encode_joint_state(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const std::vector<std::string>& names,

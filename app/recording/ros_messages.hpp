@@ -25,6 +25,7 @@ extern const RosSchema kBaseCommandSchema;  // robotd_msgs/msg/BaseCommand
 extern const RosSchema kCameraInfoSchema;   // sensor_msgs/msg/CameraInfo
 extern const RosSchema kRunInfoSchema;      // robotd_msgs/msg/RunInfo
 extern const RosSchema kStringSchema;       // std_msgs/msg/String
+extern const RosSchema kTwistStampedSchema; // geometry_msgs/msg/TwistStamped
 
 struct Pose3 {
   double position[3] = {0, 0, 0};
@@ -39,6 +40,9 @@ void encode_imu(std::vector<std::uint8_t>& out, const hal::ImuSample& s, const c
 void encode_odometry(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const char* child,
                      const Pose3& pose, const double twist_linear[3], const double twist_angular[3], const double cov_xyyaw[9]);
 void encode_pose_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const Pose3& pose);
+// A planar body velocity: linear.x and angular.z (the rest zero).
+void encode_twist_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, double linear_x,
+                          double angular_z);
 void encode_joint_state(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const std::vector<std::string>& names,
                         const double* position, const double* velocity, std::size_t n);
 void encode_base_command(std::vector<std::uint8_t>& out, const hal::BaseCommand& c);

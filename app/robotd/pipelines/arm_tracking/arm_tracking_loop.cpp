@@ -38,6 +38,7 @@ void ArmTrackingLoop::step(hal::timestamp_ns) noexcept {
     used_sum_ += e.used;
     r_.mean_features_used = used_sum_ / static_cast<double>(r_.frames);
     out_.publish(r_);
+    if (out_q_) out_q_->try_push(r_);  // full: the recorder fell behind; the queue counts it
   }
 }
 

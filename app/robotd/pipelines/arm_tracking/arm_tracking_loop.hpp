@@ -9,6 +9,7 @@
 #include "app/runtime/loop_body.hpp"
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/mailbox.hpp"
+#include "drivers/hal/spsc_queue.hpp"
 #include "estimation/articulated_tracking/articulated_tracker.hpp"
 
 namespace robot::app {
@@ -23,6 +24,8 @@ struct ArmTrackingReport {
   bool healthy = false;
 };
 
+using ArmEstimateQueue = hal::SpscQueue<ArmTrackingReport, 64>;
+
 class ArmTrackingLoop final : public runtime::LoopBody {
  public:
   // Throws std::invalid_argument for a model the tracker cannot use.
@@ -30,9 +33,12 @@ class ArmTrackingLoop final : public runtime::LoopBody {
   void step(hal::timestamp_ns now) noexcept override;
   // Start-up, when recording: a copy of every frame read goes here (the recorder's source).
   void set_recording_pool(hal::ImagePool* pool) { record_ = pool; }
+  // Start-up, when recording or serving the live view: each frame's estimate.
+  void set_output_feed(ArmEstimateQueue* q) { out_q_ = q; }
 
  private:
   hal::ImagePool* record_ = nullptr;
+  ArmEstimateQueue* out_q_ = nullptr;
   hal::CameraDevice& camera_;
   articulated::ArticulatedTracker tracker_;
   hal::Mailbox<ArmTrackingReport>& out_;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "app/config/arm_model_yaml.hpp"
+#include "app/recording/ros_messages.hpp"
 #include "hal_sim/sensors/sensor_mount.hpp"
 #include "hal_sim/world/arm_models.hpp"
 
@@ -45,7 +46,30 @@ std::string ArmTrackingPipeline::attach_recording(PipelineRecording& rec) {
   if (record_pool_.configure(8, frame_bytes_) != hal::Status::Ok) return "cannot allocate the mono camera's recording pool";
   loop_->set_recording_pool(&record_pool_);
   rec.take_camera_frames_from(PipelineRecording::Camera::Mono, record_pool_);
+  loop_->set_output_feed(&est_q_);
+  rec.add_source(*this);
   return {};
+}
+
+void ArmTrackingPipeline::open(RecordingChannels& rec) {
+  joints_ch_ = rec.add_channel(recording::kJointStateSchema, "/arm_tracking/joints");
+}
+
+void ArmTrackingPipeline::drain(RecordingChannels& rec) noexcept {
+  ArmTrackingReport r;
+  while (est_q_.try_pop(r)) {
+    try {
+      // Recorder thread (not real time): names built once per joint count.
+      if (joint_names_.size() != static_cast<std::size_t>(r.joints)) {
+        joint_names_.clear();
+        for (int i = 0; i < r.joints; ++i) joint_names_.push_back("joint" + std::to_string(i));
+      }
+    } catch (const std::exception&) {
+      return;
+    }
+    recording::encode_joint_state(rec.buffer(), r.timestamp_ns, joint_names_, r.q_rad.data(), nullptr, joint_names_.size());
+    rec.write(joints_ch_, r.timestamp_ns);
+  }
 }
 
 void ArmTrackingPipeline::report(JsonWriter& j, const ReportView&) const {

@@ -60,6 +60,7 @@ void PersonFollowingLoop::step(hal::timestamp_ns now) noexcept {
     steering_.publish(cmd);
     if (log_.size() < log_.capacity()) log_.push_back(rec);
     else ++dropped_;
+    if (out_q_) out_q_->try_push(rec);  // full: the recorder fell behind; the queue counts it
   }
   (void)now;
 }

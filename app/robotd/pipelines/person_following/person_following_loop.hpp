@@ -15,6 +15,7 @@
 #include "control/person_follower.hpp"
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/mailbox.hpp"
+#include "drivers/hal/spsc_queue.hpp"
 #include "estimation/moving_objects/moving_object_tracker.hpp"
 #include "estimation/render/camera_model.hpp"
 #include <Eigen/Geometry>
@@ -31,6 +32,8 @@ struct FollowFrame {
   double linear_mps = 0, angular_radps = 0;
 };
 
+using FollowFrameQueue = hal::SpscQueue<FollowFrame, 64>;
+
 struct PersonFollowingParams {
   moving_objects::MovingObjectParams tracker;
   control::PersonFollowerParams follower;
@@ -46,6 +49,8 @@ class PersonFollowingLoop final : public runtime::LoopBody {
   void step(hal::timestamp_ns now) noexcept override;
   // Start-up, when recording: a copy of every pair read goes here (the recorder's source).
   void set_recording_pool(hal::StereoPool* pool) { record_ = pool; }
+  // Start-up, when recording or serving the live view: each frame's estimate and command.
+  void set_output_feed(FollowFrameQueue* q) { out_q_ = q; }
 
   std::uint64_t frames() const { return frames_; }
   const std::vector<FollowFrame>& log() const { return log_; }
@@ -54,6 +59,7 @@ class PersonFollowingLoop final : public runtime::LoopBody {
  private:
   hal::StereoCameraDevice& camera_;
   hal::StereoPool* record_ = nullptr;
+  FollowFrameQueue* out_q_ = nullptr;
   PersonFollowingParams p_;
   Eigen::Isometry3d base_to_optical_;
   WheelFeedQueue& wheels_;

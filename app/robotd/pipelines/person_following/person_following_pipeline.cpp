@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "app/config/config_error.hpp"
+#include "app/recording/ros_messages.hpp"
 
 #include "app/robotd/base_io_loop.hpp"
 #include "app/robotd/pipelines/person_following/follow_report.hpp"
@@ -38,7 +39,29 @@ std::string PersonFollowingPipeline::attach_recording(PipelineRecording& rec) {
   if (record_pool_.configure(8, pair_bytes_) != hal::Status::Ok) return "cannot allocate the stereo camera's recording pool";
   loop_->set_recording_pool(&record_pool_);
   rec.take_stereo_frames_from(record_pool_);
+  loop_->set_output_feed(&out_q_);
+  rec.add_source(*this);
   return {};
+}
+
+void PersonFollowingPipeline::open(RecordingChannels& rec) {
+  target_ch_ = rec.add_channel(recording::kPoseStampedSchema, "/person_following/target");
+  cmd_ch_ = rec.add_channel(recording::kTwistStampedSchema, "/person_following/cmd_vel");
+}
+
+void PersonFollowingPipeline::drain(RecordingChannels& rec) noexcept {
+  FollowFrame f;
+  while (out_q_.try_pop(f)) {
+    if (f.fix) {
+      recording::Pose3 p;
+      p.position[0] = f.x_base_m;
+      p.position[1] = f.y_base_m;
+      recording::encode_pose_stamped(rec.buffer(), f.timestamp_ns, "base_link", p);
+      rec.write(target_ch_, f.timestamp_ns);
+    }
+    recording::encode_twist_stamped(rec.buffer(), f.timestamp_ns, "base_link", f.linear_mps, f.angular_radps);
+    rec.write(cmd_ch_, f.timestamp_ns);
+  }
 }
 
 void PersonFollowingPipeline::report(JsonWriter& j, const ReportView& view) const {

@@ -5,8 +5,8 @@
 // and in simulation the ground-truth figures (distance to the person and its error from the
 // desired distance, the tracked position's error, time on the wrong person, contacts of the robot's
 // footprint with people) and follow.png (both paths and the distance over time).
-// Not yet: recording the follow state, target estimate and motion mask to MCAP (robotd refuses to
-// record with this pipeline on, with a message).
+// Recorded (and served live): /person_following/target, the tracked person's centre in base_link
+// on every frame with a stereo fix, and /person_following/cmd_vel, the following law's wish.
 #include <memory>
 
 #include "app/robotd/pipelines/person_following/person_following_loop.hpp"
@@ -18,15 +18,19 @@ namespace robot::app {
 bool person_following_wanted(const RobotConfig& cfg, const DeviceSet& devices);
 std::unique_ptr<Pipeline> make_person_following_pipeline(const PipelineContext& ctx);
 
-class PersonFollowingPipeline final : public Pipeline {
+class PersonFollowingPipeline final : public Pipeline, public RecordSource {
  public:
   explicit PersonFollowingPipeline(const PipelineContext& ctx);
   std::vector<runtime::LoopRunner*> runners() override { return {runner_.get()}; }
   std::vector<runtime::LoopRunner*> watched() override { return {runner_.get()}; }
   std::string attach_recording(PipelineRecording& rec) override;
   void report(JsonWriter& j, const ReportView& view) const override;
+  void open(RecordingChannels& rec) override;
+  void drain(RecordingChannels& rec) noexcept override;
 
  private:
+  FollowFrameQueue out_q_;
+  std::uint16_t target_ch_ = 0, cmd_ch_ = 0;
   WheelFeedQueue wheel_q_;
   hal::StereoPool record_pool_;
   std::size_t pair_bytes_ = 0;
