@@ -32,5 +32,5 @@ set_target_properties(ros2_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 
 robot_test(robotd_ros2_test SOURCES robotd_ros2_test.cpp DEPS robot_test_support robot::recording LABELS integration TIMEOUT 300)
 target_compile_definitions(robotd_ros2_test PRIVATE ROBOTD_BIN="$<TARGET_FILE:robotd>" ROS2_PEER_BIN="$<TARGET_FILE:ros2_peer>"
-  ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROBOT_TEST_WITH_FOXGLOVE=$<BOOL:${ROBOT_WITH_FOXGLOVE}>)
 add_dependencies(robotd_ros2_test robotd ros2_peer)

@@ -86,13 +86,18 @@ PeerRun run_with_peer(const std::vector<std::string>& robotd_args, const std::ve
   return r;
 }
 
+// Every loop the report has (control, base I/O, IMU, physics, the pipelines'): none allocates after
+// its warm-up while the network servers run beside it.
 void expect_loops_allocation_free(const Json& report) {
-  for (const char* loop : {"control_loop", "base_io_loop", "imu_loop"}) {
-    if (report[loop].type == Json::Type::Null) continue;
-    EXPECT_EQ(report[loop]["allocations_after_warmup"].num, 0.0) << loop;
-    std::printf("%s: allocations_after_warmup %.0f, during warm-up %.0f\n", loop, report[loop]["allocations_after_warmup"].num,
-                report[loop]["allocations_during_warmup"].num);
+  int loops = 0;
+  for (const auto& [key, loop] : report.obj) {
+    if (key.size() < 5 || key.compare(key.size() - 5, 5, "_loop") != 0 || !loop.has("allocations_after_warmup")) continue;
+    ++loops;
+    EXPECT_EQ(loop["allocations_after_warmup"].num, 0.0) << key;
+    std::printf("%s: allocations_after_warmup %.0f, during warm-up %.0f\n", key.c_str(), loop["allocations_after_warmup"].num,
+                loop["allocations_during_warmup"].num);
   }
+  EXPECT_GE(loops, 3);
   EXPECT_TRUE(report.at("allocation_counting.active").b);
 }
 
@@ -125,8 +130,11 @@ double sim_decel_mps2() {
 TEST(RobotdRos2, OdomAndImuReachAPlainDdsProgramWithRos2NamesAndTypes) {
   const std::string dir = robot::test::make_temp_dir("ros2_topics");
   const int domain = test_domain(0);
-  const PeerRun r = run_with_peer({"--sim", "patrol", "--realtime", "--duration", "14", "--ros2", std::to_string(domain), "--record",
-                               dir + "/run.mcap"},
+  std::vector<std::string> args = {"--sim", "patrol", "--realtime", "--duration", "14", "--ros2", std::to_string(domain), "--record",
+                                   dir + "/run.mcap"};
+  // Both network servers on where this build has the Foxglove one too (port 0: any free port).
+  if (ROBOT_TEST_WITH_FOXGLOVE) args.insert(args.end(), {"--foxglove", "127.0.0.1:0"});
+  const PeerRun r = run_with_peer(args,
                               {"--domain", std::to_string(domain), "--wait-s", "60", "--listen-s", "6"}, dir);
   ASSERT_TRUE(r.peer["matched"].b) << r.robotd_err;
   // Discovery's own account of robotd's writers: ROS 2's topic and type names and QoS profiles.
@@ -190,6 +198,7 @@ TEST(RobotdRos2, OdomAndImuReachAPlainDdsProgramWithRos2NamesAndTypes) {
   EXPECT_EQ(ros2["dropped"].num, 0.0);
   EXPECT_FALSE(ros2.at("cmd_vel.enabled").b);
   EXPECT_EQ(r.report.at("mission.steered_by").str, "waypoints");
+  EXPECT_EQ(r.report.has_path("network.foxglove"), static_cast<bool>(ROBOT_TEST_WITH_FOXGLOVE));
   expect_loops_allocation_free(r.report);
 }
 
