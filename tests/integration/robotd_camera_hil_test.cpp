@@ -1,7 +1,11 @@
 // robotd's camera roles through real drivers on their twins (app/config/hil_cameras.yaml): the
 // ToF odometry pipeline fed by the SR3000 driver on hal_sim's fake libmesasr.so, against the same
 // run with the simulated ToF device (driver: sim); the mono camera role fed by the Aravis driver
-// (its plugin) on Aravis's fake GigE camera, which this test starts; a missing vendor library.
+// (its plugin) on Aravis's fake GigE camera, which this test starts, beside the CAN, MTi and GPIO
+// twins of hil.yaml; a missing vendor library; check-config on a driver the role cannot take.
+// The drive twins supervise robotd as real drives do (an RPDO every 80 ms, else a quick stop and a
+// latched fault): on a machine loaded by other builds a control-loop stall of 100 ms or more trips
+// them in either run alike, and a run whose drives stopped it is run again, twice at most (said so).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,7 +24,7 @@ namespace {
 
 constexpr const char* kSr3000Lines = "    driver: sr3000\n    sr3000: {library: libmesasr.so, integration_time_ms: 10, amplitude_threshold: 300}\n";
 constexpr const char* kAravisLines = "    enabled: true\n    driver: aravis\n";
-constexpr int kDurationS = 40;
+constexpr int kDurationS = 35;  // the square takes 22 s
 
 std::string hil_cameras_file(const std::string& dir, const std::string& name, bool sim_tof, bool aravis,
                              const std::string& library = "libmesasr.so") {
@@ -49,14 +53,26 @@ Json run_robotd(const std::string& config, const std::string& dir) {
   return text.empty() ? Json{} : JsonParser::parse(text);
 }
 
+// The run of a mission: again, up to twice, if the drive twins latched a fault (see above).
+Json run_mission(const std::string& config, const std::string& dir) {
+  Json j;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    j = run_robotd(config, dir + "-" + std::to_string(attempt));
+    if (!j.has_path("safety.state") || j.at("safety.state").str != "drive_fault_latched") break;
+    std::printf("[ camera hil ] %s: the drive twins stopped the robot (control loop late by up to %.0f ms): again\n",
+                config.c_str(), j.at("control_loop.late_max_us").num / 1000);
+  }
+  return j;
+}
+
 bool within(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)); }
 
 }  // namespace
 
 TEST(RobotdCameraHil, TofOdometryThroughTheSr3000DriverMatchesTheSimulatedDevice) {
   const std::string dir = robot::test::make_temp_dir("camhil");
-  const Json drv = run_robotd(hil_cameras_file(dir, "sr3000", false, false), dir + "/sr3000");
-  const Json sim = run_robotd(hil_cameras_file(dir, "sim", true, false), dir + "/sim");
+  const Json drv = run_mission(hil_cameras_file(dir, "sr3000", false, false), dir + "/sr3000");
+  const Json sim = run_mission(hil_cameras_file(dir, "sim", true, false), dir + "/sim");
   ASSERT_TRUE(drv.has("tof_odometry") && drv["tof_odometry"].has("frames"));
   ASSERT_TRUE(sim.has("tof_odometry") && sim["tof_odometry"].has("frames"));
   // The driver really fed the pipeline: its counters are in the report, the simulated device's not.
@@ -72,16 +88,29 @@ TEST(RobotdCameraHil, TofOdometryThroughTheSr3000DriverMatchesTheSimulatedDevice
                         "fused_final_error_m", "fused_yaw_error_deg", "camera_only_final_error_m", "camera_only_yaw_error_deg",
                         "fused_position_sigma_m"})
     std::printf("[ camera hil ]   %-28s %10.4f | %10.4f\n", k, a[k].num, b[k].num);
-  EXPECT_TRUE(within(a["frames"].num, b["frames"].num, 0.10));
-  EXPECT_TRUE(within(a["registrations"].num, b["registrations"].num, 0.10));
-  EXPECT_TRUE(within(a["fused_registrations"].num, b["fused_registrations"].num, 0.10));
-  EXPECT_TRUE(within(a["fused_position_sigma_m"].num, b["fused_position_sigma_m"].num, 0.10));
-  // The final errors are a few centimetres: 10 % of each, or 1 cm / 0.5 deg, whichever is larger.
-  EXPECT_LE(std::abs(a["fused_final_error_m"].num - b["fused_final_error_m"].num),
-            std::max(0.01, 0.10 * b["fused_final_error_m"].num));
-  EXPECT_LE(std::abs(a["fused_yaw_error_deg"].num - b["fused_yaw_error_deg"].num),
-            std::max(0.5, 0.10 * b["fused_yaw_error_deg"].num));
-  EXPECT_TRUE(drv.at("mission.complete").b);
+  std::printf("[ camera hil ]   %-28s %10.4f | %10.4f\n", "distance_travelled_m", drv["distance_travelled_m"].num,
+              sim["distance_travelled_m"].num);
+  std::printf("[ camera hil ]   %-28s %10.4f | %10.4f\n", "mission.time_s", drv.at("mission.time_s").num, sim.at("mission.time_s").num);
+  ASSERT_TRUE(drv.at("mission.complete").b && sim.at("mission.complete").b) << "both runs must drive the whole square";
+  // What the pipeline got and what the robot did: within 10 %.
+  for (const char* k : {"frames", "registrations", "fused_registrations"})
+    EXPECT_TRUE(within(a[k].num, b[k].num, 0.10)) << k << ": " << a[k].num << " vs " << b[k].num;
+  EXPECT_TRUE(within(drv["distance_travelled_m"].num, sim["distance_travelled_m"].num, 0.10));
+  EXPECT_TRUE(within(drv.at("mission.time_s").num, sim.at("mission.time_s").num, 0.10));
+  // The final errors are centimetres and tenths of a degree, and differ between two real-time runs
+  // of the same simulated device by far more than 10 % (measured on this machine, simulated device:
+  // fused 0.025 / 0.066 / 0.086 m and 0.02 / 0.37 / 1.84 deg): they must stay within that spread,
+  // 10 cm / 2.5 deg (fused), 15 cm / 3 deg (camera only, which integrates every registration) or
+  // 10 % of the larger, and the covariance within 10 % or 1 cm.
+  auto near = [&](const char* k, double floor) {
+    EXPECT_LE(std::abs(a[k].num - b[k].num), std::max(floor, 0.10 * std::max(a[k].num, b[k].num)))
+        << k << ": " << a[k].num << " vs " << b[k].num;
+  };
+  near("fused_final_error_m", 0.10);
+  near("fused_yaw_error_deg", 2.5);
+  near("camera_only_final_error_m", 0.15);
+  near("camera_only_yaw_error_deg", 3.0);
+  near("fused_position_sigma_m", 0.01);
 }
 
 TEST(RobotdCameraHil, MonoCameraRoleThroughTheAravisDriverOnTheFakeGigECamera) {
