@@ -46,6 +46,10 @@ const RosSchema kTwistStampedSchema{"geometry_msgs/msg/TwistStamped",
                                     "std_msgs/Header header\nTwist twist\n" ROBOT_HEADER_DEPS ROBOT_SEP
                                     "MSG: geometry_msgs/Twist\nVector3 linear\nVector3 angular\n" ROBOT_SEP
                                     "MSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n"};
+const RosSchema kOccupancyGridSchema{"nav_msgs/msg/OccupancyGrid",
+                                     "std_msgs/Header header\nMapMetaData info\nint8[] data\n" ROBOT_HEADER_DEPS ROBOT_SEP
+                                     "MSG: nav_msgs/MapMetaData\nbuiltin_interfaces/Time map_load_time\nfloat32 resolution\n"
+                                     "uint32 width\nuint32 height\ngeometry_msgs/Pose origin\n" ROBOT_POSE_DEPS};
 const RosSchema kJointStateSchema{"sensor_msgs/msg/JointState",
                                   "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
                                   ROBOT_HEADER_DEPS};
@@ -141,6 +145,22 @@ void encode_twist_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns,
   CdrWriter w(out);
   header(w, stamp_ns, frame_id);
   for (double v : {linear_x, 0.0, 0.0, 0.0, 0.0, angular_z}) w.put<double>(v);
+}
+
+void encode_occupancy_grid(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const GridInfo& info,
+                           const std::int8_t* cells) {
+  CdrWriter w(out);
+  header(w, stamp_ns, frame_id);
+  w.stamp(stamp_ns);  // map_load_time: the map is built as the robot drives, so it is the header's stamp
+  w.put<float>(static_cast<float>(info.resolution_m));
+  w.put<std::uint32_t>(info.width);
+  w.put<std::uint32_t>(info.height);
+  Pose3 origin;
+  origin.position[0] = info.origin_x_m;
+  origin.position[1] = info.origin_y_m;
+  pose(w, origin);
+  const std::size_t n = static_cast<std::size_t>(info.width) * info.height;
+  w.bytes(cells, n);  // int8[]: a length and the bytes, as uint8[]
 }
 
 void encode_joint_state(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const std::vector<std::string>& names,

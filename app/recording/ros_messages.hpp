@@ -26,6 +26,7 @@ extern const RosSchema kCameraInfoSchema;   // sensor_msgs/msg/CameraInfo
 extern const RosSchema kRunInfoSchema;      // robotd_msgs/msg/RunInfo
 extern const RosSchema kStringSchema;       // std_msgs/msg/String
 extern const RosSchema kTwistStampedSchema; // geometry_msgs/msg/TwistStamped
+extern const RosSchema kOccupancyGridSchema; // nav_msgs/msg/OccupancyGrid
 
 struct Pose3 {
   double position[3] = {0, 0, 0};
@@ -40,6 +41,15 @@ void encode_imu(std::vector<std::uint8_t>& out, const hal::ImuSample& s, const c
 void encode_odometry(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const char* child,
                      const Pose3& pose, const double twist_linear[3], const double twist_angular[3], const double cov_xyyaw[9]);
 void encode_pose_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const Pose3& pose);
+// An occupancy grid's geometry: cell size, size in cells, and where cell (0, 0)'s corner is.
+struct GridInfo {
+  double resolution_m = 0.1;
+  std::uint32_t width = 0, height = 0;
+  double origin_x_m = 0, origin_y_m = 0;
+};
+// cells: width x height values, row-major from the origin (-1 unknown, 0 free, 100 occupied).
+void encode_occupancy_grid(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const GridInfo& info,
+                           const std::int8_t* cells);
 // A planar body velocity: linear.x and angular.z (the rest zero).
 void encode_twist_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, double linear_x,
                           double angular_z);

@@ -88,6 +88,7 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
     o.mean_tracked = tracked_sum_ / static_cast<double>(frames_);
     o.unhealthy_frames = unhealthy_;
     out_.publish(o);
+    if (map_feed_ && (last_map_ns_ < 0 || f.timestamp_ns - last_map_ns_ >= map_interval_ns_)) publish_map(f.timestamp_ns);
     if (feed_) {
       control::ObstacleAhead a;
       a.timestamp_ns = f.timestamp_ns;
@@ -98,6 +99,22 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
       feed_->publish(a);
     }
   }
+}
+
+void SceneReconstructionLoop::publish_map(std::int64_t t) noexcept {
+  hal::ImagePool::Lease slot = map_feed_->acquire_for_write();
+  if (!slot.valid()) return;  // the recorder has not taken the last ones: it gets the next
+  last_map_ns_ = t;
+  const scene::ObstacleGridParams& g = map_.params();
+  auto* px = reinterpret_cast<std::int8_t*>(slot.bytes());
+  for (int row = 0; row < g.rows; ++row)
+    for (int col = 0; col < g.cols; ++col)
+      px[row * g.cols + col] = map_.is_obstacle(col, row) ? 100 : map_.is_seen(col, row) ? 0 : -1;
+  hal::ImageFrame& m = slot.meta();
+  m.timestamp_ns = t;
+  m.sequence = static_cast<std::uint32_t>(frames_);
+  m.image = {slot.bytes(), g.cols, g.rows, g.cols, hal::PixelFormat::Mono8};
+  slot.commit();
 }
 
 }  // namespace robot::app

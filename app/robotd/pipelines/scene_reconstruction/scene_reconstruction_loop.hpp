@@ -51,6 +51,13 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
   }
   // Start-up, when recording: a copy of every frame read goes here (the recorder's source).
   void set_recording_pool(hal::ImagePool* pool) { record_ = pool; }
+  // Start-up, when recording or serving the live view: once per map_interval_ns of frame time, the
+  // obstacle map as occupancy bytes (one per cell, row-major from min_x/min_y: -1 unseen, 0 free,
+  // 100 obstacle) into a pool of cols x rows byte images.
+  void set_map_feed(hal::ImagePool* pool, std::int64_t map_interval_ns) {
+    map_feed_ = pool;
+    map_interval_ns_ = map_interval_ns;
+  }
   std::uint64_t frames() const { return frames_; }
   std::uint64_t frames_without_odometry() const { return no_odometry_; }
   const scene::ObstacleGrid& map() const { return map_; }
@@ -77,6 +84,9 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
   Eigen::Isometry3d last_base_ = Eigen::Isometry3d::Identity();
   hal::Mailbox<control::ObstacleAhead>* feed_ = nullptr;
   hal::ImagePool* record_ = nullptr;
+  hal::ImagePool* map_feed_ = nullptr;
+  std::int64_t map_interval_ns_ = 1'000'000'000, last_map_ns_ = -1;
+  void publish_map(std::int64_t t) noexcept;
   double footprint_radius_m_ = 0.3;
 };
 

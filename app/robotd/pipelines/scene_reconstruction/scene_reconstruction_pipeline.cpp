@@ -1,5 +1,7 @@
 #include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.hpp"
 
+#include "app/recording/ros_messages.hpp"
+
 #include <stdexcept>
 
 #include "app/robotd/base_io_loop.hpp"
@@ -51,7 +53,25 @@ std::string SceneReconstructionPipeline::attach_recording(PipelineRecording& rec
   if (record_pool_.configure(8, frame_bytes_) != hal::Status::Ok) return "cannot allocate the mono camera's recording pool";
   loop_->set_recording_pool(&record_pool_);
   rec.take_camera_frames_from(PipelineRecording::Camera::Mono, record_pool_);
+  grid_ = loop_->map().params();
+  if (map_pool_.configure(2, static_cast<std::size_t>(grid_.cols) * static_cast<std::size_t>(grid_.rows)) != hal::Status::Ok)
+    return "cannot allocate the obstacle map's recording pool";
+  loop_->set_map_feed(&map_pool_, 1'000'000'000);
+  rec.add_source(*this);
   return {};
+}
+
+void SceneReconstructionPipeline::open(RecordingChannels& rec) {
+  map_ch_ = rec.add_channel(recording::kOccupancyGridSchema, "/scene_reconstruction/obstacle_map");
+}
+
+void SceneReconstructionPipeline::drain(RecordingChannels& rec) noexcept {
+  for (hal::ImagePool::Lease m = map_pool_.acquire_oldest(); m.valid(); m = map_pool_.acquire_oldest()) {
+    recording::GridInfo info{grid_.resolution_m, static_cast<std::uint32_t>(grid_.cols), static_cast<std::uint32_t>(grid_.rows),
+                             grid_.min_x_m, grid_.min_y_m};
+    recording::encode_occupancy_grid(rec.buffer(), m.meta().timestamp_ns, "odom", info, reinterpret_cast<const std::int8_t*>(m.bytes()));
+    rec.write(map_ch_, m.meta().timestamp_ns);
+  }
 }
 
 void SceneReconstructionPipeline::report(JsonWriter& j, const ReportView&) const {
