@@ -39,7 +39,7 @@ const char* kUsage =
     "  --report DIR      write DIR/report.json and DIR/trajectory.png\n"
     "  --teach DIR       record a visual teach-and-repeat map into DIR while the mission drives\n"
     "  --repeat DIR      follow the map in DIR with the forward camera (no waypoints, no odometry)\n"
-    "  --realtime        run the simulation on the wall clock with real threads\n"
+    "  --realtime        run the simulation (or a replay, at recorded speed) on the wall clock with real threads\n"
     "  --quiet           no live status line\n"
     "  --foxglove [ADDR:]PORT  serve the live view to Foxglove (WebSocket; ADDR default 127.0.0.1)\n"
     "  --ros2 [DOMAIN]   publish the robot's topics to ROS 2 over DDS (domain default 0)\n"
@@ -152,10 +152,6 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
     std::fprintf(stderr, "robotd: replay: %s\n", err.c_str());
     return kExitConfig;
   }
-  if (args.realtime) {
-    std::fprintf(stderr, "robotd: replay: --realtime is not supported with --replay (replay runs on the lockstep clock)\n");
-    return kExitConfig;
-  }
   const robot::recording::RunInfo& info = recording.run_info();
   const bool same_robot = recording.has_run_info() && info.simulated;
   robot::app::RobotConfig cfg;
@@ -180,7 +176,8 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
   const auto& truth = recording.log().truth;
   if (!same_robot && !truth.empty()) cfg.sim.base.start = {truth.front().x_m, truth.front().y_m, truth.front().yaw_rad};
   robot::app::RunOptions opt;
-  opt.mode = robot::app::ExecutionMode::Lockstep;
+  // Lockstep: as fast as the CPU allows, bit for bit; --realtime: at recorded speed on real threads.
+  opt.mode = args.realtime ? robot::app::ExecutionMode::Realtime : robot::app::ExecutionMode::Lockstep;
   opt.duration_s = robot::hal::to_seconds(recording.end_ns());
   opt.print_status = !args.quiet;
   opt.replay = &recording;

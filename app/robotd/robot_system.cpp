@@ -58,7 +58,8 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   devices_ = std::make_unique<RobotDevices>(cfg_, *world_, driver_clock);
   device_set_ = assemble_devices(cfg_, *devices_, *sensors_);
   if (opt_.replay) {
-    replay_ = std::make_unique<ReplayProvider>(*opt_.replay, cfg_, sim_clock_);
+    const hal::Clock& replay_clock = opt_.mode == ExecutionMode::Lockstep ? static_cast<const hal::Clock&>(sim_clock_) : replay_clock_;
+    replay_ = std::make_unique<ReplayProvider>(*opt_.replay, cfg_, replay_clock);
     replay_->fill(device_set_);
   }
 
@@ -300,7 +301,14 @@ void RobotSystem::run_realtime(const std::atomic<bool>& signal_stop, RunOutcome&
   hal::MonotonicClock clock;
   const hal::timestamp_ns now = clock.now();
   const hal::timestamp_ns start = realtime_start_ns_ > now ? realtime_start_ns_ : now + 20 * hal::kNsPerMs;  // let every thread get ready
-  sensors_->set_scenario_start(start);
+  if (replay_) {
+    // At recorded speed on the recording's own time base (it starts at 0, as the lockstep clock
+    // does): the devices hand out what was recorded up to now, and every loop sees that time.
+    replay_clock_.set_origin(start);
+    exec.set_time_origin(start);
+  } else {
+    sensors_->set_scenario_start(start);
+  }
   exec.start(start, stop);
   const hal::timestamp_ns end = opt_.duration_s > 0 ? start + hal::from_seconds(opt_.duration_s) : INT64_MAX;
   while (!signal_stop.load() && clock.now() < end && !devices_->fatal_error())

@@ -40,7 +40,8 @@ struct RunOptions {
   bool lock_memory = false;     // mlockall before the loops start
   std::string record_path;      // MCAP file to record to (empty: no recording)
   double record_rate_hz = 100;
-  // Replay (lockstep only): the recording whose sensors stand in for the simulated ones; kept alive
+  // Replay: the recording whose sensors stand in for the simulated ones (lockstep: as fast as the
+  // CPU allows; real time: at recorded speed, on the recording's time base); kept alive
   // by the caller for the system's lifetime.
   const ReplayRecording* replay = nullptr;
 };
@@ -126,6 +127,7 @@ class RobotSystem {
   hal::timestamp_ns realtime_start_ns_ = 0;
   hal::SimClock sim_clock_;
   hal::MonotonicClock mono_clock_;
+  hal::OffsetMonotonicClock replay_clock_;  // a replay on the wall clock: the recording's time base
   std::unique_ptr<sim::SimWorld> world_;
   std::unique_ptr<RobotDevices> devices_;
   std::unique_ptr<SimSensorSuite> sensors_;

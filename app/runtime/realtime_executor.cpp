@@ -46,7 +46,7 @@ void RealtimeExecutor::thread_main(LoopRunner& runner, hal::timestamp_ns start, 
       skipped = static_cast<std::uint64_t>(late / period);
       deadline += static_cast<hal::duration_ns>(skipped) * period;
     }
-    runner.run_cycle(deadline, woke - deadline + static_cast<hal::duration_ns>(skipped) * period, skipped);
+    runner.run_cycle(deadline - origin_, woke - deadline + static_cast<hal::duration_ns>(skipped) * period, skipped);
     runner.record_step_cost(monotonic_now() - woke);
     deadline += period;
   }

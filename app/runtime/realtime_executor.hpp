@@ -19,6 +19,9 @@ class RealtimeExecutor {
   ~RealtimeExecutor() { join(); }
 
   void add(LoopRunner& runner) { runners_.push_back(&runner); }
+  // Before start(): the loops see time as monotonic minus `origin` (a replay on the wall clock
+  // runs on its recording's time base); deadlines stay on the monotonic clock. Default 0.
+  void set_time_origin(hal::timestamp_ns origin) { origin_ = origin; }
   // Starts all threads; the first deadlines are aligned to `start` on the monotonic clock.
   void start(hal::timestamp_ns start, const std::atomic<bool>& stop);
   void join();
@@ -28,6 +31,7 @@ class RealtimeExecutor {
  private:
   void thread_main(LoopRunner& runner, hal::timestamp_ns start, const std::atomic<bool>& stop);
   std::vector<LoopRunner*> runners_;
+  hal::timestamp_ns origin_ = 0;
   std::vector<std::thread> threads_;
   std::atomic<int> warnings_{0};
 };

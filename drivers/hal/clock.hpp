@@ -18,6 +18,18 @@ class MonotonicClock final : public Clock {
   timestamp_ns now() const noexcept override;
 };
 
+// The monotonic clock seen from an origin (monotonic minus origin): a recording's time base
+// replayed at recorded speed. The origin is set once, before the loops start.
+class OffsetMonotonicClock final : public Clock {
+ public:
+  void set_origin(timestamp_ns origin) noexcept { origin_.store(origin, std::memory_order_release); }
+  timestamp_ns now() const noexcept override { return mono_.now() - origin_.load(std::memory_order_acquire); }
+
+ private:
+  MonotonicClock mono_;
+  std::atomic<timestamp_ns> origin_{0};
+};
+
 // Simulated time, moved only by the lockstep executor; never moves backwards.
 class SimClock final : public Clock {
  public:

@@ -184,3 +184,22 @@ TEST(RobotdReplay, ArmTrackingOnARecordedMonoCameraEqualsTheLiveRun) {
   ASSERT_FALSE(cut(a).empty());
   EXPECT_EQ(cut(a), cut(b));
 }
+
+TEST(RobotdReplay, OnTheWallClockARecordingReplaysAtRecordedSpeedThroughThePipelines) {
+  // Real threads, the recording's time base: not bit for bit (frames meet the loops at wall-clock
+  // instants), but every recorded frame reaches the pipeline and the run lasts as long as the recording.
+  const std::string dir = robot::test::make_temp_dir("replay_rt");
+  const auto live = run_args({ROBOTD_BIN, "--sim", "tof_square", "--duration", "6", "--seed", "3", "--record", dir + "/a.mcap",
+                              "--report", dir + "/live", "--quiet"});
+  ASSERT_EQ(live.exit_code, 0) << live.err;
+  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/a.mcap", "--realtime", "--report", dir + "/rep", "--quiet"});
+  ASSERT_EQ(rep.exit_code, 0) << rep.err;
+  const auto a = robot::test::JsonParser::parse(robot::test::read_file(dir + "/live/report.json"));
+  const auto b = robot::test::JsonParser::parse(robot::test::read_file(dir + "/rep/report.json"));
+  EXPECT_EQ(b["mode"].str, "realtime");
+  EXPECT_GE(b["sim_time_s"].num, 5.9);  // the wall-clock length of the run: the recording's, not a burst
+  EXPECT_GE(b["tof_odometry"]["frames"].num, a["tof_odometry"]["frames"].num - 2);
+  EXPECT_GE(b["tof_odometry"]["registrations"].num, a["tof_odometry"]["registrations"].num - 2);
+  EXPECT_NEAR(b["distance_travelled_m"].num, a["distance_travelled_m"].num, 0.02);
+  EXPECT_LT(b["tof_odometry"]["fused_final_error_m"].num, 0.05);
+}
