@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/mini_json.hpp"
 #include "tests/support/run_process.hpp"
@@ -20,6 +21,30 @@ std::string section(const std::string& report, const std::string& key) {
   if (at == std::string::npos) return {};
   const std::size_t end = report.find('}', at);
   return report.substr(at, end - at + 1);
+}
+
+// Runs `robotd --sim ARGS --record DIR/run.mcap --report DIR/live`, then replays the recording
+// (with `replay_args`) into DIR/rep; returns the two report.json texts (empty on a failed run).
+struct LiveAndReplay {
+  std::string dir, live, replay;
+};
+LiveAndReplay record_and_replay(const char* name, std::vector<std::string> sim_args, std::vector<std::string> replay_args = {}) {
+  LiveAndReplay r{robot::test::make_temp_dir(name), {}, {}};
+  std::vector<std::string> live = {ROBOTD_BIN, "--sim"};
+  live.insert(live.end(), sim_args.begin(), sim_args.end());
+  for (const std::string& a : {std::string("--record"), r.dir + "/run.mcap", std::string("--report"), r.dir + "/live", std::string("--quiet")})
+    live.push_back(a);
+  const auto l = run_args(live);
+  EXPECT_EQ(l.exit_code, 0) << l.err;
+  std::vector<std::string> rep = {ROBOTD_BIN, "--replay", r.dir + "/run.mcap", "--report", r.dir + "/rep", "--quiet"};
+  rep.insert(rep.end(), replay_args.begin(), replay_args.end());
+  const auto p = run_args(rep);
+  EXPECT_EQ(p.exit_code, 0) << p.err;
+  if (l.exit_code == 0 && p.exit_code == 0) {
+    r.live = robot::test::read_file(r.dir + "/live/report.json");
+    r.replay = robot::test::read_file(r.dir + "/rep/report.json");
+  }
+  return r;
 }
 }  // namespace
 
@@ -99,14 +124,10 @@ TEST(RobotdReplay, TheSceneReconstructionOfARecordedMonoCameraEqualsTheLiveOne) 
 TEST(RobotdReplay, PersonFollowingOnARecordedStereoHeadEqualsTheLiveRun) {
   // Live, the pipeline reads the stereo head and steers; replayed, the base is the recording's
   // and the pipeline sees the same pairs at the same times.
-  const std::string dir = robot::test::make_temp_dir("replay_follow");
-  const auto live = run_args({ROBOTD_BIN, "--sim", "follow", "--duration", "8", "--seed", "4", "--record", dir + "/f.mcap", "--report",
-                              dir + "/live", "--quiet"});
-  ASSERT_EQ(live.exit_code, 0) << live.err;
-  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/f.mcap", "--report", dir + "/rep", "--quiet"});
-  ASSERT_EQ(rep.exit_code, 0) << rep.err;
-  const std::string a = robot::test::read_file(dir + "/live/report.json");
-  const std::string b = robot::test::read_file(dir + "/rep/report.json");
+  const LiveAndReplay r = record_and_replay("replay_follow", {"follow", "--duration", "8", "--seed", "4"});
+  ASSERT_FALSE(r.live.empty());
+  const std::string& a = r.live;
+  const std::string& b = r.replay;
   const auto ja = robot::test::JsonParser::parse(a);
   EXPECT_GT(ja["follow"]["frames"].num, 90);  // 12.5 Hz for 8 s
   EXPECT_GT(ja["follow"]["healthy_frames"].num, 60);
@@ -167,19 +188,15 @@ TEST(RobotdReplay, TeachingAgainFromARecordedTeachDriveGivesTheSameMap) {
 }
 
 TEST(RobotdReplay, ArmTrackingOnARecordedMonoCameraEqualsTheLiveRun) {
-  const std::string dir = robot::test::make_temp_dir("replay_arm");
-  const auto live = run_args({ROBOTD_BIN, "--sim", "arm_tracking", "--duration", "4", "--seed", "8", "--record", dir + "/a.mcap",
-                              "--report", dir + "/live", "--quiet"});
-  ASSERT_EQ(live.exit_code, 0) << live.err;
-  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/a.mcap", "--report", dir + "/rep", "--quiet"});
-  ASSERT_EQ(rep.exit_code, 0) << rep.err;
-  const std::string a = robot::test::read_file(dir + "/live/report.json");
-  const std::string b = robot::test::read_file(dir + "/rep/report.json");
+  const LiveAndReplay r = record_and_replay("replay_arm", {"arm_tracking", "--duration", "4", "--seed", "8"});
+  ASSERT_FALSE(r.live.empty());
+  const std::string& a = r.live;
+  const std::string& b = r.replay;
   EXPECT_EQ(robot::test::JsonParser::parse(a)["arm_tracking"]["frames"].num, 60);
   // The section holds arrays (joint angles and their sigmas): compare up to the section's end.
-  const auto cut = [](const std::string& r) {
-    const std::size_t at = r.find("\"arm_tracking\": {");
-    return at == std::string::npos ? std::string() : r.substr(at, r.find("\n  }", at) - at);
+  const auto cut = [](const std::string& report) {
+    const std::size_t at = report.find("\"arm_tracking\": {");
+    return at == std::string::npos ? std::string() : report.substr(at, report.find("\n  }", at) - at);
   };
   ASSERT_FALSE(cut(a).empty());
   EXPECT_EQ(cut(a), cut(b));
@@ -188,14 +205,10 @@ TEST(RobotdReplay, ArmTrackingOnARecordedMonoCameraEqualsTheLiveRun) {
 TEST(RobotdReplay, OnTheWallClockARecordingReplaysAtRecordedSpeedThroughThePipelines) {
   // Real threads, the recording's time base: not bit for bit (frames meet the loops at wall-clock
   // instants), but every recorded frame reaches the pipeline and the run lasts as long as the recording.
-  const std::string dir = robot::test::make_temp_dir("replay_rt");
-  const auto live = run_args({ROBOTD_BIN, "--sim", "tof_square", "--duration", "6", "--seed", "3", "--record", dir + "/a.mcap",
-                              "--report", dir + "/live", "--quiet"});
-  ASSERT_EQ(live.exit_code, 0) << live.err;
-  const auto rep = run_args({ROBOTD_BIN, "--replay", dir + "/a.mcap", "--realtime", "--report", dir + "/rep", "--quiet"});
-  ASSERT_EQ(rep.exit_code, 0) << rep.err;
-  const auto a = robot::test::JsonParser::parse(robot::test::read_file(dir + "/live/report.json"));
-  const auto b = robot::test::JsonParser::parse(robot::test::read_file(dir + "/rep/report.json"));
+  const LiveAndReplay r = record_and_replay("replay_rt", {"tof_square", "--duration", "6", "--seed", "3"}, {"--realtime"});
+  ASSERT_FALSE(r.live.empty());
+  const auto a = robot::test::JsonParser::parse(r.live);
+  const auto b = robot::test::JsonParser::parse(r.replay);
   EXPECT_EQ(b["mode"].str, "realtime");
   EXPECT_GE(b["sim_time_s"].num, 5.9);  // the wall-clock length of the run: the recording's, not a burst
   EXPECT_GE(b["tof_odometry"]["frames"].num, a["tof_odometry"]["frames"].num - 2);
