@@ -143,10 +143,7 @@ void read_sr3000(ConfigMap m, const RoleGeometry& g, drivers::sr3000::Sr3000Para
   s.amplitude_threshold = m.number("amplitude_threshold", s.amplitude_threshold, 0, 65535);
   s.failures_before_reset = static_cast<int>(m.integer("failures_before_reset", s.failures_before_reset, 1, 1000));
   s.reopen_interval_ms = static_cast<int>(m.integer("reopen_interval_ms", s.reopen_interval_ms, 10, 60000));
-  s.modulation_hz = g.modulation_hz;
-  static const double kMhz[] = {40e6, 30e6, 21e6, 20e6, 19e6};
-  if (std::none_of(std::begin(kMhz), std::end(kMhz), [&](double f) { return std::abs(f - s.modulation_hz) < 1; }))
-    m.fail("library", "the SR3000 modulates at 40, 30, 21, 20 or 19 MHz: set the role's modulation_hz to one of them");
+  s.modulation_hz = g.modulation_hz;  // checked against what the SR3000 can do by the caller
   s.fx = g.fx;
   s.fy = g.fy;
   s.cx = g.cx;
@@ -192,7 +189,12 @@ void read_sensor_driver(ConfigMap& m, SensorRole r, const RoleGeometry& g, Senso
   if (out.driver == "v4l2") read_v4l2(m.map("v4l2"), g, out.v4l2);
   if (out.driver == "dc1394") read_dc1394(m.map("dc1394"), g, out.dc1394);
   if (out.driver == "bumblebee2") read_bumblebee2(m.map("bumblebee2"), g, out.bumblebee2);
-  if (out.driver == "sr3000") read_sr3000(m.map("sr3000"), g, out.sr3000);
+  if (out.driver == "sr3000") {
+    static const double kHz[] = {40e6, 30e6, 21e6, 20e6, 19e6};
+    if (std::none_of(std::begin(kHz), std::end(kHz), [&](double f) { return std::abs(f - g.modulation_hz) < 1; }))
+      m.fail("modulation_hz", "the SR3000 modulates at 40, 30, 21, 20 or 19 MHz (4.0e7, 3.0e7, 2.1e7, 2.0e7, 1.9e7)");
+    read_sr3000(m.map("sr3000"), g, out.sr3000);
+  }
 }
 
 }  // namespace robot::app

@@ -57,6 +57,9 @@ TEST(SensorDriverConfig, ADriverThatCannotServeTheRoleIsRefusedNamingWhatCan) {
   EXPECT_NE(mono_on_stereo.find("stereo takes sim, bumblebee2"), std::string::npos) << mono_on_stereo;
   const std::string tof = test::config_error_of(variant("    driver: sr3000\n", "    driver: aravis\n"));
   EXPECT_NE(tof.find("cannot feed tof (tof takes sim, sr3000)"), std::string::npos) << tof;
+  const std::string mhz = test::config_error_of(variant("    modulation_hz: 20.0e6", "    modulation_hz: 25.0e6"));
+  EXPECT_NE(mhz.find("sensors.tof.modulation_hz"), std::string::npos) << mhz;
+  EXPECT_NE(mhz.find("40, 30, 21, 20 or 19 MHz"), std::string::npos) << mhz;
   const std::string unknown = test::config_error_of(variant(kMonoDriver, "    driver: gige\n"));
   EXPECT_NE(unknown.find("'gige' is no driver robotd knows"), std::string::npos) << unknown;
 }

@@ -163,3 +163,17 @@ TEST(RobotdCameraHil, CheckConfigRefusesADriverTheRoleCannotTake) {
   const auto ok = robot::test::run_args({ROBOT_BIN, "check-config", ROBOT_SOURCE_DIR "/app/config/hil_cameras.yaml"});
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
+
+// A robotd whose camera plugin is missing (built without libaravis, or not installed) says which
+// file it looked for and stops with exit 1 before driving anything.
+TEST(RobotdCameraHil, MissingCameraPluginIsAClearErrorNotACrash) {
+  const std::string dir = robot::test::make_temp_dir("camhilnoplugin");
+  robot::test::RunSpec spec;
+  spec.argv = {ROBOTD_BIN, "--config", hil_cameras_file(dir, "noplugin", false, true), "--duration", "5", "--quiet"};
+  spec.env = {"ROBOTD_PLUGIN_DIR=" + dir + "/no-plugins-here"};
+  const auto p = robot::test::run_process(spec);
+  EXPECT_EQ(p.term_signal, 0) << p.err;
+  EXPECT_EQ(p.exit_code, 1) << p.err;
+  EXPECT_NE(p.err.find("sensors.mono_camera.driver aravis"), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find(dir + "/no-plugins-here/librobotd_aravis.so"), std::string::npos) << p.err;
+}
