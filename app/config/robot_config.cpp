@@ -328,9 +328,9 @@ RobotConfig load_robot_config(const std::string& file) {
     cfg.odometry.slip_variance_per_m = m.number("slip_variance_per_m", cfg.odometry.slip_variance_per_m, 0, 1);
     m.finish();
   }
+  cfg.network = read_network_config(root.map("network"), cfg.network);
   read_mission(root.map("mission"), cfg, /*required=*/false);
   {
-  cfg.network = read_network_config(root.map("network"), cfg.network);
     ConfigMap m = root.map("loops");
     cfg.control_loop = read_loop(m, "control", cfg.control_loop, 1000);
     cfg.base_io_loop = read_loop(m, "base_io", cfg.base_io_loop, 1000);

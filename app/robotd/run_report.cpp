@@ -260,11 +260,11 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, c
   }
   j.end_object();
 
+  network_section(j, sys);
   j.value("watchdog_stalls", hk.watchdog_stalls());
   j.value("trajectory_samples_overwritten", sys.trajectory().overwritten());
   // Rounded to 0.01 MB (a few pages): page-level noise between identical runs is not information.
   if (hk.rss_mb_sampled() >= 0) j.value("rss_mb_after_10s", round_to(hk.rss_mb_sampled(), 2)); else j.null("rss_mb_after_10s");
-  network_section(j, sys);
   j.value("rss_mb_at_end", round_to(outcome.rss_mb_at_end, 2));
   j.value("memory_locked", outcome.memory_lock_warning.empty() && sys.options().lock_memory);
   j.value("zero_command_sent_at_stop", outcome.zero_command_sent);
