@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 
+#include <cctype>
 #include <cstdlib>
 
 #include "app/config/config_map.hpp"
@@ -48,6 +49,10 @@ NetworkConfig read_network_config(ConfigMap m, const NetworkConfig& def) {
     // ROS 2 maps a domain to UDP ports 7400 + 250 * domain: 232 is the last that fits.
     s.domain_id = static_cast<int>(r.integer("domain_id", s.domain_id, 0, 232));
     s.interface = r.string("interface", s.interface);
+    // An interface name or an IPv4 address (it goes into Cyclone DDS's XML configuration).
+    bool ok = s.interface.size() <= 64;
+    for (char ch : s.interface) ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_' || ch == ':');
+    if (!ok) r.fail("interface", "'" + s.interface + "' is not an interface name or an IPv4 address");
     s.topics = r.string_list("topics", s.topics, 64);
     for (const std::string& t : s.topics)
       if (t.empty() || t[0] != '/') r.fail("topics", "'" + t + "' is not a topic name (they start with /)");

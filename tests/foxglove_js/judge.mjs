@@ -54,8 +54,8 @@ check(refused.mission.steered_by === "waypoints", `teleop off, yet steered by ${
 
 const lat = (r) => `late p50 ${r.control_loop.late_p50_us} us, p99 ${r.control_loop.late_p99_us} us, max ${r.control_loop.late_max_us} us, skipped ${r.control_loop.skipped_periods}`;
 console.log(`live view: /odom ${live.counts["/odom"]} msgs at ${liveRate.toFixed(2)} Hz (recorded ${recOdom.rate_hz} Hz, ${(rateErr * 100).toFixed(2)} %), ` +
-            `camera ${live.counts["/camera/mono/image"]} at ${imgRate.toFixed(2)} Hz (recorded ${camRate} Hz); sent ${liveRep.network.foxglove.messages_sent} msgs ${liveRep.network.foxglove.bytes_sent} B`);
-console.log(`stalled client: dropped ${fx.dropped_slow_client} at the client, ${stall.network.messages_dropped} at the queue, sent ${fx.messages_sent}; control ${lat(stall)}, allocations ${stall.control_loop.allocations_after_warmup}`);
+            `camera ${live.counts["/camera/mono/image"]} at ${imgRate.toFixed(2)} Hz (recorded ${camRate} Hz); sent ${liveRep.network.foxglove.messages_queued} msgs ${liveRep.network.foxglove.bytes_queued} B`);
+console.log(`stalled client: dropped ${fx.dropped_slow_client} at the client, ${stall.network.messages_dropped} at the queue, queued ${fx.messages_queued}; control ${lat(stall)}, allocations ${stall.control_loop.allocations_after_warmup}`);
 console.log(`no client:      control ${lat(alone)}, allocations ${alone.control_loop.allocations_after_warmup}`);
 console.log(`teleop: ${tele.network.foxglove.teleop_commands} commands, drove ${tele.distance_travelled_m} m, steering timeouts ${tele.mission.steering_timeouts}; refused when off: ${refused.network.foxglove.teleop_rejected} rejected`);
 if (bad.length) { console.error("FAILED:\n  " + bad.join("\n  ")); process.exit(1); }

@@ -89,6 +89,11 @@ void FoxgloveServer::advertise_new_channels() {
 }
 
 void FoxgloveServer::on_open(ClientId c) {
+  if (clients_.size() >= kMaxClients) {
+    clients_refused_.fetch_add(1, std::memory_order_relaxed);
+    transport_.close(c, "too many clients");
+    return;
+  }
   clients_[c] = Client{};
   clients_total_.fetch_add(1, std::memory_order_relaxed);
   if (clients_.size() > clients_max_.load(std::memory_order_relaxed)) clients_max_.store(clients_.size(), std::memory_order_relaxed);
@@ -110,6 +115,8 @@ void FoxgloveServer::on_close(ClientId c) {
 
 void FoxgloveServer::status(ClientId c, int level, const std::string& message) {
   if (level >= 2) protocol_errors_.fetch_add(1, std::memory_order_relaxed);
+  // A client that does not read its replies gets none: its requests cannot grow its backlog.
+  if (transport_.buffered_bytes(c) > kSlowClientBytes) return;
   transport_.send_text(c, nlohmann::json{{"op", "status"}, {"level", level}, {"message", message}}.dump());
 }
 
@@ -130,21 +137,23 @@ void FoxgloveServer::on_text(ClientId c, const std::string& text) {
   const std::string op = j["op"];
   try {
     if (op == "subscribe") {
+      // One reply per request however many entries are wrong (the first one named).
+      std::size_t bad = 0;
+      std::string first;
       for (const auto& s : j.at("subscriptions")) {
         const std::uint32_t sub = s.at("id").get<std::uint32_t>();
         const std::uint32_t fid = s.at("channelId").get<std::uint32_t>();
-        if (fid == 0 || fid > channels_.size()) {
-          status(c, 2, "subscribe: no channel " + std::to_string(fid));
-          continue;
-        }
         const auto ch = static_cast<std::uint16_t>(fid - 1);
-        if (cl.subscriptions.count(sub) || cl.by_channel.count(ch)) {
-          status(c, 2, "subscribe: subscription " + std::to_string(sub) + " or channel " + std::to_string(fid) + " already in use");
-          continue;
+        if (fid == 0 || fid > channels_.size()) {
+          if (bad++ == 0) first = "no channel " + std::to_string(fid);
+        } else if (cl.subscriptions.count(sub) || cl.by_channel.count(ch)) {
+          if (bad++ == 0) first = "subscription " + std::to_string(sub) + " or channel " + std::to_string(fid) + " already in use";
+        } else {
+          cl.subscriptions[sub] = ch;
+          cl.by_channel[ch] = sub;
         }
-        cl.subscriptions[sub] = ch;
-        cl.by_channel[ch] = sub;
       }
+      if (bad) status(c, 2, "subscribe: " + first + (bad > 1 ? " (and " + std::to_string(bad - 1) + " more entries refused)" : ""));
       update_wanted();
     } else if (op == "unsubscribe") {
       for (const auto& s : j.at("subscriptionIds")) {
@@ -178,7 +187,12 @@ void FoxgloveServer::on_binary(ClientId c, const std::uint8_t* data, std::size_t
   auto it = clients_.find(c);
   if (it == clients_.end()) return;
   if (size < 5 || data[0] != kClientOpMessageData) return status(c, 2, "unknown binary message");
-  teleop_message(it->second, c, data, size);
+  try {
+    teleop_message(it->second, c, data, size);
+  } catch (const std::exception& e) {
+    teleop_rejected_.fetch_add(1, std::memory_order_relaxed);
+    status(c, 2, std::string("/cmd_vel: ") + e.what());
+  }
 }
 
 void FoxgloveServer::teleop_message(Client& cl, ClientId c, const std::uint8_t* data, std::size_t size) {
@@ -201,11 +215,17 @@ void FoxgloveServer::teleop_message(Client& cl, ClientId c, const std::uint8_t* 
     std::memcpy(&v, p + 4, 8);
     std::memcpy(&w, p + 4 + 40, 8);
   } else {
+    // Every field checked for its type: a client's JSON is never trusted to have the shape.
     const nlohmann::json j = nlohmann::json::parse(p, p + n, nullptr, false);
-    if (j.is_object() && j.contains("linear") && j.contains("angular")) {
-      v = j["linear"].value("x", NAN);
-      w = j["angular"].value("z", NAN);
-    }
+    const auto number_at = [&](const char* outer, const char* inner) {
+      if (!j.is_object()) return static_cast<double>(NAN);
+      const auto o = j.find(outer);
+      if (o == j.end() || !o->is_object()) return static_cast<double>(NAN);
+      const auto i = o->find(inner);
+      return i != o->end() && i->is_number() ? i->get<double>() : static_cast<double>(NAN);
+    };
+    v = number_at("linear", "x");
+    w = number_at("angular", "z");
   }
   if (!std::isfinite(v) || !std::isfinite(w)) {
     teleop_rejected_.fetch_add(1, std::memory_order_relaxed);
@@ -258,12 +278,27 @@ void FoxgloveServer::on_tick() {
     deliver(m);
     consumer_.ring().pop();
   }
-  if (latest_ns_ != sent_time_ns_ && !clients_.empty()) {
-    std::uint8_t t[9];
-    t[0] = kOpTime;
-    put_le<std::uint64_t>(t + 1, latest_ns_);
-    for (auto& [id, cl] : clients_) transport_.send_binary(id, t, sizeof t);
-    sent_time_ns_ = latest_ns_;
+  const bool new_time = latest_ns_ != sent_time_ns_;
+  std::uint8_t t[9];
+  t[0] = kOpTime;
+  put_le<std::uint64_t>(t + 1, latest_ns_);
+  sent_time_ns_ = latest_ns_;
+  const std::uint64_t now = now_ns();
+  std::vector<ClientId> too_slow;
+  for (auto& [id, cl] : clients_) {
+    if (transport_.buffered_bytes(id) <= kSlowClientBytes) {
+      cl.behind_since_ns = 0;
+      if (new_time) transport_.send_binary(id, t, sizeof t);
+      continue;
+    }
+    // Behind: it gets nothing more (every frame queued for it would be memory), and once it
+    // has stayed behind for kSlowClientTimeoutNs it is closed.
+    if (cl.behind_since_ns == 0) cl.behind_since_ns = now;
+    else if (now - cl.behind_since_ns > kSlowClientTimeoutNs) too_slow.push_back(id);
+  }
+  for (ClientId id : too_slow) {
+    clients_closed_slow_.fetch_add(1, std::memory_order_relaxed);
+    transport_.close(id, "too far behind: not reading");
   }
 }
 
@@ -277,9 +312,12 @@ void FoxgloveServer::write_report(app::JsonWriter& j) const {
   j.value("teleop", teleop_ != nullptr);
   j.value("clients_total", clients_total_.load());
   j.value("clients_max", clients_max_.load());
-  j.value("messages_sent", messages_sent_.load());
-  j.value("bytes_sent", bytes_sent_.load());
+  // Handed to the socket layer; what a client never read is still counted here.
+  j.value("messages_queued", messages_sent_.load());
+  j.value("bytes_queued", bytes_sent_.load());
   j.value("dropped_slow_client", dropped_slow_client_.load());
+  j.value("clients_closed_slow", clients_closed_slow_.load());
+  j.value("clients_refused", clients_refused_.load());
   j.value("dropped_queue_full", consumer_.ring().refused());
   j.value("thinned_images", thinned_images_.load());
   j.value("teleop_commands", teleop_commands_.load());

@@ -30,6 +30,10 @@ class FoxgloveServer final : public LiveServer {
 
   // A client further behind than this (bytes queued to its socket) loses messages.
   static constexpr std::size_t kSlowClientBytes = 4u << 20;
+  // ... and one that stays that far behind this long is closed.
+  static constexpr std::uint64_t kSlowClientTimeoutNs = 10'000'000'000ull;
+  // Clients served at once; more are closed on arrival (each may hold kSlowClientBytes).
+  static constexpr std::size_t kMaxClients = 16;
 
  private:
   struct Client {
@@ -38,6 +42,7 @@ class FoxgloveServer final : public LiveServer {
     std::map<std::uint16_t, std::uint64_t> last_image_ns;   // thinning of camera channels
     std::map<std::uint32_t, std::string> published;          // client channel id -> encoding (cdr|json)
     std::uint64_t dropped = 0;
+    std::uint64_t behind_since_ns = 0;  // monotonic; 0: keeping up
   };
 
   // Server thread only.
@@ -71,7 +76,7 @@ class FoxgloveServer final : public LiveServer {
 
   std::atomic<std::uint64_t> clients_total_{0}, clients_max_{0}, messages_sent_{0}, bytes_sent_{0};
   std::atomic<std::uint64_t> dropped_slow_client_{0}, thinned_images_{0}, teleop_commands_{0}, teleop_rejected_{0};
-  std::atomic<std::uint64_t> protocol_errors_{0};
+  std::atomic<std::uint64_t> protocol_errors_{0}, clients_closed_slow_{0}, clients_refused_{0};
 };
 
 }  // namespace robot::bridge

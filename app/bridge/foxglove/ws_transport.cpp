@@ -84,10 +84,17 @@ WsTransport::WsTransport(WsHandlers handlers, std::string subprotocol, unsigned 
     auto it = i.ids.find(hdl);
     if (it == i.ids.end()) return;
     const std::string& p = msg->get_payload();
-    if (msg->get_opcode() == websocketpp::frame::opcode::text) {
-      if (i.h.on_text) i.h.on_text(it->second, p);
-    } else if (i.h.on_binary) {
-      i.h.on_binary(it->second, reinterpret_cast<const std::uint8_t*>(p.data()), p.size());
+    // A handler that throws on a client's message costs that client its connection, never the
+    // server thread (an exception out of run() would end robotd).
+    try {
+      if (msg->get_opcode() == websocketpp::frame::opcode::text) {
+        if (i.h.on_text) i.h.on_text(it->second, p);
+      } else if (i.h.on_binary) {
+        i.h.on_binary(it->second, reinterpret_cast<const std::uint8_t*>(p.data()), p.size());
+      }
+    } catch (const std::exception&) {
+      websocketpp::lib::error_code ec;
+      i.server.close(hdl, websocketpp::close::status::internal_endpoint_error, "bad message", ec);
     }
   });
 }
@@ -122,7 +129,8 @@ void WsTransport::stop() {
     websocketpp::lib::error_code ec;
     i.server.stop_listening(ec);
     for (auto& [id, hdl] : i.clients) i.server.close(hdl, websocketpp::close::status::going_away, "robotd stops", ec);
-    i.server.stop();
+    // Let the close frames go out before the loop ends (a client then sees 1001, not a bare EOF).
+    i.server.set_timer(200, [this](const websocketpp::lib::error_code&) { impl_->server.stop(); });
   });
 }
 
