@@ -3,6 +3,7 @@
 // threads of its own, never real-time ones; start() after the recorder declared its channels,
 // stop() before the bus goes away. A teleoperation command it receives goes to a TeleopSink,
 // which robotd puts behind the steering timeout and the safety supervisor.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,8 +17,10 @@ namespace robot::bridge {
 class TeleopSink {
  public:
   virtual ~TeleopSink() = default;
-  // Any non-real-time thread; the command is stamped on arrival.
-  virtual void command(double linear_mps, double angular_radps) noexcept = 0;
+  // Any non-real-time thread; the command is stamped on arrival. `source` tells operators apart
+  // (a Foxglove client, the DDS link): the first one steers until it falls silent, and the
+  // others are refused meanwhile. Returns whether the command was taken.
+  virtual bool command(double linear_mps, double angular_radps, std::uint64_t source = 0) noexcept = 0;
 };
 
 class LiveServer {

@@ -108,7 +108,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
   build_pipelines();
   if (cfg_.network.teleop()) {
     teleop_ = std::make_unique<TeleopInput>();
-    const std::string owner = teleop_->claim(steering_, driver_clock);
+    const std::string owner = teleop_->claim(steering_, driver_clock, hal::from_seconds(cfg_.steering_timeout_s));
     if (!owner.empty())
       throw ConfigError(cfg_.source_file, 0, 0, "network", "teleoperation (network.foxglove.teleop / network.ros2.cmd_vel) and the " +
                                                                owner + " pipeline both want to steer the robot: switch one off");

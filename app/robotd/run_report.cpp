@@ -135,7 +135,15 @@ void network_section(JsonWriter& j, const RobotSystem& sys) {
   j.begin_object("network");
   j.value("messages_offered", bus->offered());
   j.value("messages_dropped", bus->dropped());  // a server's queue was full: it fell behind
-  if (const TeleopInput* t = sys.teleop()) j.value("teleop_commands", t->received()); else j.null("teleop_commands");
+  if (const TeleopInput* t = sys.teleop()) {
+    j.value("teleop_commands", t->received());
+    j.value("teleop_refused_other_operator", t->refused());
+    j.value("teleop_operator_changes", t->operators());
+  } else {
+    j.null("teleop_commands");
+    j.null("teleop_refused_other_operator");
+    j.null("teleop_operator_changes");
+  }
   for (const auto& s : sys.live_servers()) {
     j.begin_object(s->name());
     s->write_report(j);

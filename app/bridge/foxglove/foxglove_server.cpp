@@ -231,8 +231,12 @@ void FoxgloveServer::teleop_message(Client& cl, ClientId c, const std::uint8_t* 
     teleop_rejected_.fetch_add(1, std::memory_order_relaxed);
     return status(c, 2, "/cmd_vel: linear.x and angular.z must be finite numbers");
   }
+  // Each client is an operator of its own (source 0 is the DDS link's).
+  if (!teleop_->command(v, w, 1 + c)) {
+    teleop_rejected_.fetch_add(1, std::memory_order_relaxed);
+    return status(c, 1, "/cmd_vel: another operator is steering the robot");
+  }
   teleop_commands_.fetch_add(1, std::memory_order_relaxed);
-  teleop_->command(v, w);
 }
 
 void FoxgloveServer::deliver(const RingMessage& m) {

@@ -230,8 +230,10 @@ void Ros2Server::take_cmd_vel() noexcept {
   }
   // The newest command of this pass is the one that counts (keep-last semantics).
   if (have) {
-    teleop_->command(linear, angular);
-    cmd_applied_.fetch_add(1, std::memory_order_relaxed);
+    // Source 0: the DDS link (its publishers are not told apart); refused while a Foxglove
+    // operator steers.
+    if (teleop_->command(linear, angular, 0)) cmd_applied_.fetch_add(1, std::memory_order_relaxed);
+    else cmd_refused_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 
@@ -303,6 +305,7 @@ void Ros2Server::write_report(app::JsonWriter& j) const {
   j.value("matched_writers", static_cast<std::uint64_t>(cmd_matched_total_));
   j.value("received", cmd_received_.load());
   j.value("applied", cmd_applied_.load());
+  j.value("refused_other_operator", cmd_refused_.load());
   j.value("malformed", cmd_malformed_.load());
   j.end_object();
 }

@@ -68,7 +68,7 @@ class Ros2Server final : public LiveServer {
   dds_entity_t cmd_reader_ = 0;
   dds_entity_t waitset_ = 0;
   std::string config_source_;
-  std::atomic<std::uint64_t> cmd_received_{0}, cmd_applied_{0}, cmd_malformed_{0};
+  std::atomic<std::uint64_t> cmd_received_{0}, cmd_applied_{0}, cmd_malformed_{0}, cmd_refused_{0};
   std::uint32_t cmd_matched_total_ = 0;
 
   std::atomic<bool> stopping_{false};

@@ -50,10 +50,11 @@ TEST(Ros2Mapping, LoopbackConfigurationDiscoversByUnicast) {
 
 class CountingTeleop final : public TeleopSink {
  public:
-  void command(double v, double w) noexcept override {
+  bool command(double v, double w, std::uint64_t) noexcept override {
     linear.store(v);
     angular.store(w);
     count.fetch_add(1);
+    return true;
   }
   std::atomic<double> linear{0}, angular{0};
   std::atomic<int> count{0};
