@@ -37,6 +37,9 @@ target_compile_definitions(robotd PRIVATE ROBOT_VERSION="${PROJECT_VERSION}" ROB
 robot_static_runtime(robotd)
 add_subdirectory(camera_plugins)
 add_dependencies(robotd robot_fake_mesasr)  # the SR3000's HIL twin (lib/fake_mesasr/libmesasr.so)
+if(TARGET robotd_ros2)
+  add_dependencies(robotd robotd_ros2)  # the ROS 2 link, loaded when switched on (app/bridge/ros2/ros2_plugin_api.hpp)
+endif()
 
 add_subdirectory(replay)
 add_subdirectory(robot)

@@ -6,5 +6,5 @@ robot_tsan_test(bridge_tsan_test
   DEPS Threads::Threads)
 # The ROS 2 link in one process (names, QoS, bytes unchanged, cmd_vel gate), where Cyclone DDS is built in.
 if(ROBOT_WITH_CYCLONEDDS)
-  robot_test(bridge_ros2_test SOURCES ros2_server_test.cpp DEPS robot::bridge PkgConfig::ROBOT_WITH_CYCLONEDDS_PC)
+  robot_test(bridge_ros2_test SOURCES ros2_server_test.cpp DEPS robot::bridge_ros2 PkgConfig::ROBOT_WITH_CYCLONEDDS_PC)
 endif()
