@@ -135,8 +135,8 @@ TEST(RobotdReplay, PersonFollowingOnARecordedStereoHeadEqualsTheLiveRun) {
 }
 
 namespace {
-// map.yaml with each true_pose (the simulator's ground truth, not an estimate) replaced by a
-// placeholder, and the largest difference between the two files' true poses.
+// map.yaml with each true_pose (the simulator's ground truth, not an estimate) written as
+// "<truth>", its numbers appended to `poses` (compared within a tolerance by the caller).
 std::string without_true_poses(const std::string& yaml, std::vector<double>& poses) {
   std::istringstream in(yaml);
   std::string line, out;
