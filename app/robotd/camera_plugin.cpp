@@ -42,30 +42,31 @@ std::string robotd_library_dir(const std::string& sub) {
   return dir + "/../lib/" + sub;
 }
 
-std::unique_ptr<hal::CameraDevice> make_plugin_camera(const std::string& plugin, const std::string& driver, const void* params,
-                                                      const hal::Clock& clock, std::string& why) {
+namespace {
+// Loads `plugin`, finds its entry point `symbol` and makes the device through it.
+template <typename Device, typename MakeFn>
+std::unique_ptr<Device> make_through_plugin(const std::string& plugin, const char* symbol, const std::string& driver,
+                                            const void* params, const hal::Clock& clock, std::string& why) {
   std::string path;
   void* h = open_plugin(plugin, path, why);
   if (!h) return nullptr;
-  auto make = find_entry<MakeCameraFn>(h, kMakeCameraSymbol, path, why);
+  auto make = find_entry<MakeFn>(h, symbol, path, why);
   if (!make) return nullptr;
   char msg[512] = "";
-  hal::CameraDevice* dev = make(driver.c_str(), params, &clock, msg, sizeof msg);
+  Device* dev = make(driver.c_str(), params, &clock, msg, sizeof msg);
   if (!dev) why = path + ": " + msg;
-  return std::unique_ptr<hal::CameraDevice>(dev);
+  return std::unique_ptr<Device>(dev);
+}
+}  // namespace
+
+std::unique_ptr<hal::CameraDevice> make_plugin_camera(const std::string& plugin, const std::string& driver, const void* params,
+                                                      const hal::Clock& clock, std::string& why) {
+  return make_through_plugin<hal::CameraDevice, MakeCameraFn>(plugin, kMakeCameraSymbol, driver, params, clock, why);
 }
 
 std::unique_ptr<hal::StereoCameraDevice> make_plugin_stereo_camera(const std::string& plugin, const std::string& driver,
                                                                    const void* params, const hal::Clock& clock, std::string& why) {
-  std::string path;
-  void* h = open_plugin(plugin, path, why);
-  if (!h) return nullptr;
-  auto make = find_entry<MakeStereoCameraFn>(h, kMakeStereoCameraSymbol, path, why);
-  if (!make) return nullptr;
-  char msg[512] = "";
-  hal::StereoCameraDevice* dev = make(driver.c_str(), params, &clock, msg, sizeof msg);
-  if (!dev) why = path + ": " + msg;
-  return std::unique_ptr<hal::StereoCameraDevice>(dev);
+  return make_through_plugin<hal::StereoCameraDevice, MakeStereoCameraFn>(plugin, kMakeStereoCameraSymbol, driver, params, clock, why);
 }
 
 }  // namespace robot::app
