@@ -17,6 +17,7 @@ robot_library(robotd_core
           robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.cpp
           robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.cpp
           robotd/pipelines/teach_repeat/teach_repeat_loop.cpp robotd/pipelines/teach_repeat/teach_repeat_pipeline.cpp
+          robotd/pipelines/teach_repeat/teach_driver.cpp
           robotd/pipelines/person_following/person_following_loop.cpp robotd/pipelines/person_following/person_following_pipeline.cpp
           robotd/pipelines/person_following/follow_report.cpp
           robotd/pipelines/arm_tracking/arm_tracking_loop.cpp robotd/pipelines/arm_tracking/arm_tracking_pipeline.cpp

@@ -105,7 +105,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
     imu_runner_ = std::make_unique<runtime::LoopRunner>(*imu_loop_, loop_config("imu", imu, true));
     housekeeping_->watch(*imu_runner_);
   }
-  build_pipelines();
+  build_pipelines(has_truth && simulated);
   if (cfg_.network.teleop()) {
     teleop_ = std::make_unique<TeleopInput>();
     const std::string owner = teleop_->claim(steering_, driver_clock, hal::from_seconds(cfg_.steering_timeout_s));
@@ -131,9 +131,10 @@ void RobotSystem::stop_live_servers() {
   for (auto& s : live_servers_) s->stop();
 }
 
-void RobotSystem::build_pipelines() {
+void RobotSystem::build_pipelines(bool simulated_truth) {
   DeviceReaders readers;
-  const PipelineContext ctx{cfg_, device_set_, imu_loop_.get(), *base_io_, steering_, obstacles_, readers};
+  const PipelineContext ctx{cfg_, device_set_, imu_loop_.get(), *base_io_, steering_, obstacles_, readers,
+                            simulated_truth ? world_.get() : nullptr};
   for (const PipelineEntry& e : pipeline_registry()) {
     if (!e.wanted(cfg_, device_set_)) {
       pipelines_.push_back(nullptr);

@@ -153,7 +153,7 @@ class RobotSystem {
   std::unique_ptr<HilTwinLoop> hil_loop_;
   std::unique_ptr<runtime::LoopRunner> imu_runner_;
   std::unique_ptr<runtime::LoopRunner> hil_runner_;
-  void build_pipelines();
+  void build_pipelines(bool simulated_truth);
   std::unique_ptr<ImuQueue> imu_record_q_;
   std::vector<std::unique_ptr<Pipeline>> pipelines_;
   std::unique_ptr<runtime::LoopRunner> physics_runner_;

@@ -34,6 +34,10 @@ struct PipelineContext {
   // A pipeline that sees obstacles ahead feeds the safety supervisor's obstacle stop through it.
   ClaimedMailbox<control::ObstacleAhead>& obstacles;
   DeviceReaders& readers;  // claim each camera the pipeline reads
+  // The simulator when it moves the robot (null on a robot, in a replay, with drives in another
+  // process): a simulated stand-in for a person (the teacher of a teach run) may subscribe to its
+  // ground truth at start-up.
+  sim::SimWorld* sim_world = nullptr;
 };
 
 // Claims `device` for `pipeline`; throws the configuration error naming both pipelines if taken.

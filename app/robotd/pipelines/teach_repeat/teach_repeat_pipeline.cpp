@@ -47,6 +47,16 @@ TeachRepeatPipeline::TeachRepeatPipeline(const PipelineContext& ctx) {
   if (teach_) {
     teach_loop_ = std::make_unique<TeachLoop>(*fwd.device, cam, status_);
     runner_ = std::make_unique<runtime::LoopRunner>(*teach_loop_, pipeline_loop_config(ctx.cfg, "teach_repeat", 2.0 * fwd.rate_hz, false));
+    if (ctx.sim_world && !ctx.cfg.waypoints.empty()) {
+      // Simulation: the teacher drives the scenario's route by sight (teach_driver.hpp).
+      hal::Mailbox<SteeringCommand>* steering = ctx.steering.claim("teach_repeat");
+      if (!steering)
+        throw ConfigError(dir_, 0, 0, flag, "another pipeline (" + ctx.steering.owner() + ") already steers the robot");
+      const double rate_hz = ctx.cfg.control_loop.rate_hz;
+      driver_ = std::make_unique<TeachDriver>(ctx.sim_world->add_truth_subscriber(), *steering, ctx.cfg.waypoints, ctx.cfg.mission,
+                                              ctx.cfg.gains, ctx.cfg.limits, rate_hz);
+      driver_runner_ = std::make_unique<runtime::LoopRunner>(*driver_, pipeline_loop_config(ctx.cfg, "teach_driver", rate_hz, false));
+    }
     return;
   }
   const std::string err = read_map_directory(dir_, map_);
@@ -141,6 +151,7 @@ void TeachRepeatPipeline::teach_report(JsonWriter& j, const ReportView& view) co
   for (std::size_t i = 1; i < map.true_path.size(); ++i) path_m += (map.true_path[i] - map.true_path[i - 1]).norm();
   j.begin_object("teach");
   j.value("map_dir", dir_);
+  j.value("driven_by", driver_ ? "simulated_teacher_on_true_pose" : "waypoint_mission");
   j.value("map_written", map_error_.empty());
   if (!map_error_.empty()) j.value("map_error", map_error_);
   j.value("frames", last_.frames);

@@ -1,6 +1,7 @@
 #pragma once
 // robotd's visual teach and repeat (robotd --teach DIR / --repeat DIR): the forward camera's
-// frame-driven loop (teach_repeat_loop.hpp). Teach writes the map directory when the run ends
+// frame-driven loop (teach_repeat_loop.hpp). In simulation a teacher drives the teach run
+// (teach_driver.hpp). Teach writes the map directory when the run ends
 // (with, in simulation, the teach run's true path for evaluating later repeats); repeat claims the
 // steering and drives the route from the map alone. Report sections `teach` and `repeat`:
 // key images, tracked points, current node, and in simulation the lateral error of the true path
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "app/robotd/pipelines/pipeline.hpp"
+#include "app/robotd/pipelines/teach_repeat/teach_driver.hpp"
 #include "app/robotd/pipelines/teach_repeat/teach_repeat_loop.hpp"
 
 namespace robot::app {
@@ -21,8 +23,11 @@ class TeachRepeatPipeline final : public Pipeline {
  public:
   explicit TeachRepeatPipeline(const PipelineContext& ctx);
   ~TeachRepeatPipeline() override;
-  std::vector<runtime::LoopRunner*> runners() override { return {runner_.get()}; }
-  std::vector<runtime::LoopRunner*> watched() override { return {runner_.get()}; }
+  std::vector<runtime::LoopRunner*> runners() override {
+    if (driver_runner_) return {runner_.get(), driver_runner_.get()};
+    return {runner_.get()};
+  }
+  std::vector<runtime::LoopRunner*> watched() override { return runners(); }
   std::string attach_recording(PipelineRecording& rec) override;
   void report(JsonWriter& j, const ReportView& view) const override;
 
@@ -42,6 +47,8 @@ class TeachRepeatPipeline final : public Pipeline {
   std::unique_ptr<TeachLoop> teach_loop_;
   std::unique_ptr<RepeatLoop> repeat_loop_;
   std::unique_ptr<runtime::LoopRunner> runner_;
+  std::unique_ptr<TeachDriver> driver_;  // simulation: the teacher (teach_driver.hpp)
+  std::unique_ptr<runtime::LoopRunner> driver_runner_;
   mutable bool map_written_ = false;
   mutable std::string map_error_;
   mutable std::uint64_t written_bytes_ = 0;
