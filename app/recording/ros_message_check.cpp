@@ -2,6 +2,7 @@
 // CDR's end padding (under 4 bytes), so a corrupt length or a cut message is told apart from a good one.
 #include "app/recording/cdr.hpp"
 #include "app/recording/ros_messages.hpp"
+#include "app/recording/safety_inputs_message.hpp"
 
 namespace robot::recording {
 
@@ -96,6 +97,12 @@ MessageCheck check_message(const std::string& schema, const std::string& encodin
     RunInfo info;
     const bool ok = decode_run_info(d, n, t, info);
     if (ok && stamp) *stamp = t;
+    return result(ok);
+  }
+  if (schema == kSafetyInputsSchema.name) {
+    SafetyInputsReading reading;
+    const bool ok = decode_safety_inputs(d, n, reading);
+    if (ok && stamp) *stamp = reading.stamp_ns;
     return result(ok);
   }
   return MessageCheck::Unknown;

@@ -3,18 +3,10 @@
 #include <cmath>
 
 #include "app/recording/cdr.hpp"
+#include "app/recording/ros_schema_text.hpp"
 
 namespace robot::recording {
 
-#define ROBOT_SEP "================================================================================\n"
-
-#define ROBOT_HEADER_DEPS                                   \
-  ROBOT_SEP "MSG: std_msgs/Header\n"                        \
-            "builtin_interfaces/Time stamp\n"               \
-            "string frame_id\n" ROBOT_SEP                   \
-            "MSG: builtin_interfaces/Time\n"                \
-            "int32 sec\n"                                   \
-            "uint32 nanosec\n"
 #define ROBOT_POSE_DEPS                                     \
   ROBOT_SEP "MSG: geometry_msgs/Pose\n"                     \
             "Point position\n"                              \
@@ -261,6 +253,20 @@ bool decode_odometry_pose(const std::uint8_t* data, std::size_t n, std::int64_t&
   if (!r.stamp(stamp_ns) || !r.str(frame) || !r.str(child)) return false;
   for (double& v : p.position) r.get(v);
   for (double& v : p.orientation_xyzw) r.get(v);
+  return r.ok();
+}
+
+bool decode_odometry(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& p, double twist_linear[3],
+                     double twist_angular[3]) {
+  CdrReader r(data, n);
+  std::string frame, child;
+  if (!r.stamp(stamp_ns) || !r.str(frame) || !r.str(child)) return false;
+  for (double& v : p.position) r.get(v);
+  for (double& v : p.orientation_xyzw) r.get(v);
+  double skip = 0;
+  for (int i = 0; i < 36; ++i) r.get(skip);  // the pose covariance
+  for (int i = 0; i < 3; ++i) r.get(twist_linear[i]);
+  for (int i = 0; i < 3; ++i) r.get(twist_angular[i]);
   return r.ok();
 }
 

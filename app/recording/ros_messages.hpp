@@ -71,6 +71,9 @@ bool decode_joint_state(const std::uint8_t* data, std::size_t n, std::int64_t& s
                         std::vector<double>& velocity);
 bool decode_imu(const std::uint8_t* data, std::size_t n, hal::ImuSample& s);
 bool decode_odometry_pose(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& pose);
+// The pose and the twist (in the child frame).
+bool decode_odometry(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& pose, double twist_linear[3],
+                     double twist_angular[3]);
 bool decode_pose_stamped(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, Pose3& pose);
 bool decode_image_header(const std::uint8_t* data, std::size_t n, std::int64_t& stamp_ns, std::uint32_t& width,
                          std::uint32_t& height, std::string& encoding);

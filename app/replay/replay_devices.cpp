@@ -14,6 +14,21 @@ hal::Status ReplayImuDevice::read(hal::ImuSample& out) noexcept {
   return hal::Status::Ok;
 }
 
+hal::Status ReplayDigitalInputs::read(hal::DigitalInputs& out) noexcept {
+  if (!active()) return hal::Status::NotConfigured;
+  const hal::timestamp_ns now = clock_.now();
+  while (next_ < changes_.size() && changes_[next_].timestamp_ns <= now) {
+    ++next_;
+    counters_.increment(0);
+  }
+  // Before the first recorded reading there was none: the loop treats that as it did live (not ok).
+  if (next_ == 0) return hal::Status::NoData;
+  const RecordedInputs& r = changes_[next_ - 1];
+  out = r.inputs;
+  out.timestamp_ns = now;
+  return r.read_ok ? hal::Status::Ok : hal::Status::Fault;
+}
+
 hal::Status ReplayTofDevice::configure() noexcept {
   if (!cal_.have) return hal::Status::InvalidArgument;
   const std::size_t n = static_cast<std::size_t>(cal_.info.width) * cal_.info.height;

@@ -29,6 +29,28 @@ class ReplayImuDevice final : public hal::DeviceBase<hal::ImuDevice> {
   hal::CounterSet<1> counters_{{"samples"}};
 };
 
+// The safety inputs as the control loop read them: each read() hands out the last recorded change
+// whose time has come (the lines hold their level between changes); a recorded failed read fails
+// again. The motor-enable output goes nowhere and is counted.
+class ReplayDigitalInputs final : public hal::DeviceBase<hal::DigitalInputDevice> {
+ public:
+  ReplayDigitalInputs(const std::vector<RecordedInputs>& changes, const hal::Clock& clock) : changes_(changes), clock_(clock) {}
+  const char* name() const noexcept override { return "replay_inputs"; }
+  hal::Status configure() noexcept override { return configured(); }
+  std::span<const hal::NamedCounter> counters() const noexcept override { return counters_.all(); }
+  hal::Status read(hal::DigitalInputs& out) noexcept override;
+  hal::Status set_motor_enable(bool) noexcept override {
+    counters_.increment(1);
+    return active() ? hal::Status::Ok : hal::Status::NotConfigured;
+  }
+
+ private:
+  const std::vector<RecordedInputs>& changes_;
+  const hal::Clock& clock_;
+  std::size_t next_ = 0;  // the first change not yet in force
+  hal::CounterSet<2> counters_{{"changes", "motor_enable_writes"}};
+};
+
 class ReplayTofDevice final : public hal::DeviceBase<hal::TofDevice> {
  public:
   // modulation_hz: the camera's (not in the recording; from the robot file the run used).

@@ -7,6 +7,7 @@
 
 #include "app/recording/mcap_reader.hpp"
 #include "app/recording/ros_messages.hpp"
+#include "app/recording/safety_inputs_message.hpp"
 #include "app/recording/stamp_consistency.hpp"
 
 namespace robot::app {
@@ -45,7 +46,7 @@ std::string load_replay_log(const std::string& path, ReplayLog& log) {
   log.truncated = reader.summary().truncated;
   std::uint32_t wheel_seq = 0, imu_seq = 0;
   std::vector<double> pos, vel;
-  rec::StampConsistency wheel_times, imu_times, truth_times;
+  rec::StampConsistency wheel_times, imu_times, truth_times, inputs_times;
   err = reader.read([&](const rec::McapMessageView& m) {
     const std::string& topic = m.channel->topic;
     const std::string& schema = m.channel->schema_name;
@@ -77,13 +78,22 @@ std::string load_replay_log(const std::string& path, ReplayLog& log) {
     } else if (topic == "/ground_truth/odom" && schema == "nav_msgs/msg/Odometry") {
       std::int64_t stamp = 0;
       rec::Pose3 p;
-      if (!rec::decode_odometry_pose(m.data, m.size, stamp, p)) {
+      double lin[3] = {0, 0, 0}, ang[3] = {0, 0, 0};
+      if (!rec::decode_odometry(m.data, m.size, stamp, p, lin, ang)) {
         ++log.malformed;
         return true;
       }
       truth_times.add(stamp, m.log_time_ns);
       const double yaw = 2.0 * std::atan2(p.orientation_xyzw[2], p.orientation_xyzw[3]);
-      log.truth.push_back({stamp, p.position[0], p.position[1], std::remainder(yaw, 2 * M_PI)});
+      log.truth.push_back({stamp, p.position[0], p.position[1], std::remainder(yaw, 2 * M_PI), lin[0], ang[2]});
+    } else if (topic == "/safety/inputs" && schema == rec::kSafetyInputsSchema.name) {
+      rec::SafetyInputsReading r;
+      if (!rec::decode_safety_inputs(m.data, m.size, r)) {
+        ++log.malformed;
+        return true;
+      }
+      inputs_times.add(r.stamp_ns, m.log_time_ns);
+      log.inputs.push_back({r.stamp_ns, r.read_ok, r.inputs});
     } else if (schema == "sensor_msgs/msg/Image") {
       ++log.images;
     } else {
@@ -95,11 +105,13 @@ std::string load_replay_log(const std::string& path, ReplayLog& log) {
   err = check_stamps(path, "/wheels/joint_states", wheel_times);
   if (err.empty()) err = check_stamps(path, "/imu", imu_times);
   if (err.empty()) err = check_stamps(path, "/ground_truth/odom", truth_times);
+  if (err.empty()) err = check_stamps(path, "/safety/inputs", inputs_times);
   if (!err.empty()) return err;
   auto by_time = [](const auto& a, const auto& b) { return a.timestamp_ns < b.timestamp_ns; };
   std::stable_sort(log.wheels.begin(), log.wheels.end(), by_time);
   std::stable_sort(log.imu.begin(), log.imu.end(), by_time);
   std::stable_sort(log.truth.begin(), log.truth.end(), by_time);
+  std::stable_sort(log.inputs.begin(), log.inputs.end(), by_time);
   if (log.wheels.empty()) return path + ": no wheel readings (/wheels/joint_states) to replay";
   log.first_ns = log.wheels.front().timestamp_ns;
   log.last_ns = log.wheels.back().timestamp_ns;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "drivers/hal/digital_inputs.hpp"
 #include "drivers/hal/imu_sample.hpp"
 #include "drivers/hal/wheel_state.hpp"
 
@@ -14,6 +15,14 @@ namespace robot::app {
 struct TruthPose {
   std::int64_t timestamp_ns = 0;
   double x_m = 0, y_m = 0, yaw_rad = 0;
+  double linear_mps = 0, angular_radps = 0;  // the recorded twist (base_link)
+};
+
+// A change of the safety inputs, as the control loop read it.
+struct RecordedInputs {
+  std::int64_t timestamp_ns = 0;
+  bool read_ok = false;
+  hal::DigitalInputs inputs;
 };
 
 struct ReplayLog {
@@ -21,6 +30,7 @@ struct ReplayLog {
   std::vector<hal::WheelState> wheels;
   std::vector<hal::ImuSample> imu;
   std::vector<TruthPose> truth;  // /ground_truth/odom, if recorded
+  std::vector<RecordedInputs> inputs;  // /safety/inputs, if recorded (changes only)
   std::uint64_t images = 0, other_messages = 0, malformed = 0;
   bool truncated = false;
   std::int64_t first_ns = 0, last_ns = 0;

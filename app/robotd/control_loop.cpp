@@ -62,10 +62,11 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
 
   bool line_request = false;
   if (inputs_) {
-    hal::DigitalInputs di;
+    hal::DigitalInputs& di = inputs_read_;
     // A failed read is treated as a pressed e-stop and a switched-off enable: the input's silence
     // is not permission to drive. Nor is it a reset: edges count only between two good readings.
-    if (inputs_->read(di) == hal::Status::Ok) {
+    inputs_read_ok_ = inputs_->read(di) == hal::Status::Ok;
+    if (inputs_read_ok_) {
       if (di.estop_pressed && !estop_) {
         estop_press_ns_ = now;
         estop_speed_mps_ = odometry_.estimate().velocity.linear_mps;
@@ -156,6 +157,9 @@ void ControlLoop::step(hal::timestamp_ns now) noexcept {
   snap.enable_switch = enable_switch_;
   snap.estop_to_standstill_s = estop_to_standstill_s_;
   snap.estop_speed_mps = estop_speed_mps_;
+  snap.inputs_present = inputs_ != nullptr;
+  snap.inputs_read_ok = inputs_read_ok_;
+  snap.inputs = inputs_read_;
   snapshot_out_.publish(snap);
   if (feed_) feed_->try_push(snap);
 }

@@ -64,6 +64,8 @@ class ControlLoop final : public runtime::LoopBody {
   bool wheel_fault_ = false;
   bool estop_ = false;
   bool enable_switch_ = true, last_enable_switch_ = true, last_reset_button_ = false;
+  hal::DigitalInputs inputs_read_{};  // this cycle's reading, as the recording keeps it
+  bool inputs_read_ok_ = false;
   std::uint32_t external_seen_ = 0, external_done_ = 0, external_pending_ = 0;
   std::uint32_t fault_reset_seq_ = 0;
   bool reset_pending_ = false;

@@ -4,6 +4,7 @@
 
 #include "control/pose2d.hpp"
 #include "control/safety_supervisor.hpp"
+#include "drivers/hal/digital_inputs.hpp"
 #include "drivers/hal/imu_sample.hpp"
 #include "drivers/hal/spsc_queue.hpp"
 #include "drivers/hal/time.hpp"
@@ -47,6 +48,10 @@ struct ControlSnapshot {
   bool enable_switch = true;
   double estop_to_standstill_s = -1;  // the last e-stop press to both wheels still (encoders); -1: none
   double estop_speed_mps = 0;         // the odometry's speed at that press
+  // The safety inputs this cycle read (for the recording, which a replay feeds back to the loop).
+  bool inputs_present = false;  // the robot has safety inputs
+  bool inputs_read_ok = false;  // the read succeeded (a failure counts as a pressed e-stop)
+  hal::DigitalInputs inputs;
 };
 
 }  // namespace robot::app

@@ -59,6 +59,7 @@ RecorderLoop::RecorderLoop(PublicationSink& writer, SimSensorSuite& sensors, Whe
   wheels_ch_ = channel(writer, rec::kJointStateSchema, "/wheels/joint_states");
   odom_ = channel(writer, rec::kOdometrySchema, "/odom");
   gt_odom_ = channel(writer, rec::kOdometrySchema, "/ground_truth/odom");
+  inputs_ch_ = channel(writer, rec::kSafetyInputsSchema, "/safety/inputs");
   for (std::size_t i = 0; i < sensors.actors().people(); ++i)
     people_ch_.push_back(channel(writer, rec::kOdometrySchema, "/ground_truth/people/" + std::to_string(i)));
   for (std::size_t i = 0; i < sensors.actors().arms(); ++i) {
@@ -248,6 +249,20 @@ void RecorderLoop::record_tof() {
   record_poses(tof->truth_out(), tof_pose_);
 }
 
+void RecorderLoop::record_inputs(const ControlSnapshot& snap) {
+  if (!snap.inputs_present) return;
+  const rec::SafetyInputsReading r{snap.timestamp_ns, snap.inputs_read_ok, snap.inputs};
+  const rec::SafetyInputsReading& l = last_inputs_;
+  // Only a change: a replay holds the last reading until the next one, as the lines hold their level.
+  if (inputs_written_ && r.read_ok == l.read_ok && r.inputs.estop_pressed == l.inputs.estop_pressed &&
+      r.inputs.enable_switch == l.inputs.enable_switch && r.inputs.reset_button == l.inputs.reset_button)
+    return;
+  inputs_written_ = true;
+  last_inputs_ = r;
+  rec::encode_safety_inputs(buf_, r);
+  write(inputs_ch_, r.stamp_ns);
+}
+
 void RecorderLoop::step(hal::timestamp_ns now) noexcept {
   try {
     if (!calibration_written_) record_calibration(now);
@@ -270,6 +285,7 @@ void RecorderLoop::step(hal::timestamp_ns now) noexcept {
       rec::encode_odometry(buf_, snap.timestamp_ns, "odom", "base_link",
                            rec::planar_pose(snap.odom_pose.x_m, snap.odom_pose.y_m, snap.odom_pose.yaw_rad), lin, ang, cov);
       write(odom_, snap.timestamp_ns);
+      record_inputs(snap);
     }
     sim::GroundTruth gt;
     if (truth_.read(gt)) {

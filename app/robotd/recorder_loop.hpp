@@ -10,6 +10,7 @@
 
 #include "app/robotd/publication_sink.hpp"
 #include "app/recording/ros_messages.hpp"
+#include "app/recording/safety_inputs_message.hpp"
 #include "app/robotd/loop_messages.hpp"
 #include "app/robotd/sim_sensor_suite.hpp"
 #include "app/robotd/pipelines/pipeline.hpp"
@@ -60,6 +61,7 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   void record_tof();
   void record_calibration(hal::timestamp_ns now);
   void record_imu();
+  void record_inputs(const ControlSnapshot& snap);
 
   PublicationSink& writer_;
   SimSensorSuite& sensors_;
@@ -77,6 +79,9 @@ class RecorderLoop final : public runtime::LoopBody, public RecordingChannels, p
   std::uint16_t tof_depth_ = 0, tof_amp_ = 0, tof_pose_ = 0, imu_ = 0, wheels_ch_ = 0, odom_ = 0, gt_odom_ = 0;
   std::uint16_t tof_info_ = 0, tof_mount_ = 0, imu_mount_ = 0;
   std::uint16_t mono_info_ = 0, mono_mount_ = 0;
+  std::uint16_t inputs_ch_ = 0;
+  bool inputs_written_ = false;
+  recording::SafetyInputsReading last_inputs_;  // the last written (a change is recorded)
   bool calibration_written_ = false;
   ImuQueue* imu_source_ = nullptr;
   hal::TofPool* tof_source_ = nullptr;

@@ -34,6 +34,8 @@ class ReplayTruthLoop final : public runtime::LoopBody {
       if (gt_.timestamp_ns != 0 || next_ > 1) gt_.distance_m += std::hypot(t.x_m - gt_.pose.x_m, t.y_m - gt_.pose.y_m);
       gt_.timestamp_ns = t.timestamp_ns;
       gt_.pose = {t.x_m, t.y_m, t.yaw_rad};
+      gt_.linear_mps = t.linear_mps;
+      gt_.angular_radps = t.angular_radps;
       any = true;
     }
     if (any) {
@@ -54,6 +56,7 @@ class ReplayTruthLoop final : public runtime::LoopBody {
 ReplayProvider::ReplayProvider(const ReplayRecording& recording, const RobotConfig& cfg, const hal::Clock& clock)
     : recording_(recording), cfg_(cfg), base_(recording.log().wheels, clock) {
   if (!recording.log().imu.empty()) imu_ = std::make_unique<ReplayImuDevice>(recording.log().imu, clock);
+  if (!recording.log().inputs.empty()) inputs_ = std::make_unique<ReplayDigitalInputs>(recording.log().inputs, clock);
   if (!recording.tof_frames().empty()) tof_ = std::make_unique<ReplayTofDevice>(recording, clock, cfg.sensors.tof.modulation_hz);
   // A simulated run's cameras are the robot file's (what the live pipelines used); another run's
   // mono camera is sized by its recorded camera_info.
@@ -75,6 +78,7 @@ ReplayProvider::ReplayProvider(const ReplayRecording& recording, const RobotConf
 void ReplayProvider::fill(DeviceSet& d) {
   const bool same_robot = recording_.has_run_info() && recording_.run_info().simulated;
   d.base = &base_;
+  d.inputs = inputs_.get();
   d.imu = {};
   if (imu_) {
     d.imu.device = imu_.get();
@@ -120,7 +124,7 @@ void ReplayProvider::fill(DeviceSet& d) {
 std::string ReplayProvider::start() {
   base_.configure();
   base_.activate();
-  for (hal::Device* dev : {static_cast<hal::Device*>(imu_.get()), static_cast<hal::Device*>(tof_.get()),
+  for (hal::Device* dev : {static_cast<hal::Device*>(inputs_.get()), static_cast<hal::Device*>(imu_.get()), static_cast<hal::Device*>(tof_.get()),
                            static_cast<hal::Device*>(mono_.get()), static_cast<hal::Device*>(forward_.get()),
                            static_cast<hal::Device*>(stereo_.get())}) {
     if (!dev) continue;

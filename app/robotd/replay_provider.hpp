@@ -25,7 +25,8 @@ std::string replay_missing_channel(const ReplayRecording& recording, const Robot
 class ReplayProvider {
  public:
   ReplayProvider(const ReplayRecording& recording, const RobotConfig& cfg, const hal::Clock& clock);
-  // Puts the recorded devices into their slots (the base; the IMU, ToF, mono and forward cameras when recorded).
+  // Puts the recorded devices into their slots (the base; the safety inputs, IMU, ToF, mono, forward and
+  // stereo cameras when recorded).
   void fill(DeviceSet& devices);
   // configure + activate; empty string or what failed.
   std::string start();
@@ -41,6 +42,7 @@ class ReplayProvider {
   const RobotConfig& cfg_;
   ReplayBaseDevice base_;
   std::unique_ptr<ReplayImuDevice> imu_;
+  std::unique_ptr<ReplayDigitalInputs> inputs_;
   std::unique_ptr<ReplayTofDevice> tof_;
   std::unique_ptr<ReplayCameraDevice> mono_, forward_;
   std::unique_ptr<ReplayStereoDevice> stereo_;

@@ -134,6 +134,18 @@ TEST(RobotdReplay, PersonFollowingOnARecordedStereoHeadEqualsTheLiveRun) {
   EXPECT_EQ(section(a, "follow"), section(b, "follow"));
 }
 
+TEST(RobotdReplay, TheSafetyInputsComeBackSoAReplayedEStopLatchesAsItDidLive) {
+  // estop: the e-stop pressed for a second at 5 s; the supervisor latches the stop.
+  const LiveAndReplay r = record_and_replay("replay_estop", {"estop", "--duration", "9", "--seed", "2"});
+  ASSERT_FALSE(r.live.empty());
+  const auto live = robot::test::JsonParser::parse(r.live);
+  const auto rep = robot::test::JsonParser::parse(r.replay);
+  ASSERT_EQ(live["safety"]["estops"].num, 1) << r.live;
+  EXPECT_EQ(section(r.live, "safety"), section(r.replay, "safety"));
+  EXPECT_EQ(rep["safety"]["estops"].num, 1);
+  EXPECT_EQ(rep["safety"]["state"].str, live["safety"]["state"].str);
+}
+
 namespace {
 // map.yaml with each true_pose (the simulator's ground truth, not an estimate) written as
 // "<truth>", its numbers appended to `poses` (compared within a tolerance by the caller).

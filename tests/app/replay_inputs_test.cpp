@@ -1,0 +1,78 @@
+// The safety inputs are recorded as the control loop read them and come back on replay: each read
+// holds the last recorded change, a recorded failed read fails again, and nothing is invented
+// before the first reading.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "app/recording/ros_messages.hpp"
+#include "app/recording/safety_inputs_message.hpp"
+#include "app/replay/replay_devices.hpp"
+#include "drivers/hal/clock.hpp"
+
+namespace rec = robot::recording;
+namespace hal = robot::hal;
+using robot::app::RecordedInputs;
+using robot::app::ReplayDigitalInputs;
+
+TEST(SafetyInputsMessage, RoundTripsEveryFieldAndACutMessageIsUndecodable) {
+  rec::SafetyInputsReading r;
+  r.stamp_ns = 1'234'567'891;
+  r.read_ok = true;
+  r.inputs.sequence = 77;
+  r.inputs.device_id = 3;
+  r.inputs.estop_pressed = true;
+  r.inputs.enable_switch = false;
+  r.inputs.reset_button = true;
+  std::vector<std::uint8_t> buf;
+  rec::encode_safety_inputs(buf, r);
+  rec::SafetyInputsReading d;
+  ASSERT_TRUE(rec::decode_safety_inputs(buf.data(), buf.size(), d));
+  EXPECT_EQ(d.stamp_ns, r.stamp_ns);
+  EXPECT_TRUE(d.read_ok);
+  EXPECT_EQ(d.inputs.sequence, 77u);
+  EXPECT_EQ(d.inputs.device_id, 3u);
+  EXPECT_TRUE(d.inputs.estop_pressed);
+  EXPECT_FALSE(d.inputs.enable_switch);
+  EXPECT_TRUE(d.inputs.reset_button);
+  std::int64_t stamp = 0;
+  EXPECT_EQ(rec::check_message(rec::kSafetyInputsSchema.name, "cdr", buf.data(), buf.size(), &stamp), rec::MessageCheck::Decoded);
+  EXPECT_EQ(stamp, r.stamp_ns);
+  EXPECT_EQ(rec::check_message(rec::kSafetyInputsSchema.name, "cdr", buf.data(), buf.size() - 2), rec::MessageCheck::Undecodable);
+  std::vector<std::uint8_t> bad = buf;
+  bad[bad.size() - 3] = 7;  // a bool that is neither 0 nor 1
+  EXPECT_FALSE(rec::decode_safety_inputs(bad.data(), bad.size(), d));
+}
+
+TEST(ReplayDigitalInputs, HoldsTheLastRecordedChangeAndFailsWhereTheLiveReadFailed) {
+  const auto ms = [](int v) { return static_cast<hal::timestamp_ns>(v) * 1'000'000; };
+  std::vector<RecordedInputs> changes(3);
+  changes[0].timestamp_ns = ms(10);
+  changes[0].read_ok = true;
+  changes[1].timestamp_ns = ms(50);
+  changes[1].read_ok = true;
+  changes[1].inputs.estop_pressed = true;
+  changes[2].timestamp_ns = ms(60);
+  changes[2].read_ok = false;
+  hal::SimClock clock(ms(5));
+  ReplayDigitalInputs dev(changes, clock);
+  hal::DigitalInputs di;
+  EXPECT_EQ(dev.read(di), hal::Status::NotConfigured);
+  ASSERT_EQ(dev.configure(), hal::Status::Ok);
+  ASSERT_EQ(dev.activate(), hal::Status::Ok);
+  EXPECT_EQ(dev.read(di), hal::Status::NoData);  // before the first reading: none, not a released e-stop
+  clock.advance_to(ms(10));
+  ASSERT_EQ(dev.read(di), hal::Status::Ok);
+  EXPECT_FALSE(di.estop_pressed);
+  clock.advance_to(ms(49));
+  ASSERT_EQ(dev.read(di), hal::Status::Ok);  // held between changes
+  EXPECT_FALSE(di.estop_pressed);
+  EXPECT_EQ(di.timestamp_ns, ms(49));
+  clock.advance_to(ms(50));
+  ASSERT_EQ(dev.read(di), hal::Status::Ok);
+  EXPECT_TRUE(di.estop_pressed);
+  clock.advance_to(ms(75));
+  EXPECT_EQ(dev.read(di), hal::Status::Fault);
+  EXPECT_EQ(dev.read(di), hal::Status::Fault);
+  EXPECT_EQ(dev.set_motor_enable(false), hal::Status::Ok);
+}
