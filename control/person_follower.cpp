@@ -51,8 +51,9 @@ FollowCommand PersonFollower::step(std::int64_t now_ns, const FollowObservation&
     double v = p_.k_distance_per_s * err + p_.feed_forward * std::max(0.0, target_speed_);
     // Braking cap: the speed beyond the person's own from which the robot still stops before d_desired.
     v = std::min(v, std::max(0.0, target_speed_) + std::sqrt(2.0 * p_.braking_decel_mps2 * std::max(0.0, err)));
-    if (obs.distance_m < p_.too_close_m) v = 0;
-    v = std::max(0.0, v);  // the follower never backs up (the camera looks forward only)
+    // No clamp at zero: nearer than desired (and not walking away fast enough to open the gap by
+    // itself) the law goes negative and the robot backs off, continuously through d_desired.
+    if (obs.distance_m < p_.too_close_m) v = std::min(v, p_.k_distance_per_s * err);
     const double phi = std::abs(obs.bearing_rad) < p_.bearing_deadband_rad ? 0.0 : obs.bearing_rad;
     c.linear_mps = v;
     c.angular_radps = p_.k_bearing_per_s * phi;

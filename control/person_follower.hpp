@@ -2,13 +2,18 @@
 // The person-following law: v = k1 (d - d_desired), omega = k2 phi on the tracked person's
 // distance d and bearing phi (base frame), as published, plus a feed-forward of the person's own
 // speed along the line of sight (the published law alone lags a walker by v / k1: 1 m at 0.8 m/s
-// with k1 = 0.8), capped so that the robot could still stop at the desired distance (a person who
-// stops dead is not run up to: the robot cannot back away). The result is a wish; the unicycle controller's limits and the safety supervisor
-// shape it downstream.
+// with k1 = 0.8), capped so that the robot could still stop at the desired distance if the person
+// stopped dead. Nearer than d_desired the law backs the robot off (a person who stops short of a
+// decelerating robot, or steps towards it, is given back the distance); the reverse speed is not
+// capped here but by the unicycle controller's max_reverse_speed_mps (0 on a robot that must not
+// back up) and the safety supervisor's reverse clamp -- reversing is blind with a forward camera,
+// so it stays slow. The result is a wish; the unicycle controller's limits and the safety
+// supervisor shape it downstream.
 // It never drives towards a target it is not confident about: an observation that is missing,
-// stale or under min_confidence holds the forward speed at zero. Lost (no confident observation
-// for lost_after_s): the robot stands and turns towards the last bearing (by that bearing plus a
-// margin), then waits; after give_up_s it gives up and holds still until the person is seen again.
+// stale or under min_confidence holds the speed at zero (nor does it back away from a person it
+// does not see). Lost (no confident observation for lost_after_s): the robot stands and turns
+// towards the last bearing (by that bearing plus a margin), then waits; after give_up_s it gives
+// up and holds still until the person is seen again.
 // Pure: no allocation, no I/O, time only from the caller.
 #include <cstdint>
 
@@ -26,7 +31,7 @@ struct PersonFollowerParams {
   double lost_turn_rate_radps = 0.5;
   double lost_sweep_margin_rad = 0.3;
   double give_up_s = 10.0;
-  double too_close_m = 1.2;        // nearer: no forward speed at all
+  double too_close_m = 1.2;        // nearer: no forward speed at all (only the law's backing off)
   double bearing_deadband_rad = 0.02;
 };
 

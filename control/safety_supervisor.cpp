@@ -48,7 +48,7 @@ SafetyOutput SafetySupervisor::step(hal::timestamp_ns now, bool estop_pressed, b
   state_ = SafetyState::Ok;
   out.state = state_;
   out.enable = true;
-  out.command.linear_mps = std::clamp(cmd_.linear_mps, -limits_.max_speed_mps, limits_.max_speed_mps);
+  out.command.linear_mps = std::clamp(cmd_.linear_mps, -limits_.max_reverse_speed_mps, limits_.max_speed_mps);
   out.command.angular_radps = std::clamp(cmd_.angular_radps, -limits_.max_yaw_rate_radps, limits_.max_yaw_rate_radps);
   out.clamped = out.command.linear_mps != cmd_.linear_mps || out.command.angular_radps != cmd_.angular_radps;
   if (out.clamped) ++counters_.clamped;

@@ -12,6 +12,7 @@ namespace robot::control {
 
 struct SafetyLimits {
   double max_speed_mps = 1.0;
+  double max_reverse_speed_mps = 1.0;  // backing up is blind with a forward camera: robots set it lower
   double max_yaw_rate_radps = 2.0;
   double command_timeout_s = 0.3;
   ObstacleStopParams obstacle;

@@ -297,6 +297,7 @@ RobotConfig load_robot_config(const std::string& file) {
     // it does not shape normal motion.
     cfg.safety.max_speed_mps = m.number("safety_max_speed_mps", L.max_speed_mps * 1.1, 0.01, 10);
     cfg.safety.max_yaw_rate_radps = m.number("safety_max_yaw_rate_radps", L.max_yaw_rate_radps * 1.1, 0.01, 20);
+    cfg.safety.max_reverse_speed_mps = L.max_reverse_speed_mps * 1.1;
     m.finish();
   }
   {
@@ -401,6 +402,9 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
     ConfigMap m = root.map("limits");
     cfg.limits.max_speed_mps = m.number("max_speed_mps", cfg.limits.max_speed_mps, 0.01, 10);
     cfg.safety.max_speed_mps = std::max(cfg.safety.max_speed_mps, cfg.limits.max_speed_mps * 1.1);
+    // And let it back up (follow: the follower backs off a person who comes nearer than it wants).
+    cfg.limits.max_reverse_speed_mps = m.number("max_reverse_speed_mps", cfg.limits.max_reverse_speed_mps, 0, 10);
+    cfg.safety.max_reverse_speed_mps = std::max(cfg.safety.max_reverse_speed_mps, cfg.limits.max_reverse_speed_mps * 1.1);
     m.finish();
   }
   {

@@ -29,9 +29,39 @@ TEST(PersonFollower, PublishedProportionalLaw) {
   EXPECT_EQ(c.mode, FollowMode::Following);
   EXPECT_NEAR(c.linear_mps, p.k_distance_per_s * 0.5, 1e-12);
   EXPECT_NEAR(c.angular_radps, p.k_bearing_per_s * 0.2, 1e-12);
-  // Nearer than desired: it does not back up; nearer than too_close: no forward speed.
-  EXPECT_EQ(f.step(80 * kMs, seen(80 * kMs, 1.5, 0.0)).linear_mps, 0.0);
-  EXPECT_EQ(f.step(160 * kMs, seen(160 * kMs, 1.0, 0.0)).linear_mps, 0.0);
+  // Nearer than desired: the same law backs off (the controller's reverse limit bounds it).
+  EXPECT_NEAR(f.step(80 * kMs, seen(80 * kMs, 1.5, 0.0)).linear_mps, -p.k_distance_per_s * 0.5, 1e-12);
+  EXPECT_NEAR(f.step(160 * kMs, seen(160 * kMs, 1.0, 0.0)).linear_mps, -p.k_distance_per_s * 1.0, 1e-12);
+}
+
+TEST(PersonFollower, BacksOffAPersonWhoComesNearerAndNotOneItDoesNotSee) {
+  // A person standing 1.4 m away (the robot overshot when they stopped dead): with the robot
+  // backing at what the law asks, the range returns to the desired distance and the wish to zero.
+  PersonFollower f;
+  f.configure({});
+  double d = 1.4, v = 0;
+  for (int k = 0; k < 200; ++k) {
+    const FollowCommand c = f.step(k * 80 * kMs, seen(k * 80 * kMs, d, 0.0, 0.9, v));
+    v = c.linear_mps;
+    if (k == 0) {
+      EXPECT_LT(v, -0.3);
+    }
+    EXPECT_LE(v, 0.05);  // never towards someone already too near
+    d -= v * 0.08;       // the person stands: the range grows by what the robot backs
+  }
+  EXPECT_NEAR(d, 2.0, 0.02);
+  EXPECT_NEAR(v, 0.0, 0.02);
+  // Someone stepping towards the robot (the range closing at 0.5 m/s near the desired distance):
+  // the robot backs away instead of standing.
+  PersonFollower g;
+  g.configure({});
+  FollowCommand c;
+  d = 2.0;
+  for (int k = 0; k < 10; ++k, d -= 0.5 * 0.08) c = g.step(k * 80 * kMs, seen(k * 80 * kMs, d, 0.0));
+  EXPECT_LT(c.linear_mps, -0.2);
+  // Unsure of the person: it does not back away either.
+  c = g.step(800 * kMs, seen(800 * kMs, 1.5, 0.0, 0.3));
+  EXPECT_EQ(c.linear_mps, 0.0);
 }
 
 TEST(PersonFollower, FeedForwardOfTheWalkersSpeedRemovesTheLag) {

@@ -75,3 +75,19 @@ TEST(SafetySupervisor, IgnoresNonFiniteCommands) {
   EXPECT_DOUBLE_EQ(s.step(60 * kNsPerMs, false, false).command.linear_mps, 0.2);
   EXPECT_FALSE(s.step(120 * kNsPerMs, false, false).enable);  // the NaN did not refresh the command
 }
+
+TEST(SafetySupervisor, ClampsReverseToItsOwnLimit) {
+  SafetySupervisor s;
+  SafetyLimits l;
+  l.max_speed_mps = 1.0;
+  l.max_reverse_speed_mps = 0.33;
+  s.configure(l);
+  s.on_command({-0.9, 0.0}, 0);
+  SafetyOutput o = s.step(0, false, false);
+  EXPECT_TRUE(o.clamped);
+  EXPECT_DOUBLE_EQ(o.command.linear_mps, -0.33);
+  s.on_command({-0.2, 0.0}, 0);
+  o = s.step(0, false, false);
+  EXPECT_FALSE(o.clamped);
+  EXPECT_DOUBLE_EQ(o.command.linear_mps, -0.2);
+}

@@ -77,3 +77,18 @@ TEST(UnicycleController, NonFiniteInputsGiveAStop) {
   EXPECT_EQ(v.linear_mps, 0.0);
   EXPECT_EQ(v.angular_radps, 0.0);
 }
+
+TEST(UnicycleController, ABehavioursReverseWishIsBoundedByTheReverseLimit) {
+  UnicycleLimits l;
+  l.max_reverse_speed_mps = 0.3;
+  UnicycleController c = make(l);
+  BodyVelocity v;
+  for (int i = 0; i < 300; ++i) {
+    v = c.track({-0.8, 0.0}, 0.01);
+    ASSERT_GE(v.linear_mps, -0.3 - 1e-12);
+  }
+  EXPECT_NEAR(v.linear_mps, -0.3, 1e-12);
+  UnicycleController none = make();  // the default robot does not back up at all
+  for (int i = 0; i < 300; ++i) v = none.track({-0.8, 0.0}, 0.01);
+  EXPECT_EQ(v.linear_mps, 0.0);
+}

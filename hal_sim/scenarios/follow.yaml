@@ -14,6 +14,9 @@ estimators:
   person_following: true
 limits:
   max_speed_mps: 1.0
+  # The follower backs off a person nearer than the desired 2 m (one who stops dead in front of
+  # the decelerating robot, or steps towards it); slowly: the camera does not see behind the robot.
+  max_reverse_speed_mps: 0.3
 sensors:
   stereo: {enabled: true}
   imu: {enabled: true}

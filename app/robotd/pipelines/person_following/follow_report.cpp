@@ -110,6 +110,19 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
   j.value("healthy_frames", healthy);
   j.value("tracking_s", tracking_s);
   j.value("target_lost_s", lost_s);
+  if (in.corridor) {
+    // The corridor ranger feeding the obstacle stop: frames it ran, found nothing trustworthy on, and
+    // the nearest thing it saw ahead (forward from base_link).
+    j.begin_object("corridor");
+    j.value("frames", in.corridor->frames);
+    j.value("unhealthy_frames", in.corridor->unhealthy);
+    j.value("obstacle_frames", in.corridor->found);
+    if (in.corridor->found) j.value("nearest_m", in.corridor->nearest_m);
+    else j.null("nearest_m");
+    j.end_object();
+  } else {
+    j.null("corridor");
+  }
   if (!view.trajectory || !in.actors || in.actors->people() == 0 || view.trajectory->size() == 0) {
     j.null("distance_rms_error_m").null("min_distance_m").null("track_error_m").null("wrong_target_s").null("person_contacts");
     j.end_object();

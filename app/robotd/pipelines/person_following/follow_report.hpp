@@ -19,6 +19,7 @@ struct FollowReportInputs {
   std::uint64_t frames = 0;
   const PersonFollowingParams* params = nullptr;
   const sim::Actors* actors = nullptr;  // null on the robot
+  const PersonFollowingLoop::CorridorStats* corridor = nullptr;  // null: the ranger does not feed the obstacle stop
   double footprint_radius_m = 0.3;
   double person_radius_m = 0.22;
 };

@@ -2,6 +2,7 @@
 
 #include "app/robotd/frame_copy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace robot::app {
@@ -11,6 +12,7 @@ PersonFollowingLoop::PersonFollowingLoop(hal::StereoCameraDevice& camera, const 
                                          hal::Mailbox<SteeringCommand>& steering, double wheel_radius_m)
     : camera_(camera), p_(p), base_to_optical_(base_to_optical), wheels_(wheels), steering_(steering), wheel_radius_m_(wheel_radius_m) {
   tracker_.configure(k.width, k.height, {k.fx, k.fy, k.cx, k.cy, baseline_m}, p.tracker);
+  corridor_.configure(k.width, k.height, {k.fx, k.fy, k.cx, k.cy, baseline_m}, base_to_optical, p.corridor);
   follower_.configure(p.follower);
   log_.reserve(p.log_capacity);
 }
@@ -51,6 +53,21 @@ void PersonFollowingLoop::step(hal::timestamp_ns now) noexcept {
     rec.mode = c.mode;
     rec.linear_mps = c.linear_mps;
     rec.angular_radps = c.angular_radps;
+    if (obstacle_feed_) {
+      const moving_objects::CorridorRange cr = corridor_.range(f.left.data, f.right.data, f.left.stride_bytes);
+      control::ObstacleAhead a;
+      a.timestamp_ns = f.timestamp_ns;
+      a.healthy = cr.healthy;
+      a.found = cr.found;
+      a.clearance_m = cr.distance_m - footprint_radius_m_;
+      obstacle_feed_->publish(a);
+      rec.obstacle = cr.found;
+      rec.obstacle_m = cr.distance_m;
+      ++corridor_stats_.frames;
+      corridor_stats_.unhealthy += !cr.healthy;
+      corridor_stats_.found += cr.found;
+      if (cr.found) corridor_stats_.nearest_m = std::min(corridor_stats_.nearest_m, cr.distance_m);
+    }
     SteeringCommand cmd;
     cmd.timestamp_ns = f.timestamp_ns;
     cmd.linear_mps = c.linear_mps;

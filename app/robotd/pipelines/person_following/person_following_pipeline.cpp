@@ -30,6 +30,10 @@ PersonFollowingPipeline::PersonFollowingPipeline(const PipelineContext& ctx) {
   if (!ctx.base_io.add_wheel_feed(&wheel_q_)) throw std::runtime_error("person_following: cannot subscribe to the wheels");
   loop_ = std::make_unique<PersonFollowingLoop>(*st.device, st.left.intrinsics, st.baseline_m, st.left.base_to_optical, params_, wheel_q_,
                                                 *steering, ctx.cfg.base.wheel_radius_m);
+  // The stop for what is ahead, unless another pipeline already feeds it (scene reconstruction,
+  // registered first, sees the floor-level obstacles the corridor band leaves out).
+  if (ctx.cfg.obstacle_stop)
+    if (hal::Mailbox<control::ObstacleAhead>* feed = ctx.obstacles.claim("person_following")) loop_->set_obstacle_feed(feed, ctx.cfg.base.footprint_radius_m);
   runner_ = std::make_unique<runtime::LoopRunner>(*loop_, pipeline_loop_config(ctx.cfg, "person_following", 2.0 * st.rate_hz, false));
   if (!runs_on_hardware(ctx.cfg) && !ctx.cfg.world.people.empty()) actors_ = std::make_unique<sim::Actors>(ctx.cfg.world);
   footprint_radius_m_ = 0.5 * ctx.cfg.base.wheel_separation_m + 0.05;
@@ -71,6 +75,7 @@ void PersonFollowingPipeline::report(JsonWriter& j, const ReportView& view) cons
   in.params = &params_;
   in.actors = actors_.get();
   in.footprint_radius_m = footprint_radius_m_;
+  if (loop_->feeds_obstacle_stop()) in.corridor = &loop_->corridor_stats();
   write_follow_report(j, view, in);
 }
 

@@ -1,0 +1,96 @@
+// robotd --sim person following end to end, on the simulator's ground truth: the person who stops
+// for 5 s and turns round keeps the track (follow_stop_turn), and a person standing in the robot's
+// path is not run into (follow_blocked) -- the stereo corridor ranger feeds the safety
+// supervisor's obstacle stop; the same run with the obstacle stop switched off in the robot file
+// touches them, so the stop is what keeps them apart.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "tests/support/mini_json.hpp"
+#include "tests/support/run_process.hpp"
+
+using robot::test::Json;
+using robot::test::JsonParser;
+using robot::test::read_file;
+
+namespace {
+
+struct FollowRun {
+  robot::test::ProcessResult proc;
+  Json report;
+  bool ok = false;
+};
+
+FollowRun run_follow(const std::string& scenario, const std::string& seconds, const std::string& seed, std::vector<std::string> env = {}) {
+  const std::string dir = robot::test::make_temp_dir("follow");
+  robot::test::RunSpec spec;
+  spec.argv = {ROBOTD_BIN, "--sim", scenario, "--duration", seconds, "--seed", seed, "--report", dir, "--quiet"};
+  spec.env = std::move(env);
+  spec.timeout_s = 280;
+  FollowRun r;
+  r.proc = robot::test::run_process(spec);
+  const std::string text = read_file(dir + "/report.json");
+  if (!text.empty()) {
+    r.report = JsonParser::parse(text);
+    r.ok = true;
+  }
+  return r;
+}
+
+// A data directory whose robot file is sim.yaml with the obstacle stop switched off (the
+// scenarios still come from the source tree).
+std::string robot_without_obstacle_stop() {
+  const std::string dir = robot::test::make_temp_dir("no_obstacle_stop");
+  ::mkdir((dir + "/config").c_str(), 0755);
+  std::ifstream in(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  robot::test::write_file(dir + "/config/sim.yaml", ss.str() + "\nobstacle_stop:\n  enabled: false\n");
+  return dir;
+}
+
+}  // namespace
+
+TEST(RobotdFollow, PersonStoppingAndTurningRoundKeepsTheTrack) {
+  // The person stands still from 4.75 s to 9.75 s, turning to the side and round to face the robot,
+  // then walks on; 20 s covers the stop and the walk after it.
+  const FollowRun r = run_follow("follow_stop_turn", "20", "4");
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  ASSERT_TRUE(r.ok);
+  const Json& f = r.report["follow"];
+  std::printf("[ figures  ] stop and turn, seed 4: lost %.2f s, tracking %.2f s, track error %.3f m, distance rms %.3f m, min %.2f m\n",
+              f["target_lost_s"].num, f["tracking_s"].num, f["track_error_m"].num, f["distance_rms_error_m"].num, f["min_distance_m"].num);
+  EXPECT_LE(f["target_lost_s"].num, 0.0) << "the track was lost while the person stood or turned";
+  EXPECT_GT(f["tracking_s"].num, 17.0);
+  EXPECT_LT(f["track_error_m"].num, 0.2);
+  EXPECT_GE(f["min_distance_m"].num, 1.0);
+  EXPECT_EQ(r.report["collisions"].num, 0);
+}
+
+TEST(RobotdFollow, StopsForAPersonStandingInItsPath) {
+  // The followed person walks past someone standing still beside the line the robot drives along,
+  // reached at about 6 s; 12 s covers it.
+  const FollowRun with = run_follow("follow_blocked", "12", "4");
+  ASSERT_EQ(with.proc.exit_code, 0) << with.proc.err;
+  ASSERT_TRUE(with.ok);
+  const FollowRun without = run_follow("follow_blocked", "12", "4", {"ROBOTD_DATA_DIR=" + robot_without_obstacle_stop()});
+  ASSERT_EQ(without.proc.exit_code, 0) << without.proc.err;
+  ASSERT_TRUE(without.ok);
+  std::printf("[ figures  ] person in the way, seed 4: with the obstacle stop %g contacts (min clearance %.3f m, %g stops), "
+              "without it %g (first with %s at %.2f s, min clearance %.3f m)\n",
+              with.report["collisions"].num, with.report.at("collision.min_clearance_m").num, with.report.at("obstacle_stop.stops").num,
+              without.report["collisions"].num, without.report.at("collision.first_contact_with").str.c_str(),
+              without.report.at("collision.first_contact_s").num, without.report.at("collision.min_clearance_m").num);
+  EXPECT_EQ(with.report.at("obstacle_stop.fed_by").str, "person_following");
+  EXPECT_GE(with.report.at("obstacle_stop.stops").num, 1);
+  EXPECT_EQ(with.report["collisions"].num, 0);
+  EXPECT_GT(with.report.at("collision.min_clearance_m").num, 0.3);
+  EXPECT_EQ(without.report["obstacle_stop"].type, Json::Type::Null);
+  EXPECT_GE(without.report["collisions"].num, 1) << "the standing person was not in the robot's way: the test shows nothing";
+  EXPECT_EQ(without.report.at("collision.first_contact_with").str, "person 1");
+}
