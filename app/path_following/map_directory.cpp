@@ -130,6 +130,16 @@ std::string write_map_directory(const std::string& dir, KeyImageMap& map) {
   std::ofstream y(yp);
   y << "# Key-image map for visual teach and repeat (robot teach / robotd --teach)\n" << out.c_str() << "\n";
   if (!y) return "cannot write " + yp;
+  // A map taught again into the same directory: the earlier map's key images and point files
+  // beyond this one's count would stay behind (and count in the map's size).
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    std::size_t i = 0;
+    char tail = 0;
+    const bool key = std::sscanf(name.c_str(), "key_%zu.pn%c", &i, &tail) == 2 && tail == 'g' && i >= map.keys.size();
+    const bool seg = std::sscanf(name.c_str(), "segment_%zu.tx%c", &i, &tail) == 2 && tail == 't' && i >= map.segments.size();
+    if ((key || seg) && name == numbered(key ? "key" : "segment", i, key ? "png" : "txt")) fs::remove(e.path(), ec);
+  }
   return {};
 }
 

@@ -78,6 +78,7 @@ double median(std::vector<double> v) {
 path_following::TeachParams teach_params_for(const path_following::PinholeCamera& cam) {
   path_following::TeachParams p;
   p.solver = &path_following::estimate_relative_pose;  // OpenCV's 5-point (robotd: the 8-point)
+  p.max_key_images = 16;  // offline: no real-time loop to keep free of allocation, so little preallocated
   if (cam.width > 640) {  // a pyramid deep enough for the motion of a large image
     p.pyramid_levels = 4;
     p.tracker.levels = 4;

@@ -47,13 +47,15 @@ std::uint64_t next(std::uint64_t& s) {  // xorshift64*
 
 }  // namespace
 
-RelativePose estimate_relative_pose_8pt(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a,
-                                        std::span<const Eigen::Vector2d> b, const RelativePoseParams& p) {
-  RelativePose out;
+void estimate_relative_pose_8pt(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a, std::span<const Eigen::Vector2d> b,
+                                const RelativePoseParams& p, RelativePose& out) {
   const std::size_t n = a.size();
-  out.inlier.assign(n, 0);
-  if (n < 8 || b.size() != n) return out;
-  std::vector<Eigen::Vector2d> na(n), nb(n);
+  out.reset(n);
+  if (n < 8 || b.size() != n) return;
+  std::vector<Eigen::Vector2d>& na = out.norm_a;
+  std::vector<Eigen::Vector2d>& nb = out.norm_b;
+  na.resize(n);
+  nb.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     na[i] = cam.normalise(a[i].x(), a[i].y());
     nb[i] = cam.normalise(b[i].x(), b[i].y());
@@ -94,7 +96,7 @@ RelativePose estimate_relative_pose_8pt(const PinholeCamera& cam, std::span<cons
       }
     }
   }
-  if (best_n < 8) return out;
+  if (best_n < 8) return;
   // Re-fit on the inliers, twice (the inlier set settles).
   for (int pass = 0; pass < 2; ++pass) {
     Mat9 AtA = Mat9::Zero();
@@ -139,7 +141,6 @@ RelativePose estimate_relative_pose_8pt(const PinholeCamera& cam, std::span<cons
       }
     }
   finish_two_view(cam, a, b, p, out);
-  return out;
 }
 
 }  // namespace robot::path_following

@@ -7,14 +7,11 @@
 
 namespace robot::path_following {
 
-RelativePose estimate_relative_pose(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a,
-                                    std::span<const Eigen::Vector2d> b, const RelativePoseParams& p) {
-  RelativePose out;
+void estimate_relative_pose(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a, std::span<const Eigen::Vector2d> b,
+                            const RelativePoseParams& p, RelativePose& out) {
   const std::size_t n = a.size();
-  out.inlier.assign(n, 0);
-  out.good.assign(n, 0);
-  out.points.assign(n, Eigen::Vector3d::Zero());
-  if (n < 8 || b.size() != n) return out;
+  out.reset(n);
+  if (n < 8 || b.size() != n) return;
   std::vector<cv::Point2d> pa(n), pb(n);
   for (std::size_t i = 0; i < n; ++i) {
     pa[i] = {a[i].x(), a[i].y()};
@@ -35,12 +32,12 @@ RelativePose estimate_relative_pose(const PinholeCamera& cam, std::span<const Ei
   try {
     E = cv::findEssentialMat(pa, pb, K, K, cv::noArray(), cv::noArray(), mask, up);
   } catch (const cv::Exception&) {
-    return out;
+    return;
   }
-  if (E.rows != 3 || E.cols != 3) return out;
+  if (E.rows != 3 || E.cols != 3) return;
   cv::Mat Rcv, tcv;
   const int front = cv::recoverPose(E, pa, pb, K, Rcv, tcv, mask);
-  if (front < 5) return out;
+  if (front < 5) return;
   cv::cv2eigen(Rcv, out.R);
   cv::cv2eigen(tcv, out.t);
   out.t.normalize();
@@ -50,7 +47,6 @@ RelativePose estimate_relative_pose(const PinholeCamera& cam, std::span<const Ei
     out.inliers += out.inlier[i];
   }
   finish_two_view(cam, a, b, p, out);  // triangulation and checks shared with the 8-point solver
-  return out;
 }
 
 }  // namespace robot::path_following

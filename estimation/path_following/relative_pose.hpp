@@ -7,7 +7,7 @@
 
 namespace robot::path_following {
 
-RelativePose estimate_relative_pose(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a,
-                                    std::span<const Eigen::Vector2d> b, const RelativePoseParams& p = {});
+void estimate_relative_pose(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a, std::span<const Eigen::Vector2d> b,
+                            const RelativePoseParams& p, RelativePose& out);
 
 }  // namespace robot::path_following

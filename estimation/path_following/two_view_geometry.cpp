@@ -25,6 +25,25 @@ bool triangulate(const PinholeCamera& cam, const Eigen::Matrix3d& R, const Eigen
   return X.allFinite();
 }
 
+void RelativePose::reserve(std::size_t n) {
+  inlier.reserve(n);
+  points.reserve(n);
+  good.reserve(n);
+  norm_a.reserve(n);
+  norm_b.reserve(n);
+}
+
+void RelativePose::reset(std::size_t n) {
+  ok = false;
+  R.setIdentity();
+  t.setZero();
+  inliers = good_points = 0;
+  reprojection_rms_px = 0;
+  inlier.assign(n, 0);
+  good.assign(n, 0);
+  points.assign(n, Eigen::Vector3d::Zero());
+}
+
 void finish_two_view(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a, std::span<const Eigen::Vector2d> b,
                      const RelativePoseParams& p, RelativePose& out) {
   const std::size_t n = a.size();

@@ -32,11 +32,18 @@ struct RelativePose {
   std::vector<std::uint8_t> good;       // inlier, in front of both cameras, small error, enough parallax
   double reprojection_rms_px = 0;       // over the good points, both views
   int good_points = 0;
+  // Solver scratch (normalised coordinates), kept with the result so that a caller who reuses one
+  // RelativePose, reserved for its largest point count, solves without allocating.
+  std::vector<Eigen::Vector2d> norm_a, norm_b;
+  void reserve(std::size_t n);
+  // Back to "no pose" for n correspondences (sizes the vectors: no allocation within capacity).
+  void reset(std::size_t n);
 };
 
-// A relative-pose solver: a, b are pixel coordinates of the same points in two images.
-using RelativePoseSolver = RelativePose (*)(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a,
-                                            std::span<const Eigen::Vector2d> b, const RelativePoseParams& p);
+// A relative-pose solver: a, b are pixel coordinates of the same points in two images; the result
+// goes into `out` (reset first), whose buffers are reused.
+using RelativePoseSolver = void (*)(const PinholeCamera& cam, std::span<const Eigen::Vector2d> a,
+                                    std::span<const Eigen::Vector2d> b, const RelativePoseParams& p, RelativePose& out);
 
 // Linear (DLT) triangulation from two views, X in the first camera's frame; false if degenerate.
 bool triangulate(const PinholeCamera& cam, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, const Eigen::Vector2d& a,

@@ -1,7 +1,8 @@
 // Teach and repeat on rendered frames: a camera driven down a textured corridor builds a map
 // (with the 8-point solver robotd uses) whose chained scale agrees with the true key-image
 // positions; the repeat, 0.3 m to the side, turned and in dimmer light, is localised between the
-// key images around its true position at every frame, and its step() allocates nothing after warm-up.
+// key images around its true position at every frame; the teach step and the repeat step allocate
+// nothing (the teach's key images and segments come from storage sized in configure()).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -68,15 +69,22 @@ TEST(TeachRepeat, RepeatBesideTheTaughtPathIsLocalisedBetweenTheRightKeyImages) 
   teach.configure(cam, TeachParams{});
   const double step_m = 0.08;
   const int frames = 150;  // 12 m
+  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
+  std::uint64_t teach_allocations = 0;
   for (int i = 0; i < frames; ++i) {
     render_at(i * step_m, 0, 0, static_cast<std::uint64_t>(i), 1.0F, 0.0F);
+    const std::uint64_t before = runtime::thread_allocations();
     teach.step(img.data(), k.width, i, i * 66'666'667LL);
+    teach_allocations += runtime::thread_allocations() - before;  // key images included: they come from the pool
   }
   teach.finish();
   const KeyImageMap& map = teach.map();
-  std::printf("teach: %zu key images, %d failed segments\n", map.keys.size(), teach.stats().failed_segments);
+  std::printf("teach: %zu key images, %d failed segments, %llu allocations in step()\n", map.keys.size(), teach.stats().failed_segments,
+              static_cast<unsigned long long>(teach_allocations));
   ASSERT_GE(map.keys.size(), 4u);
   EXPECT_EQ(teach.stats().failed_segments, 0);
+  EXPECT_EQ(teach_allocations, 0u);
+  EXPECT_EQ(teach.stats().keys_beyond_capacity, 0);
   // Map units to metres from the first key pair's true distance: the chained scale must agree
   // with the true key-image positions along the whole map.
   const double unit_m = step_m * static_cast<double>(map.keys[1].frame_index - map.keys[0].frame_index) / map.keys[1].t_prev.norm();
@@ -91,7 +99,6 @@ TEST(TeachRepeat, RepeatBesideTheTaughtPathIsLocalisedBetweenTheRightKeyImages) 
   repeat.configure(map, rp);
   int localised = 0, between = 0;
   std::uint64_t allocations = 0;
-  ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
   const int repeat_frames = 135;
   for (int i = 0; i < repeat_frames; ++i) {
     const double x = i * step_m + 0.02;

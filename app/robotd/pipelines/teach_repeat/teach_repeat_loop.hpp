@@ -3,8 +3,8 @@
 // rate). Teach: every frame goes into the map builder (the mission drives the route meanwhile);
 // the map is written when the run ends. Repeat: every frame goes through the route follower, and
 // the image-based steering law's command is published to the control loop through the claimed
-// steering mailbox: no waypoints and no odometry in the steering. The repeat step allocates
-// nothing after start-up; the teach step (mapping, RANSAC) does.
+// steering mailbox: no waypoints and no odometry in the steering. Neither step allocates after
+// start-up (the teach's key images come from storage for TeachParams::max_key_images of them).
 #include <cstdint>
 
 #include "app/robotd/steering.hpp"

@@ -159,7 +159,20 @@ void TeachRepeatPipeline::teach_report(JsonWriter& j, const ReportView& view) co
   std::size_t points = 0;
   for (const auto& s : map.segments) points += s.points.size();
   j.value("segment_points", static_cast<std::uint64_t>(points));
-  j.value("failed_segments", teach_loop_->builder().stats().failed_segments);
+  const path_following::TeachStats& st = teach_loop_->builder().stats();
+  j.value("failed_segments", st.failed_segments);
+  j.value("rotation_segments", st.rotation_segments);
+  std::size_t empty = 0;
+  for (const auto& s : map.segments) empty += s.points.empty() ? 1 : 0;
+  j.value("empty_segments", static_cast<std::uint64_t>(empty));
+  j.begin_object("key_images_taken_for");
+  j.value("survival", st.keys_for_survival);
+  j.value("scale_change", st.keys_for_scale);
+  j.value("reprojection_error", st.keys_for_reprojection);
+  j.value("frame_limit", st.keys_for_frame_limit);
+  j.end_object();
+  j.value("bridged_frames", st.bridged_frames);
+  j.value("keys_beyond_capacity", st.keys_beyond_capacity);
   j.value("mean_tracked_points", last_.frames > 0 ? static_cast<double>(last_.tracked_sum) / static_cast<double>(last_.frames) : 0.0);
   j.value("map_bytes", written_bytes_);
   if (path_m > 0) {
