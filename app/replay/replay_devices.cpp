@@ -21,9 +21,11 @@ hal::Status ReplayDigitalInputs::read(hal::DigitalInputs& out) noexcept {
     ++next_;
     counters_.increment(0);
   }
-  // Before the first recorded reading there was none: the loop treats that as it did live (not ok).
-  if (next_ == 0) return hal::Status::NoData;
-  const RecordedInputs& r = changes_[next_ - 1];
+  if (changes_.empty()) return hal::Status::NoData;
+  // Before the first recorded reading (a replay's clock starts up to a second before a robot's
+  // recording does) the lines are taken at the level they were recorded with: a silence the live
+  // loop never saw must not latch an e-stop the live run did not have.
+  const RecordedInputs& r = changes_[next_ == 0 ? 0 : next_ - 1];
   out = r.inputs;
   out.timestamp_ns = now;
   return r.read_ok ? hal::Status::Ok : hal::Status::Fault;

@@ -30,8 +30,8 @@ class ReplayImuDevice final : public hal::DeviceBase<hal::ImuDevice> {
 };
 
 // The safety inputs as the control loop read them: each read() hands out the last recorded change
-// whose time has come (the lines hold their level between changes); a recorded failed read fails
-// again. The motor-enable output goes nowhere and is counted.
+// whose time has come (the lines hold their level between changes; before the first, its level);
+// a recorded failed read fails again. The motor-enable output goes nowhere and is counted.
 class ReplayDigitalInputs final : public hal::DeviceBase<hal::DigitalInputDevice> {
  public:
   ReplayDigitalInputs(const std::vector<RecordedInputs>& changes, const hal::Clock& clock) : changes_(changes), clock_(clock) {}

@@ -4,6 +4,7 @@
 // calibration channels, and what robotd said it ran (/robotd/run_info). The file stays mapped for
 // the replay's lifetime.
 #include <cstdint>
+#include <climits>
 #include <set>
 #include <string>
 #include <vector>
@@ -61,6 +62,14 @@ class ReplayRecording {
   const std::string& path() const { return log_.path; }
   // The last message's log time: where the recorded run ended.
   std::int64_t end_ns() const { return end_ns_; }
+  // Where a replay's clock starts: the first message's log time, down to a whole second. A
+  // lockstep simulation's recording starts at 0, so its replay runs on the very same instants; a
+  // robot's (or a real-time run's) is stamped on the monotonic clock, seconds since boot, which a
+  // replay from 0 would first idle through (on the wall clock with --realtime: for hours).
+  std::int64_t time_origin_ns() const {
+    const std::int64_t first = start_ns_ == INT64_MAX ? 0 : start_ns_;
+    return first - first % 1'000'000'000;
+  }
 
  private:
   recording::McapReader reader_;
@@ -75,6 +84,7 @@ class ReplayRecording {
   recording::RunInfo run_info_;
   bool have_run_info_ = false;
   std::int64_t end_ns_ = 0;
+  std::int64_t start_ns_ = INT64_MAX;
   std::set<std::string> topics_;
 };
 

@@ -178,7 +178,7 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
   robot::app::RunOptions opt;
   // Lockstep: as fast as the CPU allows, bit for bit; --realtime: at recorded speed on real threads.
   opt.mode = args.realtime ? robot::app::ExecutionMode::Realtime : robot::app::ExecutionMode::Lockstep;
-  opt.duration_s = robot::hal::to_seconds(recording.end_ns());
+  opt.duration_s = robot::hal::to_seconds(recording.end_ns() - recording.time_origin_ns());
   opt.print_status = !args.quiet;
   opt.replay = &recording;
   opt.record_path = args.record_file;  // the pipelines' outputs (and the replayed wheels, odometry, truth)

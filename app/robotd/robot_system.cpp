@@ -61,6 +61,7 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
     const hal::Clock& replay_clock = opt_.mode == ExecutionMode::Lockstep ? static_cast<const hal::Clock&>(sim_clock_) : replay_clock_;
     replay_ = std::make_unique<ReplayProvider>(*opt_.replay, cfg_, replay_clock);
     replay_->fill(device_set_);
+    if (opt_.mode == ExecutionMode::Lockstep) sim_clock_.advance_to(opt_.replay->time_origin_ns());
   }
 
   physics_ = std::make_unique<SimPhysicsLoop>(*world_);
@@ -303,10 +304,11 @@ void RobotSystem::run_realtime(const std::atomic<bool>& signal_stop, RunOutcome&
   const hal::timestamp_ns now = clock.now();
   const hal::timestamp_ns start = realtime_start_ns_ > now ? realtime_start_ns_ : now + 20 * hal::kNsPerMs;  // let every thread get ready
   if (replay_) {
-    // At recorded speed on the recording's own time base (it starts at 0, as the lockstep clock
-    // does): the devices hand out what was recorded up to now, and every loop sees that time.
-    replay_clock_.set_origin(start);
-    exec.set_time_origin(start);
+    // At recorded speed on the recording's own time base (from its time origin, as the lockstep
+    // clock): the devices hand out what was recorded up to now, and every loop sees that time.
+    const hal::timestamp_ns shift = start - opt_.replay->time_origin_ns();
+    replay_clock_.set_origin(shift);
+    exec.set_time_origin(shift);
   } else {
     sensors_->set_scenario_start(start);
   }

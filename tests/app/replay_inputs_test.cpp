@@ -1,6 +1,6 @@
 // The safety inputs are recorded as the control loop read them and come back on replay: each read
-// holds the last recorded change, a recorded failed read fails again, and nothing is invented
-// before the first reading.
+// holds the last recorded change, a recorded failed read fails again, and before the first reading
+// the lines hold its level (no e-stop the live run never had).
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -60,7 +60,11 @@ TEST(ReplayDigitalInputs, HoldsTheLastRecordedChangeAndFailsWhereTheLiveReadFail
   EXPECT_EQ(dev.read(di), hal::Status::NotConfigured);
   ASSERT_EQ(dev.configure(), hal::Status::Ok);
   ASSERT_EQ(dev.activate(), hal::Status::Ok);
-  EXPECT_EQ(dev.read(di), hal::Status::NoData);  // before the first reading: none, not a released e-stop
+  changes[0].inputs.enable_switch = false;
+  // Before the first reading: its level (the replay's clock may start before the recording does).
+  ASSERT_EQ(dev.read(di), hal::Status::Ok);
+  EXPECT_FALSE(di.enable_switch);
+  changes[0].inputs.enable_switch = true;
   clock.advance_to(ms(10));
   ASSERT_EQ(dev.read(di), hal::Status::Ok);
   EXPECT_FALSE(di.estop_pressed);
