@@ -21,6 +21,7 @@ void RobustMotionEstimator::configure(const RobustMotionParams& p, int max_point
   all_.resize(n);
   for (std::size_t i = 0; i < n; ++i) all_[i] = static_cast<std::int32_t>(i);
   inl_.reserve(n);
+  prev_inl_.reserve(n);
   err_.resize(n);
   scratch_.resize(n);
   reset();
@@ -78,12 +79,16 @@ bool RobustMotionEstimator::two_pass(std::span<const Point2f> a, std::span<const
   std::span<const std::int32_t> idx(all_.data(), n);
   if (!fit_motion(p_.model, a, b, idx, H)) return false;
   iterations = 1;
+  prev_inl_.clear();
   for (int pass = 1; pass < std::max(1, p_.passes); ++pass) {
     for (std::size_t i = 0; i < n; ++i) scratch_[i] = transfer_error_sq(H, a[i], b[i]);
     auto mid = scratch_.begin() + static_cast<std::ptrdiff_t>(n / 2);
     std::nth_element(scratch_.begin(), mid, scratch_.begin() + static_cast<std::ptrdiff_t>(n));
     const double thr = std::max(p_.threshold_px, p_.relative_threshold * std::sqrt(*mid));
     if (select(a, b, H, thr * thr) < minimal_sample(p_.model)) return false;
+    // The same selection as the last pass: the fit would not move, the selection has converged.
+    if (pass > 1 && inl_.size() == prev_inl_.size() && std::equal(inl_.begin(), inl_.end(), prev_inl_.begin())) break;
+    prev_inl_.assign(inl_.begin(), inl_.end());
     Eigen::Matrix3d H2;
     if (!fit_motion(p_.model, a, b, inl_, H2)) return false;
     H = H2;
@@ -132,6 +137,24 @@ bool RobustMotionEstimator::ransac(std::span<const Point2f> a, std::span<const P
   H = best_H;
   for (int refit = 0; refit < 2; ++refit) {
     if (select(a, b, H, thr2) < s) break;
+    Eigen::Matrix3d H2;
+    if (!fit_motion(p_.model, a, b, inl_, H2)) break;
+    H = H2;
+  }
+  // Then the threshold the inliers' own spread calls for: points on a slow mover (a person far
+  // away) fall within the fixed threshold but a pixel off, and pull the refit towards themselves.
+  for (int refit = 0; refit < 2; ++refit) {
+    int m = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const double e = transfer_error_sq(H, a[i], b[i]);
+      if (e < thr2) scratch_[static_cast<std::size_t>(m++)] = e;
+    }
+    if (m < 2 * s) break;
+    auto mid = scratch_.begin() + m / 2;
+    std::nth_element(scratch_.begin(), mid, scratch_.begin() + m);
+    const double sigma = 1.4826 * std::sqrt(*mid);
+    const double thr = std::clamp(3.0 * sigma, p_.min_threshold_px, p_.threshold_px);
+    if (select(a, b, H, thr * thr) < 2 * s) break;
     Eigen::Matrix3d H2;
     if (!fit_motion(p_.model, a, b, inl_, H2)) break;
     H = H2;

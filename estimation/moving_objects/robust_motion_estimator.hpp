@@ -4,11 +4,15 @@
 //   error is under a threshold, refit. The threshold is max(threshold_px, relative x the median
 //   transfer error of the previous fit): with 30 % of the corners on walking people the first fit
 //   is dragged off by several pixels, and a fixed threshold alone would then reject the background
-//   as well as the people. `passes` counts the fits: 2 is the published method; the default 3
-//   repeats the selection once more, because on the follow world's frames with 25-30 % of the
-//   corners on people the second fit is still 1.3-2.1 px off (0.4-0.8 px after the third).
+//   as well as the people. `passes` bounds the fits: 2 is the published method; by default the
+//   selection is repeated until it stops changing (at most 10 fits), because on the follow
+//   world's frames with 25-38 % of the corners on people the second fit is still 1.3-2.6 px off
+//   and a fixed third fit up to 1.5 px (0.1-1.2 px once converged).
 // - Ransac: minimal samples, the hypothesis with the least MSAC cost (truncated squared error),
-//   adaptive iteration count, refit on the inliers (twice).
+//   adaptive iteration count, refit on the inliers (twice), then twice more on the inliers within
+//   3 robust sigmas of their own residuals (min_threshold_px..threshold_px): corners on a slow
+//   mover pass the fixed threshold a pixel off and pull the fit (1.5 px off at 25 % on people,
+//   0.4 px with these refits).
 // - Lmeds: the hypothesis with the least median squared error, inliers within 2.5 robust sigmas,
 //   refit. Needs more than half of the points on the background.
 // - None: one least-squares fit on all (the baseline the robust methods are judged against).
@@ -29,8 +33,9 @@ struct RobustMotionParams {
   MotionModel model = MotionModel::Perspective;
   RobustMethod method = RobustMethod::TwoPass;
   double threshold_px = 1.5;        // inlier transfer error (TwoPass floor, Ransac threshold)
+  double min_threshold_px = 0.6;    // Ransac's final refits: 3 sigma of the inliers, within [this, threshold_px]
   double relative_threshold = 1.0;  // TwoPass: x median transfer error of the previous fit
-  int passes = 3;                   // TwoPass fits (2: the published two-pass)
+  int passes = 10;                  // TwoPass fits at most (2: the published two-pass); fewer once the selection repeats
   int max_iterations = 300;         // Ransac / Lmeds hypotheses
   double confidence = 0.995;        // Ransac's adaptive stop
   int min_inliers = 12;             // fewer: the estimate is not healthy
@@ -64,7 +69,7 @@ class RobustMotionEstimator {
   std::uint64_t next() noexcept;
 
   RobustMotionParams p_;
-  std::vector<std::int32_t> all_, inl_;
+  std::vector<std::int32_t> all_, inl_, prev_inl_;
   std::vector<double> err_, scratch_;
   std::uint64_t rng_ = 1;
 };

@@ -1,6 +1,6 @@
 // `robot homography` on frames of the simulator's follow world with a known motion (a pure camera
 // rotation induces an exact homography whatever the depths): the recovered H agrees with the true
-// one to under 1 px mean transfer over the image; with a quarter of the corners on the walking
+// one to under 1 px mean transfer over the image; with 30 % or more of the corners on the walking
 // people, the two-pass selection and RANSAC both stay under 1.5 px. Also: malformed inputs exit 2.
 #include <gtest/gtest.h>
 
@@ -52,7 +52,9 @@ robot::test::ProcessResult run_robot(std::vector<std::string> args) {
 
 Eigen::Matrix3d run_tool(const std::string& a, const std::string& b, const std::string& method, robot::test::Json* out = nullptr) {
   const auto r = run_robot({"homography", a, b, "--method", method, "--json", "--opencv"});
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // Exit 1 is an estimate the tool calls unhealthy: expected of least squares on frames with movers.
+  if (method == "least_squares") EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  else EXPECT_EQ(r.exit_code, 0) << r.err;
   const std::size_t nl = r.out.find_last_of('\n', r.out.size() >= 2 ? r.out.size() - 2 : 0);
   const robot::test::Json j = JsonParser::parse(r.out.substr(nl == std::string::npos ? 0 : nl + 1));
   Eigen::Matrix3d H;
@@ -96,42 +98,51 @@ TEST(RobotHomography, RecoversAKnownCameraRotationOnSimulatorFrames) {
 
 TEST(RobotHomography, TwoPassAndRansacResistCornersOnWalkingPeople) {
   mo::test::FollowWorld world;
-  // Near the crossing at t = 8.7 s: the second person walks across 0.6 m in front of the camera
-  // and the first walks away behind; the camera turns between the frames.
+  // Near the crossing at t = 8.7 s: the second person walks across 0.7-0.8 m in front of the camera
+  // and the first walks away behind; the camera turns between the frames. Four views, turned
+  // towards the crossing person, that put 30-38 % of the tracked corners on the people.
+  struct View {
+    double x, yaw;
+  };
+  const View views[] = {{5.7, 0.15}, {5.75, 0.15}, {5.7, 0.25}, {5.75, 0.2}};
   const double t = 8.7, dt = 0.08;
-  const double cx = 5.9, cy = 0.0;  // 0.6 m from the crossing person: a quarter of the corners on people
-  const Eigen::Isometry3d a = world.camera({cx, cy, 1.0}, 0.05, 0.09);
-  const Eigen::Isometry3d b = world.camera({cx, cy, 1.0}, 0.05 - 2.0 * M_PI / 180, 0.09 - 0.5 * M_PI / 180);
-  const auto fa = world.render(a, t, 3), fb = world.render(b, t + dt, 4);
-  const std::string pa = temp_dir() + "/people_a.png", pb = temp_dir() + "/people_b.png";
-  write_grey_png(pa, fa.grey, 320, 240);
-  write_grey_png(pb, fb.grey, 320, 240);
-  // The share of the tracked corners that sit on a person (the library the tool runs, on the same frames).
-  mo::EgoMotion ego;
-  ego.configure(320, 240, [] {
-    mo::EgoMotionParams p;
-    p.corners.max_corners = 400;
-    return p;
-  }());
-  ego.step(fa.grey.data(), 320);
-  ego.step(fb.grey.data(), 320);
-  int on_people = 0;
-  for (const auto& p : ego.from()) {
-    const std::uint32_t id = fa.ids[static_cast<std::size_t>(static_cast<int>(p.y + 0.5F) * 320 + static_cast<int>(p.x + 0.5F))];
-    on_people += id >= robot::sim::kPersonIdBase && id < robot::sim::kArmIdBase;
-  }
-  const double share = static_cast<double>(on_people) / static_cast<double>(ego.from().size());
-  std::printf("[ figures  ] %d of %zu tracked corners on the people (%.0f %%)\n", on_people, ego.from().size(), 100 * share);
-  std::fflush(stdout);  // before the next fork of the robot tool
-  // 25 % here; from 0.05 m further left (37 % on people) two-pass is 3.6 px and RANSAC 1.8 px off.
-  EXPECT_GT(share, 0.24);
-  const Eigen::Matrix3d truth = world.rotation_homography(a, b);
-  const double ls = mo::mean_transfer_difference(run_tool(pa, pb, "least_squares"), truth, 320, 240);
-  for (const char* method : {"two_pass", "ransac"}) {
-    const double err = mo::mean_transfer_difference(run_tool(pa, pb, method), truth, 320, 240);
-    std::printf("[ figures  ] people moving, %s: mean transfer error %.3f px (least squares on all: %.3f px)\n", method, err, ls);
+  int k = 0;
+  for (const View& v : views) {
+    const Eigen::Isometry3d a = world.camera({v.x, 0.0, 1.0}, v.yaw, 0.09);
+    const Eigen::Isometry3d b = world.camera({v.x, 0.0, 1.0}, v.yaw - 2.0 * M_PI / 180, 0.09 - 0.5 * M_PI / 180);
+    const auto fa = world.render(a, t, 3), fb = world.render(b, t + dt, 4);
+    const std::string pa = temp_dir() + "/people_a" + std::to_string(k) + ".png", pb = temp_dir() + "/people_b" + std::to_string(k) + ".png";
+    ++k;
+    write_grey_png(pa, fa.grey, 320, 240);
+    write_grey_png(pb, fb.grey, 320, 240);
+    // The share of the tracked corners that sit on a person (the library the tool runs, on the same frames).
+    mo::EgoMotion ego;
+    ego.configure(320, 240, [] {
+      mo::EgoMotionParams p;
+      p.corners.max_corners = 400;
+      return p;
+    }());
+    ego.step(fa.grey.data(), 320);
+    ego.step(fb.grey.data(), 320);
+    int on_people = 0;
+    for (const auto& p : ego.from()) {
+      const std::uint32_t id = fa.ids[static_cast<std::size_t>(static_cast<int>(p.y + 0.5F) * 320 + static_cast<int>(p.x + 0.5F))];
+      on_people += id >= robot::sim::kPersonIdBase && id < robot::sim::kArmIdBase;
+    }
+    const double share = static_cast<double>(on_people) / static_cast<double>(ego.from().size());
+    std::printf("[ figures  ] camera at x %.2f m, yaw %.2f rad: %d of %zu tracked corners on the people (%.0f %%)\n", v.x, v.yaw, on_people,
+                ego.from().size(), 100 * share);
     std::fflush(stdout);  // before the next fork of the robot tool
-    EXPECT_LT(err, 1.5) << method;
+    EXPECT_GE(share, 0.295);
+    const Eigen::Matrix3d truth = world.rotation_homography(a, b);
+    const double ls = mo::mean_transfer_difference(run_tool(pa, pb, "least_squares"), truth, 320, 240);
+    EXPECT_GT(ls, 1.0) << "least squares on all the corners should be dragged off by the people";
+    for (const char* method : {"two_pass", "ransac"}) {
+      const double err = mo::mean_transfer_difference(run_tool(pa, pb, method), truth, 320, 240);
+      std::printf("[ figures  ]   %s: mean transfer error %.3f px (least squares on all: %.3f px)\n", method, err, ls);
+      std::fflush(stdout);
+      EXPECT_LT(err, 1.5) << method << " at x " << v.x << ", yaw " << v.yaw;
+    }
   }
 }
 
