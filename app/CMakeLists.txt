@@ -99,6 +99,9 @@ if(TARGET OpenCV::video AND TARGET OpenCV::imgcodecs)
             reconstruct/reconstruct_command.cpp
     DEPS robot::replay robot::recording robot::report robot::estimation_scene robot::robotd_core robot::control
          OpenCV::video OpenCV::imgcodecs OpenCV::core)
+  # Here, not in robot/: a TARGET test there runs before this library exists and was always false.
+  target_link_libraries(robot PRIVATE robot::reconstruct_tools)
+  target_compile_definitions(robot PRIVATE ROBOT_WITH_RECONSTRUCT=1)
   if(ROBOT_BUILD_TESTS)
     add_subdirectory(reconstruct/test)
   endif()

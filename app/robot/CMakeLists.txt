@@ -12,10 +12,7 @@ add_executable(robot main.cpp sim_preview.cpp mcap_info.cpp hil_twins_command.cp
 robot_set_warnings(robot)
 target_link_libraries(robot PRIVATE robot::robotd_core robot::replay robot::tof_tools robot::device_discovery
                       robot::track_arm_tools)
-if(TARGET robot_reconstruct_tools)  # app/CMakeLists.txt: with OpenCV video and imgcodecs
-  target_link_libraries(robot PRIVATE robot::reconstruct_tools)
-  target_compile_definitions(robot PRIVATE ROBOT_WITH_RECONSTRUCT=1)
-endif()
+# robot reconstruct: linked in app/CMakeLists.txt, where its library is defined (after this folder).
 if(TARGET OpenCV::videoio AND TARGET OpenCV::calib3d)
   target_link_libraries(robot PRIVATE robot::moving_objects_tools)
   target_compile_definitions(robot PRIVATE ROBOT_WITH_MOVING_OBJECTS_TOOLS=1)

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <set>
+#include <sstream>
+
 #include <csignal>
 
 #include "tests/support/mini_json.hpp"
@@ -30,6 +34,26 @@ TEST(RobotTool, CheckConfigJsonOnABadFileExitsTwo) {
 
 TEST(RobotTool, UnknownSubcommandExitsTwo) {
   EXPECT_EQ(run_args({ROBOT_BIN, "frobnicate"}).exit_code, 2);
+}
+
+// Every subcommand the usage lists is built in (a build option once dropped `reconstruct` while its
+// usage line stayed): each, given a flag nobody has, refuses the flag, not the subcommand.
+TEST(RobotTool, EverySubcommandTheUsageListsExists) {
+  const auto usage = run_args({ROBOT_BIN});
+  std::istringstream in(usage.out + usage.err);
+  std::string line;
+  std::set<std::string> names;
+  while (std::getline(in, line)) {
+    if (line.size() < 3 || line[0] != ' ' || line[1] != ' ' || !std::islower(static_cast<unsigned char>(line[2]))) continue;
+    names.insert(line.substr(2, line.find(' ', 2) - 2));
+  }
+  for (const char* expected : {"sim", "info", "replay", "reconstruct", "track-arm", "diff", "homography", "teach"})
+    EXPECT_EQ(names.count(expected), 1u) << expected << " is not in the usage:\n" << usage.out << usage.err;
+  for (const std::string& name : names) {
+    const auto p = run_args({ROBOT_BIN, name, "--no-such-flag-anywhere"});
+    EXPECT_EQ(p.err.find("unknown subcommand"), std::string::npos) << name << ": " << p.err;
+    EXPECT_NE(p.exit_code, 0) << name;
+  }
 }
 
 TEST(RobotTool, SimPreviewWritesAContactSheet) {
