@@ -195,7 +195,10 @@ std::string run_repeat(const std::string& images, const std::string& map_dir, in
     in.localised = o.state == path_following::RepeatState::Tracking;
     in.goal_reached = o.state == path_following::RepeatState::GoalReached;
     in.centroid_error_px = o.centroid_error_px;
-    in.feed_forward_px = o.feed_forward_px;
+    in.feed_forward_radps = o.turn_per_frame_rad * 10.0;  // an image folder has no stamps: KITTI's 10 frames/s
+    in.turn_ahead_rad = o.turn_ahead_rad;
+    in.lateral_over_lookahead = o.lateral_over_lookahead;
+    in.turn_on_spot = o.turn_on_spot;
     in.fx_px = map.camera.fx;
     const control::ImageSteeringCommand c = control::image_based_steering(sp, in);
     RepeatFrame f;

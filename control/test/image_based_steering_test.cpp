@@ -1,4 +1,5 @@
-// The image-based steering law: signs, the feed-forward term, slowing in turns, holding.
+// The image-based steering law: signs, the feed-forward term, the lateral term, slowing and
+// turning on the spot in turns, holding.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,14 +32,38 @@ TEST(ImageBasedSteering, FeedForwardOfATurnAndSlowerInIt) {
   ImageSteeringInput in;
   in.localised = true;
   in.fx_px = 200;
-  in.feed_forward_px = -40;  // features move right from key n to n+1: the path turns left there
+  in.feed_forward_radps = 0.3;  // the taught path turns left at 0.3 rad/s at this progress rate
+  in.turn_ahead_rad = 0.4;
   const ImageSteeringCommand c = image_based_steering(p, in);
-  EXPECT_GT(c.angular_radps, 0);
-  EXPECT_NEAR(c.steering_rad, p.b * std::atan(0.2), 1e-12);
+  EXPECT_NEAR(c.angular_radps, p.b * 0.3, 1e-12);  // the feed-forward alone gives the taught yaw rate
+  EXPECT_NEAR(c.steering_rad, p.b * 0.3 / p.yaw_rate_per_rad, 1e-12);
   EXPECT_TRUE(c.in_turn);
   EXPECT_EQ(c.linear_mps, p.turn_speed_mps);
+  in.turn_ahead_rad = 0.5 * p.turn_threshold_rad;  // a gentle bend is driven at cruise speed
+  EXPECT_EQ(image_based_steering(p, in).linear_mps, p.cruise_speed_mps);
   p.b = 0;
   EXPECT_EQ(image_based_steering(p, in).angular_radps, 0);
+}
+
+TEST(ImageBasedSteering, SteersBackTowardsTheTaughtLineAndTurnsOnTheSpotWhereItWasTaught) {
+  ImageSteeringParams p;
+  ImageSteeringInput in;
+  in.localised = true;
+  in.fx_px = 200;
+  in.lateral_over_lookahead = 0.2;  // right of the taught line: turn left
+  const ImageSteeringCommand c = image_based_steering(p, in);
+  EXPECT_NEAR(c.angular_radps, p.yaw_rate_per_rad * p.c * std::atan(0.2), 1e-12);
+  EXPECT_GT(c.angular_radps, 0);
+  in.lateral_over_lookahead = -0.2;
+  EXPECT_LT(image_based_steering(p, in).angular_radps, 0);
+  p.c = 0;
+  EXPECT_EQ(image_based_steering(p, in).angular_radps, 0);
+  in.lateral_over_lookahead = 0;
+  in.turn_on_spot = -1;  // the taught path turned right on the spot here
+  const ImageSteeringCommand spot = image_based_steering(p, in);
+  EXPECT_EQ(spot.linear_mps, 0);
+  EXPECT_NEAR(spot.angular_radps, -p.spot_turn_radps, 1e-12);
+  EXPECT_TRUE(spot.in_turn);
 }
 
 TEST(ImageBasedSteering, HoldsWhenNotLocalisedAndIsDoneAtTheGoal) {

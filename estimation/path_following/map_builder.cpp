@@ -98,9 +98,11 @@ MapBuilder::Geometry MapBuilder::evaluate_geometry(double& median_scale) {
     if (rp_.reprojection_rms_px > p_.max_reprojection_px) return Geometry::Poor;
     if (rp_.good_points >= p_.min_segment_points) return Geometry::Good;
   }
+  const bool usable = rp_.ok;
   // No parallax worth the name, but the bearings agree with a rotation: a turn on the spot.
   Eigen::Matrix3d R;
   if (rotation_between(R) && Eigen::AngleAxisd(R).angle() >= p_.min_rotation_deg * M_PI / 180.0) return Geometry::Rotation;
+  if (usable) return Geometry::Usable;
   return rp_.ok ? Geometry::Poor : Geometry::None;
 }
 
@@ -136,7 +138,9 @@ void MapBuilder::step(const std::uint8_t* grey, int stride, std::int64_t frame_i
     if (frames_since_key_ == 1) established_ = alive_now_;
     double median_scale = 1;
     const Geometry g = evaluate_geometry(median_scale);
-    const bool good = g == Geometry::Good || g == Geometry::Rotation;
+    const bool best = g == Geometry::Good || g == Geometry::Rotation;
+    // A usable frame is remembered only while no good one has been seen since the key image.
+    const bool good = best || (g == Geometry::Usable && !cand_good_);
     // Too few survivors: relative to the points established in the key image, and in absolute
     // terms only where the view offers more (sky and distant ground have few points to begin with).
     const double floor_points = std::min<double>(p_.min_points, 0.6 * established_);
@@ -147,7 +151,10 @@ void MapBuilder::step(const std::uint8_t* grey, int stride, std::int64_t frame_i
     const bool due = few || close || error || limit;
     // A segment closes on a frame that still met every criterion, so the candidate is taken
     // before the criteria are checked -- unless the key image is already overdue (bridging).
-    if (good && (!due || !have_cand_)) remember_candidate();
+    if (good && (!due || !have_cand_)) {
+      remember_candidate();
+      cand_good_ = best;
+    }
     if (due) {
       if (have_cand_ || alive_now_ < 8 || limit) {
         stats_.keys_for_survival += few ? 1 : 0;
@@ -303,7 +310,7 @@ void MapBuilder::detect_new_points(float vx, float vy) {
     points_.push_back(pt);
   }
   key_points_ = static_cast<int>(points_.size());
-  have_cand_ = false;
+  have_cand_ = cand_good_ = false;
   keyed_this_frame_ = true;
 }
 

@@ -40,7 +40,7 @@ struct TeachParams {
   // Of the points established in the key image (those that survived their first frame: a corner
   // on a passing cart or a weak one dies at once and says nothing about the baseline).
   double min_survival = 0.3;
-  int min_points = 30;
+  int min_points = 20;
   double max_scale_change = 1.4;     // median point scale relative to the key image
   double max_reprojection_px = 1.0;  // the reconstruction error that makes a key image due
   double min_parallax_px = 3.0;      // median displacement before the geometry is worth estimating
@@ -91,7 +91,9 @@ class MapBuilder {
     std::int64_t index = -1, timestamp_ns = 0;
     double odometry_m = 0;
   };
-  enum class Geometry : std::uint8_t { None, Poor, Good, Rotation };
+  // Usable: a pose with fewer good points than min_segment_points (a segment may close there when
+  // no frame since the key image did better).
+  enum class Geometry : std::uint8_t { None, Poor, Usable, Good, Rotation };
 
   Geometry evaluate_geometry(double& median_scale);
   void remember_candidate();
@@ -113,7 +115,7 @@ class MapBuilder {
   std::vector<Point> points_;
   std::vector<HarrisCorner> existing_;
   Frame cur_, last_, cand_;
-  bool have_cand_ = false;
+  bool have_cand_ = false, cand_good_ = false;
   int key_points_ = 0, established_ = 0, alive_now_ = 0, frames_since_key_ = 0;
   std::int64_t key_index_ = -1;
   bool keyed_this_frame_ = false;

@@ -45,6 +45,26 @@ void RouteFollower::configure(const KeyImageMap& map, const RepeatParams& p) {
     n_points_[s] = std::min<int>(p.max_points, static_cast<int>(map.segments[s].points.size()));
     most = std::max<std::size_t>(most, static_cast<std::size_t>(n_points_[s]));
   }
+  // The taught turn (yaw, + left: the forward axis of key s+1 seen from key s) and the length of
+  // every segment, for the feed-forward and for speed along the route.
+  turn_rad_.assign(map.segments.size(), 0);
+  length_.assign(map.segments.size(), 0);
+  route_at_.assign(map.segments.size(), 0);
+  for (std::size_t s = 0; s < map.segments.size(); ++s) {
+    const Eigen::Isometry3d T = map.relative(static_cast<int>(s), static_cast<int>(s) + 1);
+    const Eigen::Vector3d z = T.linear().col(2);
+    turn_rad_[s] = std::atan2(-z.x(), z.z());
+    length_[s] = T.translation().norm();
+    if (s > 0) route_at_[s] = route_at_[s - 1] + length_[s - 1];
+  }
+  double sum_len = 0;
+  int n_len = 0;
+  for (std::size_t s = 0; s < map.segments.size(); ++s)
+    if (!map.segments[s].rotation_only) {
+      sum_len += length_[s];
+      ++n_len;
+    }
+  lookahead_units_ = n_len > 0 && sum_len > 0 ? 2.0 * sum_len / n_len : 1.0;
   points_.assign(most, {});
   backup_ = points_;
   dx_.assign(static_cast<std::size_t>(p.sift_features), 0);
@@ -58,6 +78,8 @@ void RouteFollower::reset() {
   have_pose_ = false;
   T_ = vel_ = Eigen::Isometry3d::Identity();
   min_variance_ = 1e300;
+  have_route_pos_ = false;
+  route_pos_ = 0;
   out_ = {};
 }
 
@@ -257,16 +279,16 @@ bool RouteFollower::estimate_pose(Eigen::Isometry3d& T) noexcept {
   return true;
 }
 
-void RouteFollower::steering_inputs() noexcept {
+void RouteFollower::steering_inputs(double progress) noexcept {
   const Segment& s = map_->segments[static_cast<std::size_t>(seg_)];
-  double sc = 0, sn = 0, sdx = 0, sdy = 0, sdx2 = 0, sdy2 = 0;
+  const double p = std::clamp(progress, 0.0, 1.0);
+  double se = 0, sdx = 0, sdy = 0, sdx2 = 0, sdy2 = 0;
   int n = 0;
   for (int i = 0; i < n_points_[static_cast<std::size_t>(seg_)]; ++i) {
     const Point& pt = points_[static_cast<std::size_t>(i)];
     if (!pt.inlier) continue;
     const SegmentPoint& sp = s.points[static_cast<std::size_t>(i)];
-    sc += pt.warp.x;
-    sn += sp.b.x();
+    se += pt.warp.x - (sp.a.x() + p * (sp.b.x() - sp.a.x()));
     const double dx = pt.warp.x - sp.b.x(), dy = pt.warp.y - sp.b.y();
     sdx += dx;
     sdy += dy;
@@ -275,10 +297,49 @@ void RouteFollower::steering_inputs() noexcept {
     ++n;
   }
   if (n == 0) return;
-  out_.centroid_error_px = (sc - sn) / n;
+  out_.centroid_error_px = se / n;
   out_.centroid_variance_px2 = (sdx2 - sdx * sdx / n + sdy2 - sdy * sdy / n) / n;
-  const std::size_t next = static_cast<std::size_t>(seg_) + 1;
-  out_.feed_forward_px = next < map_->segments.size() ? map_->segments[next].centroid_shift_px() : 0.0;
+}
+
+double RouteFollower::progress_on(int seg, const Eigen::Isometry3d& T) const noexcept {
+  if (map_->segments[static_cast<std::size_t>(seg)].rotation_only) {
+    // Turning on the spot: the share of the segment's rotation made so far.
+    const Eigen::AngleAxisd an(map_->relative(seg, seg + 1).linear()), ac(Eigen::Matrix3d(T.linear().transpose()));
+    const Eigen::Vector3d wn = an.angle() * an.axis(), wc = ac.angle() * ac.axis();
+    return wc.dot(wn) / std::max(wn.squaredNorm(), 1e-12);
+  }
+  const Eigen::Vector3d C = -(T.linear().transpose() * T.translation());  // camera centre in key seg
+  const Eigen::Vector3d Cn = map_->relative(seg, seg + 1).translation();
+  return C.dot(Cn) / std::max(Cn.squaredNorm(), 1e-12);
+}
+
+void RouteFollower::turn_inputs() noexcept {
+  const auto s = static_cast<std::size_t>(seg_);
+  // Speed along the route from successive poses (smoothed: a pose jitters by a few per cent of a
+  // segment), and the taught turn at that speed.
+  const double pos = route_at_[s] + std::clamp(out_.progress, -0.5, 1.5) * length_[s];
+  if (have_route_pos_) {
+    const double v = std::clamp(pos - route_pos_, -0.5 * length_[s], 0.5 * length_[s]);
+    out_.speed_units_per_frame += 0.2 * (v - out_.speed_units_per_frame);
+  }
+  route_pos_ = pos;
+  have_route_pos_ = true;
+  const bool spot = map_->segments[s].rotation_only;
+  out_.turn_on_spot = spot ? (turn_rad_[s] >= 0 ? 1 : -1) : 0;
+  out_.turn_per_frame_rad =
+      spot || length_[s] <= 0 ? 0.0 : turn_rad_[s] / length_[s] * std::max(out_.speed_units_per_frame, 0.0);
+  // Offset from the segment's line in the ground plane (camera x right, z forward).
+  // Smoothed: a pose from few or far points jitters sideways by a tenth of a segment.
+  double lateral = 0;
+  const Eigen::Vector3d Cn = map_->relative(seg_, seg_ + 1).translation();
+  const Eigen::Vector2d u(Cn.x(), Cn.z());
+  if (!spot && u.norm() > 0.2 * length_[s] && u.norm() > 1e-9) {
+    const Eigen::Vector3d C = -(T_.linear().transpose() * T_.translation());
+    const Eigen::Vector2d un = u.normalized(), right(un.y(), -un.x());
+    lateral = Eigen::Vector2d(C.x(), C.z()).dot(right) / lookahead_units_;
+  }
+  out_.lateral_over_lookahead += 0.3 * (lateral - out_.lateral_over_lookahead);
+  out_.turn_ahead_rad = std::max(std::abs(turn_rad_[s]), s + 1 < turn_rad_.size() ? std::abs(turn_rad_[s + 1]) : 0.0);
 }
 
 const RepeatOutput& RouteFollower::step(const std::uint8_t* grey, int stride) noexcept {
@@ -350,19 +411,10 @@ const RepeatOutput& RouteFollower::step(const std::uint8_t* grey, int stride) no
   lost_frames_ = 0;
   out_.localised = true;
   out_.state = RepeatState::Tracking;
-  steering_inputs();
+  steering_inputs(progress_on(seg_, T_));
   const int nseg = static_cast<int>(map_->segments.size());
   for (int hop = 0; hop < 3; ++hop) {
-    if (map_->segments[static_cast<std::size_t>(seg_)].rotation_only) {
-      // Turning on the spot: the share of the segment's rotation made so far.
-      const Eigen::AngleAxisd an(map_->relative(seg_, seg_ + 1).linear()), ac(Eigen::Matrix3d(T_.linear().transpose()));
-      const Eigen::Vector3d wn = an.angle() * an.axis(), wc = ac.angle() * ac.axis();
-      out_.progress = wc.dot(wn) / std::max(wn.squaredNorm(), 1e-12);
-    } else {
-      const Eigen::Vector3d C = -(T_.linear().transpose() * T_.translation());  // camera centre in key seg_
-      const Eigen::Vector3d Cn = map_->relative(seg_, seg_ + 1).translation();
-      out_.progress = C.dot(Cn) / std::max(Cn.squaredNorm(), 1e-12);
-    }
+    out_.progress = progress_on(seg_, T_);
     int ahead = seg_ + 1;  // segments without points are passed over
     while (ahead + 1 < nseg && !usable(ahead)) ++ahead;
     int behind = seg_ - 1;
@@ -382,6 +434,7 @@ const RepeatOutput& RouteFollower::step(const std::uint8_t* grey, int stride) no
   out_.prev_node = seg_;
   out_.next_node = seg_ + 1;
   out_.camera_from_prev = T_;
+  turn_inputs();
   if (seg_ == nseg - 1 && !out_.switched) {
     if (out_.progress > 0.5) min_variance_ = std::min(min_variance_, out_.centroid_variance_px2);
     if (out_.progress >= p_.goal_progress ||

@@ -11,8 +11,8 @@
 // (`progress`, 0 at key i, 1 at key i+1) switches the segment forwards or backwards.
 // Initial localisation and re-localisation after most points are lost: SIFT against every key
 // image, Lowe's ratio test at 0.6, the key image with the most matches wins.
-// The steering quantities (feature centroids in the current and the next key images, and the
-// feed-forward turn between the next two) are handed to control/image_based_steering.
+// The steering quantities (the feature centroid now against the key images', and the taught
+// turn as a feed-forward) are handed to control/image_based_steering.
 // Everything is sized in configure(); step() allocates nothing.
 #include <cstdint>
 #include <vector>
@@ -60,9 +60,17 @@ struct RepeatOutput {
   int inliers = 0;                // of those, consistent with the pose
   double progress = 0;            // along the segment, 0 at prev_node, 1 at next_node
   double reprojection_rms_px = 0;
-  // Steering inputs (pixels): mean x of the inliers now minus in the next key image, and the
-  // feed-forward: mean x in the next key image minus in the one after (0 at the end).
-  double centroid_error_px = 0, feed_forward_px = 0;
+  // Steering inputs (control/image_based_steering.hpp): the inliers' mean x now minus the mean of
+  // their x in the two key images weighted by the progress (pixels); the taught turn over this
+  // segment (rad, + left) at the rate the robot progresses along it (rad per frame); the larger
+  // |turn| of this segment and the next; +1 / -1 where this segment is a turn on the spot.
+  double centroid_error_px = 0;
+  double turn_per_frame_rad = 0, turn_ahead_rad = 0;
+  int turn_on_spot = 0;
+  double speed_units_per_frame = 0;  // along the route, map units (smoothed)
+  // The camera's offset to the right of the segment's line, over the look-ahead distance (two
+  // mean segment lengths): the pose from the three-view geometry, in the map's own units.
+  double lateral_over_lookahead = 0;
   double centroid_variance_px2 = 0;
   bool relocalised = false;       // the SIFT search ran this frame
   bool switched = false;
@@ -88,7 +96,9 @@ class RouteFollower {
   void enter_segment(int seg) noexcept;
   int track_points(bool predict_from_pose, const Eigen::Isometry3d& T_pred, bool only_outliers) noexcept;
   bool estimate_pose(Eigen::Isometry3d& T) noexcept;
-  void steering_inputs() noexcept;
+  void steering_inputs(double progress) noexcept;
+  double progress_on(int seg, const Eigen::Isometry3d& T) const noexcept;
+  void turn_inputs() noexcept;
 
   const KeyImageMap* map_ = nullptr;
   RepeatParams p_;
@@ -100,6 +110,10 @@ class RouteFollower {
   std::vector<std::vector<vision::SiftFeature>> key_features_;
   std::vector<Point> points_, backup_;
   std::vector<int> n_points_;     // per segment: points used (<= max_points)
+  std::vector<double> turn_rad_, length_, route_at_;  // per segment: taught turn (+ left), length, start along the route
+  double route_pos_ = 0;          // along the route at the last pose (map units)
+  double lookahead_units_ = 1;
+  bool have_route_pos_ = false;
   std::vector<float> dx_, dy_;    // localisation scratch
   int seg_ = -1, lost_frames_ = 0;
   bool have_pose_ = false;

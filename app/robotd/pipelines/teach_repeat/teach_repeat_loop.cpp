@@ -46,7 +46,13 @@ void RepeatLoop::step(hal::timestamp_ns) noexcept {
     in.localised = o.state == path_following::RepeatState::Tracking;
     in.goal_reached = o.state == path_following::RepeatState::GoalReached;
     in.centroid_error_px = o.centroid_error_px;
-    in.feed_forward_px = o.feed_forward_px;
+    // The frame interval turns the taught turn per frame into a yaw rate.
+    if (last_frame_ns_ > 0 && f.timestamp_ns > last_frame_ns_) frame_dt_s_ = 1e-9 * static_cast<double>(f.timestamp_ns - last_frame_ns_);
+    last_frame_ns_ = f.timestamp_ns;
+    in.feed_forward_radps = o.turn_per_frame_rad / frame_dt_s_;
+    in.turn_ahead_rad = o.turn_ahead_rad;
+    in.lateral_over_lookahead = o.lateral_over_lookahead;
+    in.turn_on_spot = o.turn_on_spot;
     in.fx_px = map_.camera.fx;
     const control::ImageSteeringCommand c = control::image_based_steering(sp_, in);
     SteeringCommand cmd;

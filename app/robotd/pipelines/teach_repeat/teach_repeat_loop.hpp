@@ -70,7 +70,8 @@ class RepeatLoop final : public runtime::LoopBody {
   hal::Mailbox<SteeringCommand>& steering_;
   hal::Mailbox<TeachRepeatStatus>& status_;
   TeachRepeatStatus s_;
-  std::int64_t hold_since_ns_ = -1;
+  std::int64_t hold_since_ns_ = -1, last_frame_ns_ = -1;
+  double frame_dt_s_ = 1.0 / 15.0;  // until two frames have been seen
   bool counted_hold_ = false;
   std::int64_t intervention_ns_;
 };

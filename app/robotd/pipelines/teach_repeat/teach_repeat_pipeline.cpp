@@ -21,14 +21,19 @@ namespace {
 
 path_following::PinholeCamera pinhole(const render::CameraIntrinsics& k) { return {k.width, k.height, k.fx, k.fy, k.cx, k.cy}; }
 
-// Distance from p to the polyline.
-double distance_to_path(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p) {
+// Distance from p to the polyline's segments [from, to).
+double distance_to_path(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p, std::size_t from, std::size_t to,
+                        std::size_t& nearest) {
   double best = INFINITY;
-  for (std::size_t i = 1; i < path.size(); ++i) {
+  for (std::size_t i = std::max<std::size_t>(from, 1); i < std::min(to, path.size()); ++i) {
     const Eigen::Vector2d a = path[i - 1], d = path[i] - a;
     const double l2 = d.squaredNorm();
     const double s = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + s * d - p).norm());
+    const double e = (a + s * d - p).norm();
+    if (e < best) {
+      best = e;
+      nearest = i;
+    }
   }
   return best;
 }
@@ -209,12 +214,20 @@ void TeachRepeatPipeline::repeat_report(JsonWriter& j, const ReportView& view) c
   if (path_m > 0) j.value("map_bytes_per_km", static_cast<double>(map_bytes_) * 1000.0 / path_m);
   else j.null("map_bytes_per_km");
   // Simulation: the true path against the taught one, from the first frame to the goal.
+  // The error is taken against the stretch of the path the run has reached (a window that moves
+  // along it from the start), not the nearest of all: on a loop the route's end passes its start,
+  // and the start offset would otherwise be measured against the last leg.
   double ss = 0, mx = 0, n = 0, start_err = NAN;
   if (view.trajectory && map_.true_path.size() >= 2) {
+    std::size_t at = 1;
+    bool first = true;
     for (std::size_t i = 0; i < view.trajectory->size(); ++i) {
       const TrajectorySample& s = view.trajectory->at(i);
       if (!s.has_truth || (last_.done_ns >= 0 && s.timestamp_ns > last_.done_ns)) continue;
-      const double e = distance_to_path(map_.true_path, {s.true_x_m, s.true_y_m});
+      // Path points are ~0.1 m apart: the first 5 m for the start, then 2 m back to 6 m ahead.
+      const std::size_t from = first ? 1 : (at > 20 ? at - 20 : 1), to = first ? 51 : at + 60;
+      first = false;
+      const double e = distance_to_path(map_.true_path, {s.true_x_m, s.true_y_m}, from, to, at);
       if (!std::isfinite(start_err)) start_err = e;
       ss += e * e;
       mx = std::max(mx, e);
