@@ -7,6 +7,7 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include "estimation/moving_objects/corridor_ranger.hpp"
 #include "estimation/moving_objects/moving_object_tracker.hpp"
 #include "estimation/moving_objects/sampling.hpp"
 #include "estimation/moving_objects/test/synthetic_images.hpp"
@@ -54,6 +55,20 @@ void BM_MovingObjectPipelinePerFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MovingObjectPipelinePerFrame)->Unit(benchmark::kMillisecond);
+
+// The corridor ranger the person-following pipeline runs on every pair for the obstacle stop (a
+// level camera 1 m up; the wall at disparity 8 fills the view).
+void BM_CorridorRangerPerFrame(benchmark::State& state) {
+  const Frames& f = frames();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  T.translation() = Eigen::Vector3d(0.2, 0, 1.0);
+  mo::CorridorRanger r;
+  r.configure(320, 240, {260, 260, 160, 120, 0.12}, T, {});
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(r.range(f.left[k++ % f.left.size()].data(), f.right.data(), 320).matched);
+}
+BENCHMARK(BM_CorridorRangerPerFrame)->Unit(benchmark::kMillisecond);
 
 struct Matches {
   std::vector<mo::Point2f> a, b;

@@ -11,23 +11,34 @@ namespace {
 constexpr int kHistBins = 512;  // |difference| in quarter grey levels, up to 128
 constexpr float kHistScale = 4.0F;
 
-// 3x3 min (erode) or max (dilate) of a 0/255 mask, border pixels replicated.
-void morph3(const std::uint8_t* src, std::uint8_t* dst, std::uint8_t* tmp, int w, int h, bool dilate) {
+// 3x3 min (erode) or max (dilate) of a 0/255 mask, border pixels replicated. The operation is a
+// template parameter and the border columns are done apart, so the row loops vectorise.
+template <bool Dilate>
+inline std::uint8_t pick(std::uint8_t a, std::uint8_t b) {
+  return Dilate ? std::max(a, b) : std::min(a, b);
+}
+
+template <bool Dilate>
+void morph3_t(const std::uint8_t* src, std::uint8_t* dst, std::uint8_t* tmp, int w, int h) {
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* s = src + static_cast<std::ptrdiff_t>(y) * w;
     std::uint8_t* t = tmp + static_cast<std::ptrdiff_t>(y) * w;
-    for (int x = 0; x < w; ++x) {
-      const std::uint8_t a = s[std::max(x - 1, 0)], b = s[x], c = s[std::min(x + 1, w - 1)];
-      t[x] = dilate ? std::max({a, b, c}) : std::min({a, b, c});
-    }
+    t[0] = pick<Dilate>(s[0], s[std::min(1, w - 1)]);
+    for (int x = 1; x < w - 1; ++x) t[x] = pick<Dilate>(pick<Dilate>(s[x - 1], s[x]), s[x + 1]);
+    if (w > 1) t[w - 1] = pick<Dilate>(s[w - 2], s[w - 1]);
   }
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* u = tmp + static_cast<std::ptrdiff_t>(std::max(y - 1, 0)) * w;
     const std::uint8_t* m = tmp + static_cast<std::ptrdiff_t>(y) * w;
     const std::uint8_t* d = tmp + static_cast<std::ptrdiff_t>(std::min(y + 1, h - 1)) * w;
     std::uint8_t* o = dst + static_cast<std::ptrdiff_t>(y) * w;
-    for (int x = 0; x < w; ++x) o[x] = dilate ? std::max({u[x], m[x], d[x]}) : std::min({u[x], m[x], d[x]});
+    for (int x = 0; x < w; ++x) o[x] = pick<Dilate>(pick<Dilate>(u[x], m[x]), d[x]);
   }
+}
+
+void morph3(const std::uint8_t* src, std::uint8_t* dst, std::uint8_t* tmp, int w, int h, bool dilate) {
+  if (dilate) morph3_t<true>(src, dst, tmp, w, h);
+  else morph3_t<false>(src, dst, tmp, w, h);
 }
 }  // namespace
 
@@ -64,8 +75,9 @@ void MotionMask::step(const std::uint8_t* prev, int prev_stride, const std::uint
       bool ok = sw > 1e-9 && x >= p_.border_px && y >= p_.border_px && x < w - p_.border_px && y < h - p_.border_px;
       float u = 0, v = 0;
       if (ok) {
-        u = static_cast<float>(sx / sw);
-        v = static_cast<float>(sy / sw);
+        const double iw = 1.0 / sw;
+        u = static_cast<float>(sx * iw);
+        v = static_cast<float>(sy * iw);
         ok = u >= bx && v >= bx && u < static_cast<float>(w - 1) - bx && v < static_cast<float>(h - 1) - bx;
       }
       if (!ok) {

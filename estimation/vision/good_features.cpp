@@ -20,14 +20,31 @@ void box5(const ImageF32& src, ImageF32& tmp, ImageF32& dst) noexcept {
       t[x] = acc;
     }
   }
-  for (int x = 0; x < w; ++x) {
-    float acc = 0;
-    for (int y = 0; y < std::min(2, h); ++y) acc += tmp.row(y)[x];
-    for (int y = 0; y < h; ++y) {
-      if (y + 2 < h) acc += tmp.row(y + 2)[x];
-      if (y - 3 >= 0) acc -= tmp.row(y - 3)[x];
-      dst.row(y)[x] = acc;
+  // The vertical running sums row by row (the previous output row is each column's accumulator):
+  // the same additions in the same order as column by column, without striding down the image.
+  if (h == 0) return;
+  {
+    float* d = dst.row(0);
+    for (int x = 0; x < w; ++x) {
+      float acc = 0;
+      for (int y = 0; y < std::min(2, h); ++y) acc += tmp.row(y)[x];
+      if (2 < h) acc += tmp.row(2)[x];
+      d[x] = acc;
     }
+  }
+  for (int y = 1; y < h; ++y) {
+    const float* prev = dst.row(y - 1);
+    float* d = dst.row(y);
+    const float* add = y + 2 < h ? tmp.row(y + 2) : nullptr;
+    const float* sub = y - 3 >= 0 ? tmp.row(y - 3) : nullptr;
+    if (add && sub)
+      for (int x = 0; x < w; ++x) d[x] = (prev[x] + add[x]) - sub[x];
+    else if (add)
+      for (int x = 0; x < w; ++x) d[x] = prev[x] + add[x];
+    else if (sub)
+      for (int x = 0; x < w; ++x) d[x] = prev[x] - sub[x];
+    else
+      for (int x = 0; x < w; ++x) d[x] = prev[x];
   }
 }
 }  // namespace

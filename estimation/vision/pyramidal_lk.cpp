@@ -5,6 +5,25 @@
 
 namespace robot::vision {
 
+namespace {
+// Bilinear weights of one sub-pixel position, for sampling a window of whole-pixel offsets
+// around it (the caller has checked the window lies inside the image).
+struct Bilinear {
+  int x0, y0;
+  float w00, w01, w10, w11;
+  Bilinear(float x, float y) noexcept : x0(static_cast<int>(x)), y0(static_cast<int>(y)) {
+    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    w00 = (1 - fy) * (1 - fx), w01 = (1 - fy) * fx, w10 = fy * (1 - fx), w11 = fy * fx;
+  }
+  // Row dy of the window of radius r (side pixels) into out.
+  void row(const ImageF32& im, int dy, int r, int side, float* out) const noexcept {
+    const float* a = im.row(y0 + dy) + (x0 - r);
+    const float* b = a + im.width;
+    for (int i = 0; i < side; ++i) out[i] = w00 * a[i] + w01 * a[i + 1] + w10 * b[i] + w11 * b[i + 1];
+  }
+};
+}  // namespace
+
 LkStatus PyramidalLk::track_one(const ImagePyramid& a, const ImagePyramid& b, Point2f p, Point2f& q) const noexcept {
   const int r = std::clamp(p_.window_radius, 1, kMaxRadius);
   const int side = 2 * r + 1, n = side * side;
@@ -35,16 +54,32 @@ LkStatus PyramidalLk::track_one(const ImagePyramid& a, const ImagePyramid& b, Po
     const auto sample = [](bool in, const ImageF32& im, float x, float y) { return in ? bilinear(im, x, y) : bilinear_clamped(im, x, y); };
     double sxx = 0, sxy = 0, syy = 0;
     int k = 0;
-    for (int dy = -r; dy <= r; ++dy)
-      for (int dx = -r; dx <= r; ++dx, ++k) {
-        const float x = px + static_cast<float>(dx), y = py + static_cast<float>(dy);
-        T[k] = sample(t_in, I, x, y);
-        GX[k] = sample(t_in, Ix, x, y);
-        GY[k] = sample(t_in, Iy, x, y);
+    if (t_in) {
+      // Inside the image every window pixel shares the centre's sub-pixel weights: four weights
+      // once, then plain row sweeps (the per-pixel bilinear() was half of the pipeline's time).
+      const Bilinear w(px, py);
+      for (int dy = -r; dy <= r; ++dy, k += side) {
+        w.row(I, dy, r, side, T + k);
+        w.row(Ix, dy, r, side, GX + k);
+        w.row(Iy, dy, r, side, GY + k);
+      }
+      for (k = 0; k < n; ++k) {
         sxx += GX[k] * GX[k];
         sxy += GX[k] * GY[k];
         syy += GY[k] * GY[k];
       }
+    } else {
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx, ++k) {
+          const float x = px + static_cast<float>(dx), y = py + static_cast<float>(dy);
+          T[k] = sample(t_in, I, x, y);
+          GX[k] = sample(t_in, Ix, x, y);
+          GY[k] = sample(t_in, Iy, x, y);
+          sxx += GX[k] * GX[k];
+          sxy += GX[k] * GY[k];
+          syy += GY[k] * GY[k];
+        }
+    }
     const double det = sxx * syy - sxy * sxy;
     const double tr = 0.5 * (sxx + syy);
     const double min_eig = (tr - std::sqrt(std::max(0.0, tr * tr - det))) / n;
@@ -56,13 +91,27 @@ LkStatus PyramidalLk::track_one(const ImagePyramid& a, const ImagePyramid& b, Po
       const bool j_in = inside(J, qx, qy);
       double bx = 0, by = 0, res = 0;
       k = 0;
-      for (int dy = -r; dy <= r; ++dy)
-        for (int dx = -r; dx <= r; ++dx, ++k) {
-          const float e = T[k] - sample(j_in, J, qx + static_cast<float>(dx), qy + static_cast<float>(dy));
-          bx += e * GX[k];
-          by += e * GY[k];
-          res += std::abs(e);
+      if (j_in) {
+        const Bilinear w(qx, qy);
+        float Jw[(2 * kMaxRadius + 1) * (2 * kMaxRadius + 1)];
+        for (int dy = -r; dy <= r; ++dy, k += side) w.row(J, dy, r, side, Jw + k);
+        float fbx = 0, fby = 0, fres = 0;
+        for (k = 0; k < n; ++k) {
+          const float e = T[k] - Jw[k];
+          fbx += e * GX[k];
+          fby += e * GY[k];
+          fres += std::abs(e);
         }
+        bx = fbx, by = fby, res = fres;
+      } else {
+        for (int dy = -r; dy <= r; ++dy)
+          for (int dx = -r; dx <= r; ++dx, ++k) {
+            const float e = T[k] - sample(j_in, J, qx + static_cast<float>(dx), qy + static_cast<float>(dy));
+            bx += e * GX[k];
+            by += e * GY[k];
+            res += std::abs(e);
+          }
+      }
       const double ux = ixx * bx + ixy * by, uy = ixy * bx + iyy * by;
       gx += static_cast<float>(ux);
       gy += static_cast<float>(uy);
