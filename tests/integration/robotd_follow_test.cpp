@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "tests/support/mini_json.hpp"
@@ -93,4 +94,26 @@ TEST(RobotdFollow, StopsForAPersonStandingInItsPath) {
   EXPECT_EQ(without.report["obstacle_stop"].type, Json::Type::Null);
   EXPECT_GE(without.report["collisions"].num, 1) << "the standing person was not in the robot's way: the test shows nothing";
   EXPECT_EQ(without.report.at("collision.first_contact_with").str, "person 1");
+}
+
+TEST(RobotdFollow, RecordsTheMotionMaskAndTheFollowStateEveryFrame) {
+  const std::string dir = robot::test::make_temp_dir("follow_record");
+  const auto run = robot::test::run_args({ROBOTD_BIN, "--sim", "follow", "--duration", "6", "--seed", "4", "--record", dir + "/f.mcap",
+                                          "--report", dir, "--quiet"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const double frames = JsonParser::parse(read_file(dir + "/report.json")).at("follow.frames").num;
+  const auto info = robot::test::run_args({ROBOT_BIN, "info", dir + "/f.mcap", "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const std::size_t nl = info.out.find_last_of('\n', info.out.size() >= 2 ? info.out.size() - 2 : 0);
+  const Json j = JsonParser::parse(info.out.substr(nl == std::string::npos ? 0 : nl + 1));
+  EXPECT_EQ(j["undecodable_messages"].num, 0);
+  std::map<std::string, const Json*> ch;
+  for (const Json& c : j["channels"].arr) ch[c["topic"].str] = &c;
+  ASSERT_TRUE(ch.count("/person_following/motion_mask"));
+  ASSERT_TRUE(ch.count("/person_following/state"));
+  EXPECT_EQ((*ch["/person_following/motion_mask"])["schema"].str, "sensor_msgs/msg/Image");
+  EXPECT_EQ((*ch["/person_following/state"])["schema"].str, "std_msgs/msg/String");
+  // One of each per stereo frame (the mask pool may drop one when the recorder falls behind).
+  EXPECT_GE((*ch["/person_following/motion_mask"])["messages"].num, frames - 2);
+  EXPECT_EQ((*ch["/person_following/state"])["messages"].num, frames);
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace robot::app {
 
@@ -28,6 +29,19 @@ void PersonFollowingLoop::step(hal::timestamp_ns now) noexcept {
     if (f.left.format != hal::PixelFormat::Mono8 || f.right.format != hal::PixelFormat::Mono8 || f.left.stride_bytes != f.right.stride_bytes)
       continue;
     const moving_objects::TargetObservation& o = tracker_.step(f.timestamp_ns, f.left.data, f.right.data, f.left.stride_bytes);
+    if (mask_feed_) {
+      // The recorder has not taken the last ones: it gets the next (a slot is a frame's mask).
+      hal::ImagePool::Lease slot = mask_feed_->acquire_for_write();
+      if (slot.valid()) {
+        const int mw = tracker_.width(), mh = tracker_.height();
+        std::memcpy(slot.bytes(), tracker_.mask().mask(), static_cast<std::size_t>(mw) * static_cast<std::size_t>(mh));
+        hal::ImageFrame& m = slot.meta();
+        m.timestamp_ns = f.timestamp_ns;
+        m.sequence = static_cast<std::uint32_t>(frames_);
+        m.image = {slot.bytes(), mw, mh, mw, hal::PixelFormat::Mono8};
+        slot.commit();
+      }
+    }
     FollowFrame rec;
     rec.timestamp_ns = f.timestamp_ns;
     rec.state = o.track.state;

@@ -59,6 +59,8 @@ class PersonFollowingLoop final : public runtime::LoopBody {
   void set_recording_pool(hal::StereoPool* pool) { record_ = pool; }
   // Start-up, when recording or serving the live view: each frame's estimate and command.
   void set_output_feed(FollowFrameQueue* q) { out_q_ = q; }
+  // Start-up, when recording: each frame's motion mask (Mono8, 255 = moving) goes here.
+  void set_mask_feed(hal::ImagePool* pool) { mask_feed_ = pool; }
   // Start-up: feed the safety supervisor's obstacle stop (clearance from the footprint's front).
   void set_obstacle_feed(hal::Mailbox<control::ObstacleAhead>* feed, double footprint_radius_m) {
     obstacle_feed_ = feed;
@@ -79,6 +81,7 @@ class PersonFollowingLoop final : public runtime::LoopBody {
   hal::StereoCameraDevice& camera_;
   hal::StereoPool* record_ = nullptr;
   FollowFrameQueue* out_q_ = nullptr;
+  hal::ImagePool* mask_feed_ = nullptr;
   PersonFollowingParams p_;
   Eigen::Isometry3d base_to_optical_;
   WheelFeedQueue& wheels_;

@@ -1,5 +1,7 @@
 #include "app/robotd/pipelines/person_following/person_following_pipeline.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "app/config/config_error.hpp"
@@ -44,6 +46,9 @@ std::string PersonFollowingPipeline::attach_recording(PipelineRecording& rec) {
   loop_->set_recording_pool(&record_pool_);
   rec.take_stereo_frames_from(record_pool_);
   loop_->set_output_feed(&out_q_);
+  if (mask_pool_.configure(4, pair_bytes_ / 2) != hal::Status::Ok) return "cannot allocate the motion mask's recording pool";
+  loop_->set_mask_feed(&mask_pool_);
+  record_mask_ = true;
   rec.add_source(*this);
   return {};
 }
@@ -51,6 +56,9 @@ std::string PersonFollowingPipeline::attach_recording(PipelineRecording& rec) {
 void PersonFollowingPipeline::open(RecordingChannels& rec) {
   target_ch_ = rec.add_channel(recording::kPoseStampedSchema, "/person_following/target");
   cmd_ch_ = rec.add_channel(recording::kTwistStampedSchema, "/person_following/cmd_vel");
+  state_ch_ = rec.add_channel(recording::kStringSchema, "/person_following/state");
+  if (record_mask_) mask_ch_ = rec.add_channel(recording::kImageSchema, "/person_following/motion_mask");
+  state_text_.reserve(512);
 }
 
 void PersonFollowingPipeline::drain(RecordingChannels& rec) noexcept {
@@ -65,6 +73,25 @@ void PersonFollowingPipeline::drain(RecordingChannels& rec) noexcept {
     }
     recording::encode_twist_stamped(rec.buffer(), f.timestamp_ns, "base_link", f.linear_mps, f.angular_radps);
     rec.write(cmd_ch_, f.timestamp_ns);
+    char text[400];
+    char obstacle[32] = "null";
+    if (f.obstacle) std::snprintf(obstacle, sizeof obstacle, "%.3f", f.obstacle_m);
+    const int n = std::snprintf(text, sizeof text,
+                                "{\"stamp_ns\":%lld,\"track\":\"%s\",\"mode\":\"%s\",\"healthy\":%s,\"fix\":%s,\"confidence\":%.3f,"
+                                "\"x_m\":%.3f,\"y_m\":%.3f,\"linear_mps\":%.3f,\"angular_radps\":%.3f,\"obstacle_ahead_m\":%s}",
+                                static_cast<long long>(f.timestamp_ns), moving_objects::to_string(f.state), control::to_string(f.mode),
+                                f.healthy ? "true" : "false", f.fix ? "true" : "false", f.confidence, f.x_base_m, f.y_base_m, f.linear_mps,
+                                f.angular_radps, obstacle);
+    state_text_.assign(text, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof text) - 1)));
+    recording::encode_string(rec.buffer(), state_text_);
+    rec.write(state_ch_, f.timestamp_ns);
+  }
+  if (!record_mask_) return;
+  for (hal::ImagePool::Lease m = mask_pool_.acquire_oldest(); m.valid(); m = mask_pool_.acquire_oldest()) {
+    const hal::ImageFrame& im = m.meta();
+    recording::encode_image(rec.buffer(), im.timestamp_ns, "stereo_left_optical", im.image.width, im.image.height, "mono8", im.image.stride_bytes,
+                            m.bytes());
+    rec.write(mask_ch_, im.timestamp_ns);
   }
 }
 

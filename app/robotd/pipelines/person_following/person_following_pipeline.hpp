@@ -6,7 +6,12 @@
 // desired distance, the tracked position's error, time on the wrong person, contacts of the robot's
 // footprint with people) and follow.png (both paths and the distance over time).
 // Recorded (and served live): /person_following/target, the tracked person's centre in base_link
-// on every frame with a stereo fix, and /person_following/cmd_vel, the following law's wish.
+// on every frame with a stereo fix, /person_following/cmd_vel, the following law's wish, and
+// /person_following/state, the tracker's and the follower's state per frame (std_msgs/String,
+// one JSON object: track, mode, healthy, fix, confidence, the target and the nearest obstacle
+// ahead), and /person_following/motion_mask, each frame's motion mask (sensor_msgs/Image mono8,
+// 255 = moving), through a pool the loop fills and the recorder drains (full: that frame's mask
+// is skipped).
 #include <memory>
 
 #include "app/robotd/pipelines/person_following/person_following_loop.hpp"
@@ -30,7 +35,10 @@ class PersonFollowingPipeline final : public Pipeline, public RecordSource {
 
  private:
   FollowFrameQueue out_q_;
-  std::uint16_t target_ch_ = 0, cmd_ch_ = 0;
+  std::uint16_t target_ch_ = 0, cmd_ch_ = 0, state_ch_ = 0, mask_ch_ = 0;
+  hal::ImagePool mask_pool_;
+  bool record_mask_ = false;
+  std::string state_text_;  // the state message's text, its capacity reserved at start-up
   WheelFeedQueue wheel_q_;
   hal::StereoPool record_pool_;
   std::size_t pair_bytes_ = 0;
