@@ -9,6 +9,8 @@ namespace robot::moving_objects {
 
 namespace {
 constexpr int kMaxDisparity = 255;
+// |a - b| of two bytes, in a form the compiler turns into saturating byte subtractions.
+inline std::uint8_t absdiff(std::uint8_t a, std::uint8_t b) { return a > b ? static_cast<std::uint8_t>(a - b) : static_cast<std::uint8_t>(b - a); }
 }
 
 void CorridorRanger::configure(int width, int height, const StereoRig& rig, const Eigen::Isometry3d& base_to_optical,
@@ -16,7 +18,7 @@ void CorridorRanger::configure(int width, int height, const StereoRig& rig, cons
   p_ = p;
   p_.max_disparity_px = std::clamp(p.max_disparity_px, 2, kMaxDisparity);
   p_.min_disparity_px = std::clamp(p.min_disparity_px, 1, p_.max_disparity_px - 1);
-  p_.window_radius = std::clamp(p.window_radius, 1, 7);
+  p_.window_radius = std::clamp(p.window_radius, 1, 7);  // 15 x 15 x 255 still fits the 16-bit costs
   w_ = width;
   h_ = height;
   rig_ = rig;
@@ -42,7 +44,8 @@ CorridorRange CorridorRanger::range(const std::uint8_t* left, const std::uint8_t
   out.samples = static_cast<int>(xs_.size());
   const int r = p_.window_radius;
   const float np = static_cast<float>((2 * r + 1) * (2 * r + 1));
-  std::array<std::int32_t, kMaxDisparity + 1> cost{};
+  // 16-bit costs ((2 r + 1)^2 x 255 < 65536 for r <= 7): twice the lanes of 32-bit ones.
+  std::array<std::uint16_t, kMaxDisparity + 1> cost{};
   int n = 0;
   for (std::size_t s = 0; s < xs_.size(); ++s) {
     const int x = xs_[s], y = ys_[s];
@@ -56,14 +59,14 @@ CorridorRange CorridorRanger::range(const std::uint8_t* left, const std::uint8_t
     ++out.textured;
     const int dtop = std::min(p_.max_disparity_px, x - r);
     // cost[k] is the SAD at disparity dtop - k: the right window's pixels run contiguously in k.
-    std::fill(cost.begin(), cost.begin() + dtop + 1, 0);
+    std::fill(cost.begin(), cost.begin() + dtop + 1, std::uint16_t{0});
     for (int j = -r; j <= r; ++j) {
       const std::uint8_t* l = left + static_cast<std::ptrdiff_t>(y + j) * stride;
       const std::uint8_t* rr = right + static_cast<std::ptrdiff_t>(y + j) * stride;
       for (int i = -r; i <= r; ++i) {
-        const int lv = l[x + i];
+        const std::uint8_t lv = l[x + i];
         const std::uint8_t* rp = rr + (x + i - dtop);
-        for (int k = 0; k <= dtop; ++k) cost[static_cast<std::size_t>(k)] += std::abs(lv - static_cast<int>(rp[k]));
+        for (int k = 0; k <= dtop; ++k) cost[static_cast<std::size_t>(k)] = static_cast<std::uint16_t>(cost[static_cast<std::size_t>(k)] + absdiff(lv, rp[k]));
       }
     }
     int best = 1 << 30, bk = -1;
@@ -73,7 +76,7 @@ CorridorRange CorridorRanger::range(const std::uint8_t* left, const std::uint8_t
     if (bk <= 0 || bk >= dtop) continue;  // at the ends of the range: no parabola, probably wrong
     int second = 1 << 30;
     for (int k = 0; k <= dtop; ++k)
-      if (std::abs(k - bk) > 1) second = std::min(second, cost[static_cast<std::size_t>(k)]);
+      if (std::abs(k - bk) > 1) second = std::min(second, static_cast<int>(cost[static_cast<std::size_t>(k)]));
     if (static_cast<double>(second) < (1.0 + p_.uniqueness) * static_cast<double>(best)) continue;
     // Sub-pixel: a parabola through the best and its neighbours (k runs against d).
     const double cm = cost[static_cast<std::size_t>(bk + 1)], c0 = best, cp = cost[static_cast<std::size_t>(bk - 1)];
@@ -85,14 +88,14 @@ CorridorRange CorridorRanger::range(const std::uint8_t* left, const std::uint8_t
     if (bd >= p_.min_disparity_px) {
       const int xr = x - bd;
       const int dback = std::min(p_.max_disparity_px, w_ - 1 - r - xr);
-      std::fill(cost.begin(), cost.begin() + dback + 1, 0);
+      std::fill(cost.begin(), cost.begin() + dback + 1, std::uint16_t{0});
       for (int j = -r; j <= r; ++j) {
         const std::uint8_t* l = left + static_cast<std::ptrdiff_t>(y + j) * stride;
         const std::uint8_t* rr = right + static_cast<std::ptrdiff_t>(y + j) * stride;
         for (int i = -r; i <= r; ++i) {
-          const int rv = rr[xr + i];
+          const std::uint8_t rv = rr[xr + i];
           const std::uint8_t* lp = l + (xr + i);
-          for (int k = 0; k <= dback; ++k) cost[static_cast<std::size_t>(k)] += std::abs(rv - static_cast<int>(lp[k]));
+          for (int k = 0; k <= dback; ++k) cost[static_cast<std::size_t>(k)] = static_cast<std::uint16_t>(cost[static_cast<std::size_t>(k)] + absdiff(rv, lp[k]));
         }
       }
       int back = 1 << 30, bdb = -1;
