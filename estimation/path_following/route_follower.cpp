@@ -80,6 +80,9 @@ void RouteFollower::reset() {
   min_variance_ = 1e300;
   have_route_pos_ = false;
   route_pos_ = 0;
+  anchor_seg_ = -1;
+  anchor_T_ = Eigen::Isometry3d::Identity();
+  behind_frames_ = 0;
   out_ = {};
 }
 
@@ -106,11 +109,13 @@ bool RouteFollower::localise() noexcept {
   int best = -1;
   std::size_t best_n = 0;
   const bool forced = p_.start_node >= 0 && seg_ < 0;
+  // Re-localisation looks near where the robot was last tracked: far key images of a repetitive
+  // or bare stretch of the route would otherwise compete with the right one (and a wrong answer
+  // would move the next search further off).
+  const int centre = anchor_seg_ >= 0 ? anchor_seg_ : seg_;
   for (std::size_t k = 0; k < key_features_.size(); ++k) {
     if (forced && static_cast<int>(k) != p_.start_node) continue;
-    // Re-localisation looks near where the robot was: far key images of a repetitive route would
-    // otherwise compete with the right one.
-    if (!forced && seg_ >= 0 && std::abs(static_cast<int>(k) - seg_) > p_.relocalisation_window) continue;
+    if (!forced && centre >= 0 && std::abs(static_cast<int>(k) - centre) > p_.relocalisation_window) continue;
     const std::size_t n = matcher_.match(key_features_[k], feats).size();
     if (n > best_n) {
       best_n = n;
@@ -349,12 +354,32 @@ const RepeatOutput& RouteFollower::step(const std::uint8_t* grey, int stride) no
   if (out_.state == RepeatState::GoalReached) return out_;
   bool predicted = have_pose_;
   if (seg_ < 0 || !out_.localised) {
-    if (!localise()) {
+    if (localise()) {
+      predicted = false;
+    } else if (anchor_seg_ >= 0 && usable(anchor_seg_)) {
+      // No SIFT match (a view with few corners, most of them lost behind a cart): the points of
+      // the last tracked segment are sought where the last pose puts them -- the robot stands
+      // still while lost.
+      // Every other frame the next segment with points is tried instead: stopped near the end of
+      // a segment with few points, the view may hold more of the next one's.
+      int try_seg = anchor_seg_;
+      Eigen::Isometry3d try_T = anchor_T_;
+      int next = anchor_seg_ + 1;
+      const int nseg = static_cast<int>(map_->segments.size());
+      while (next < nseg && !usable(next)) ++next;
+      if (lost_frames_ % 2 == 1 && next < nseg) {
+        try_T = anchor_T_ * map_->relative(anchor_seg_, next);
+        try_seg = next;
+      }
+      if (seg_ != try_seg) enter_segment(try_seg);
+      T_ = try_T;
+      predicted = true;
+      vel_ = Eigen::Isometry3d::Identity();
+    } else {
       out_.state = RepeatState::NotLocalised;
       out_.localised = false;
       return out_;
     }
-    predicted = false;
   }
   Eigen::Isometry3d T_pred = predicted ? vel_ * T_ : T_;
   out_.tracked_points = track_points(predicted, T_pred, false);
@@ -423,17 +448,21 @@ const RepeatOutput& RouteFollower::step(const std::uint8_t* grey, int stride) no
       T_ = T_ * map_->relative(seg_, ahead);
       enter_segment(ahead);
       out_.switched = true;
-    } else if (out_.progress < -p_.backward_hysteresis && behind >= 0 && usable(behind)) {
+    } else if (out_.progress < -p_.backward_hysteresis && behind >= 0 && usable(behind) && ++behind_frames_ >= p_.backward_frames) {
       T_ = T_ * map_->relative(seg_, behind);
       enter_segment(behind);
       out_.switched = true;
+      behind_frames_ = 0;
     } else {
+      if (out_.progress >= -p_.backward_hysteresis) behind_frames_ = 0;
       break;
     }
   }
   out_.prev_node = seg_;
   out_.next_node = seg_ + 1;
   out_.camera_from_prev = T_;
+  anchor_seg_ = seg_;
+  anchor_T_ = T_;
   turn_inputs();
   if (seg_ == nseg - 1 && !out_.switched) {
     if (out_.progress > 0.5) min_variance_ = std::min(min_variance_, out_.centroid_variance_px2);

@@ -39,9 +39,10 @@ struct RepeatParams {
   int pose_iterations = 15;
   int lost_frames_to_relocalise = 1;  // frames without a pose before the SIFT search
   int min_localisation_matches = 12;
-  int relocalisation_window = 20;
+  int relocalisation_window = 20;  // key images either side of the last tracked segment searched
   double max_jump_fraction = 0.5;   // of the segment length: a pose further from the prediction is degraded
-  double backward_hysteresis = 0.25;  // progress below -this switches to the segment behind  // key images either side of the last segment searched when re-localising
+  double backward_hysteresis = 0.25;  // progress below -this switches to the segment behind
+  int backward_frames = 3;        // ... for this many frames in a row (one jittery pose is not a reverse)
   double sift_ratio = 0.6;
   int sift_features = 300;
   double goal_progress = 1.0;     // on the last segment: the goal
@@ -116,6 +117,9 @@ class RouteFollower {
   bool have_route_pos_ = false;
   std::vector<float> dx_, dy_;    // localisation scratch
   int seg_ = -1, lost_frames_ = 0;
+  int anchor_seg_ = -1;           // the segment of the last tracked frame (where re-localisation searches)
+  Eigen::Isometry3d anchor_T_ = Eigen::Isometry3d::Identity();  // and the pose there
+  int behind_frames_ = 0;         // consecutive frames behind the segment's start
   bool have_pose_ = false;
   Eigen::Isometry3d T_ = Eigen::Isometry3d::Identity(), vel_ = Eigen::Isometry3d::Identity();
   double min_variance_ = 1e300;
