@@ -75,7 +75,9 @@ TeachRepeatPipeline::TeachRepeatPipeline(const PipelineContext& ctx) {
   if (!steering)
     throw ConfigError(dir_, 0, 0, flag, "another pipeline (" + ctx.steering.owner() + ") already steers the robot");
   control::ImageSteeringParams sp;
-  sp.cruise_speed_mps = std::min(sp.cruise_speed_mps, ctx.cfg.limits.max_speed_mps);
+  // Cruise at 90 % of the robot's speed limit (the controller's shaping then never clips it):
+  // 0.9 m/s on the 1 m/s route of teach_repeat_repeat; turns are driven at turn_speed_mps.
+  sp.cruise_speed_mps = 0.9 * ctx.cfg.limits.max_speed_mps;
   repeat_loop_ = std::make_unique<RepeatLoop>(*fwd.device, map_, path_following::RepeatParams{}, sp, *steering, status_);
   runner_ = std::make_unique<runtime::LoopRunner>(*repeat_loop_, pipeline_loop_config(ctx.cfg, "teach_repeat", 2.0 * fwd.rate_hz, false));
 }
