@@ -101,7 +101,10 @@ TEST(RobotdFollow, RecordsTheMotionMaskAndTheFollowStateEveryFrame) {
   const auto run = robot::test::run_args({ROBOTD_BIN, "--sim", "follow", "--duration", "6", "--seed", "4", "--record", dir + "/f.mcap",
                                           "--report", dir, "--quiet"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const double frames = JsonParser::parse(read_file(dir + "/report.json")).at("follow.frames").num;
+  const Json report = JsonParser::parse(read_file(dir + "/report.json"));
+  const double frames = report.at("follow.frames").num;
+  // Filling the mask pool and the obstacle feed costs the loop no allocation.
+  EXPECT_EQ(report.at("person_following_loop.allocations_after_warmup").num, 0);
   const auto info = robot::test::run_args({ROBOT_BIN, "info", dir + "/f.mcap", "--json"});
   ASSERT_EQ(info.exit_code, 0) << info.err;
   const std::size_t nl = info.out.find_last_of('\n', info.out.size() >= 2 ? info.out.size() - 2 : 0);
