@@ -38,3 +38,12 @@ if(TARGET OpenCV::calib3d)
   target_link_libraries(bench_moving_objects PRIVATE robot::estimation_moving_objects OpenCV::calib3d OpenCV::core
                         benchmark::benchmark benchmark::benchmark_main)
 endif()
+
+# Visual teach and repeat per 320 x 240 frame, and the differential tracker per point beside
+# OpenCV's pyramidal LK (video module).
+if(TARGET OpenCV::video)
+  add_executable(bench_path_following path_following_bench.cpp)
+  robot_set_warnings(bench_path_following)
+  target_link_libraries(bench_path_following PRIVATE robot::estimation_path_following robot::estimation_render OpenCV::video OpenCV::core
+                        benchmark::benchmark benchmark::benchmark_main)
+endif()
