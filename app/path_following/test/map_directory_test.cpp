@@ -1,5 +1,5 @@
 // The map directory: a map written and read back is the same; a missing, truncated or malformed
-// part is reported naming the file.
+// part is reported naming the file; a map written over an earlier one leaves none of its files.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -46,6 +46,25 @@ class MapDirectory : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   std::string dir_;
 };
+
+TEST_F(MapDirectory, ASmallerMapWrittenOverALargerOneLeavesNoneOfItsFiles) {
+  path_following::KeyImageMap m = small_map();
+  ASSERT_EQ(write_map_directory(dir_, m), "");
+  const std::uint64_t three = map_directory_bytes(dir_);
+  std::ofstream(dir_ + "/notes.txt") << "kept: not a map file\n";
+  m.keys.pop_back();
+  m.segments.pop_back();
+  ASSERT_EQ(write_map_directory(dir_, m), "");
+  EXPECT_FALSE(fs::exists(dir_ + "/key_0002.png"));
+  EXPECT_FALSE(fs::exists(dir_ + "/segment_0001.txt"));
+  EXPECT_TRUE(fs::exists(dir_ + "/key_0001.png"));
+  EXPECT_TRUE(fs::exists(dir_ + "/segment_0000.txt"));
+  EXPECT_TRUE(fs::exists(dir_ + "/notes.txt"));
+  EXPECT_LT(map_directory_bytes(dir_), three);
+  path_following::KeyImageMap r;
+  ASSERT_EQ(read_map_directory(dir_, r), "");
+  EXPECT_EQ(r.keys.size(), 2u);
+}
 
 TEST_F(MapDirectory, RoundTrip) {
   path_following::KeyImageMap m = small_map();
