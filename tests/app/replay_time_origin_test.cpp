@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "app/recording/mcap_writer.hpp"
 #include "app/recording/ros_messages.hpp"
 #include "app/recording/safety_inputs_message.hpp"
 #include "tests/support/mini_json.hpp"
 #include "tests/support/run_process.hpp"
+#include "tests/support/test_recording.hpp"
 
 namespace rec = robot::recording;
 
@@ -18,31 +18,21 @@ namespace {
 constexpr std::int64_t kBoot = 5'000'300'000'000LL;  // 5000.3 s after boot
 
 std::string write_boot_stamped_recording(const std::string& path) {
-  rec::McapWriter w;
-  std::string err = w.open(path);
+  robot::test::TestRecording r;
+  std::string err = r.open(path);
   if (!err.empty()) return err;
-  auto channel = [&](const rec::RosSchema& s, const char* topic) { return w.add_channel(w.add_schema(s.name, "ros2msg", s.text), topic, "cdr"); };
-  const std::uint16_t info = channel(rec::kRunInfoSchema, "/robotd/run_info");
-  const std::uint16_t wheels = channel(rec::kJointStateSchema, "/wheels/joint_states");
-  const std::uint16_t inputs = channel(rec::kSafetyInputsSchema, "/safety/inputs");
-  std::vector<std::uint8_t> buf;
-  std::uint32_t seq = 0;
-  auto put = [&](std::uint16_t ch, std::int64_t t) { w.write(ch, ++seq, static_cast<std::uint64_t>(t), static_cast<std::uint64_t>(t), buf.data(), buf.size()); };
-  rec::encode_run_info(buf, kBoot, {"sim-diffbot", "square", 1, true});
-  put(info, kBoot);
+  const std::uint16_t info = r.channel(rec::kRunInfoSchema, "/robotd/run_info");
+  const std::uint16_t wheels = r.channel(rec::kJointStateSchema, "/wheels/joint_states");
+  const std::uint16_t inputs = r.channel(rec::kSafetyInputsSchema, "/safety/inputs");
+  rec::encode_run_info(r.buf(), kBoot, {"sim-diffbot", "square", 1, true});
+  r.put(info, kBoot);
   rec::SafetyInputsReading released;
   released.stamp_ns = kBoot + 15'000'000;
   released.read_ok = true;
-  rec::encode_safety_inputs(buf, released);
-  put(inputs, released.stamp_ns);
-  const std::vector<std::string> names = {"left_wheel_joint", "right_wheel_joint"};
-  for (int i = 1; i <= 300; ++i) {  // 3 s at 100 Hz, rolling forward
-    const std::int64_t t = kBoot + i * 10'000'000LL;
-    const double pos[2] = {0.02 * i, 0.02 * i}, vel[2] = {2, 2};
-    rec::encode_joint_state(buf, t, names, pos, vel, 2);
-    put(wheels, t);
-  }
-  return w.close();
+  rec::encode_safety_inputs(r.buf(), released);
+  r.put(inputs, released.stamp_ns);
+  for (int i = 1; i <= 300; ++i) r.put_wheels(wheels, kBoot + i * 10'000'000LL, 0.02 * i, 2.0);  // 3 s at 100 Hz, rolling forward
+  return r.close();
 }
 }  // namespace
 

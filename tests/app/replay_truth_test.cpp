@@ -5,35 +5,28 @@
 #include <cmath>
 #include <vector>
 
-#include "app/recording/mcap_writer.hpp"
 #include "app/recording/ros_messages.hpp"
 #include "app/replay/replay_log.hpp"
 #include "tests/support/run_process.hpp"
+#include "tests/support/test_recording.hpp"
 
 namespace rec = robot::recording;
 
 TEST(ReplayLog, TheGroundTruthKeepsItsRecordedTwist) {
   const std::string path = robot::test::make_temp_dir("replaytruth") + "/truth.mcap";
-  rec::McapWriter w;
-  ASSERT_EQ(w.open(path), "");
-  auto channel = [&](const rec::RosSchema& s, const char* topic) { return w.add_channel(w.add_schema(s.name, "ros2msg", s.text), topic, "cdr"); };
-  const std::uint16_t wheels = channel(rec::kJointStateSchema, "/wheels/joint_states");
-  const std::uint16_t truth = channel(rec::kOdometrySchema, "/ground_truth/odom");
-  std::vector<std::uint8_t> buf;
-  std::uint32_t seq = 0;
-  const std::vector<std::string> names = {"left_wheel_joint", "right_wheel_joint"};
+  robot::test::TestRecording r;
+  ASSERT_EQ(r.open(path), "");
+  const std::uint16_t wheels = r.channel(rec::kJointStateSchema, "/wheels/joint_states");
+  const std::uint16_t truth = r.channel(rec::kOdometrySchema, "/ground_truth/odom");
   for (int i = 1; i <= 20; ++i) {
     const std::int64_t t = i * 10'000'000LL;
-    const auto u = static_cast<std::uint64_t>(t);
-    const double pos[2] = {0.01 * i, 0.01 * i}, vel[2] = {1, 1};
-    rec::encode_joint_state(buf, t, names, pos, vel, 2);
-    w.write(wheels, ++seq, u, u, buf.data(), buf.size());
+    r.put_wheels(wheels, t, 0.01 * i, 1.0);
     const double lin[3] = {0.25 + 0.01 * i, 0, 0}, ang[3] = {0, 0, -0.5};
     const double zero[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-    rec::encode_odometry(buf, t, "world", "base_link", rec::planar_pose(0.003 * i, 0, 0.1), lin, ang, zero);
-    w.write(truth, ++seq, u, u, buf.data(), buf.size());
+    rec::encode_odometry(r.buf(), t, "world", "base_link", rec::planar_pose(0.003 * i, 0, 0.1), lin, ang, zero);
+    r.put(truth, t);
   }
-  ASSERT_EQ(w.close(), "");
+  ASSERT_EQ(r.close(), "");
   robot::app::ReplayLog log;
   ASSERT_EQ(robot::app::load_replay_log(path, log), "");
   ASSERT_EQ(log.truth.size(), 20u);
