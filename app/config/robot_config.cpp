@@ -259,6 +259,19 @@ void check_real_devices(ConfigMap& root, const RobotConfig& cfg) {
                                                           " on a robot with real drives: name its driver (imu: driver xsens; "
                                                           "cameras: driver aravis, v4l2, dc1394, bumblebee2 or sr3000) or set enabled: false");
 }
+
+// What follows from base: the simulated base's geometry and saturation, the odometry's geometry and
+// glitch threshold (after the robot file, and again after a scenario that sets base:).
+void derive_from_base(RobotConfig& cfg) {
+  auto& mp = cfg.sim.base.model;
+  mp.wheel_radius_m = cfg.base.wheel_radius_m;
+  mp.wheel_separation_m = cfg.base.wheel_separation_m;
+  mp.max_wheel_rate_radps = cfg.base.max_wheel_rate_radps * 1.25;
+  cfg.sim.base.seed = cfg.sim.seed;
+  cfg.odometry.wheel_radius_m = cfg.base.wheel_radius_m;
+  cfg.odometry.wheel_separation_m = cfg.base.wheel_separation_m;
+  cfg.odometry.max_wheel_step_rad = cfg.base.max_wheel_rate_radps * 2.0;  // 2 s of full speed in one step
+}
 }  // namespace
 
 RobotConfig load_robot_config(const std::string& file) {
@@ -362,15 +375,7 @@ RobotConfig load_robot_config(const std::string& file) {
   }
   root.finish();
   check_consistency(root, cfg, /*scenario=*/false);
-
-  auto& mp = cfg.sim.base.model;
-  mp.wheel_radius_m = cfg.base.wheel_radius_m;
-  mp.wheel_separation_m = cfg.base.wheel_separation_m;
-  mp.max_wheel_rate_radps = cfg.base.max_wheel_rate_radps * 1.25;
-  cfg.sim.base.seed = cfg.sim.seed;
-  cfg.odometry.wheel_radius_m = cfg.base.wheel_radius_m;
-  cfg.odometry.wheel_separation_m = cfg.base.wheel_separation_m;
-  cfg.odometry.max_wheel_step_rad = cfg.base.max_wheel_rate_radps * 2.0;  // 2 s of full speed in one step
+  derive_from_base(cfg);
   return cfg;
 }
 
@@ -398,6 +403,17 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
     root.map("world").finish();
   }
   {
+    // A scenario may stand for a faster simulated base (teach_repeat_repeat_fast: wheels to 24 rad/s,
+    // so that the repeat can run at 1.8 m/s). Real drives are rated in the robot file, not in a
+    // scenario: with any other base.driver (a HIL run's CiA 402 drives) a scenario's base is refused.
+    ConfigMap m = root.map("base");
+    if (root.has("base") && cfg.base.driver != "sim")
+      root.fail("base", "a scenario may change only the simulated base (base.driver sim); this robot's base.driver is " + cfg.base.driver +
+                            ", whose drives are rated in its robot file");
+    cfg.base.max_wheel_rate_radps = m.number("max_wheel_rate_radps", cfg.base.max_wheel_rate_radps, 0.1, 1000);
+    m.finish();
+  }
+  {
     // A scenario may set the robot's speed limit (e.g. the corridor run at 0.6 m/s).
     ConfigMap m = root.map("limits");
     cfg.limits.max_speed_mps = m.number("max_speed_mps", cfg.limits.max_speed_mps, 0.01, 10);
@@ -418,7 +434,7 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
   if (root.has("lighting")) read_lighting(root, cfg.world.lighting);  // replaces the base world's lighting
   root.finish();
   check_consistency(root, cfg, /*scenario=*/true);
-  cfg.sim.base.seed = cfg.sim.seed;
+  derive_from_base(cfg);
 }
 }  // namespace
 

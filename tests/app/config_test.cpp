@@ -2,7 +2,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -371,9 +373,45 @@ TEST(RobotConfigSemantics, ScenarioSpeedBeyondTheWheelsIsNamedInTheScenario) {
 
 TEST(RobotConfigSemantics, EveryShippedFileLoads) {
   EXPECT_NO_THROW(load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/hil.yaml"));
-  for (const char* name : {"arm", "corridor", "estop", "follow", "patrol", "square", "teach_repeat", "teach_repeat_repeat", "tof_square",
-                           "tof_square_blackout", "tof_square_clean", "corridor_clean"})
-    EXPECT_NO_THROW(robot::app::load_sim_config(name)) << name;
+  // Every file of the scenario folder, so that a new scenario is covered the day it lands.
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios"))
+    if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
+  for (const char* name : {"follow_blocked", "follow_stop_turn", "teach_repeat_repeat_offset", "teach_repeat_repeat_fast"})
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  for (const std::string& name : names) EXPECT_NO_THROW(robot::app::load_sim_config(name)) << name;
+}
+
+TEST(RobotConfigSemantics, ScenarioMayStandForAFasterSimulatedBase) {
+  const auto fast = robot::app::load_sim_config("teach_repeat_repeat_fast");
+  EXPECT_DOUBLE_EQ(fast.base.max_wheel_rate_radps, 24.0);
+  EXPECT_DOUBLE_EQ(fast.sim.base.model.max_wheel_rate_radps, 30.0);  // the simulated drives saturate 25 % above
+  EXPECT_DOUBLE_EQ(fast.odometry.max_wheel_step_rad, 48.0);
+  EXPECT_DOUBLE_EQ(fast.limits.max_speed_mps, 2.0);
+  EXPECT_DOUBLE_EQ(robot::app::load_sim_config("teach_repeat_repeat").base.max_wheel_rate_radps, 12.0);
+
+  const std::string dir = robot::test::make_temp_dir("scn");
+  auto fails = [&](const std::string& text, const std::string& robot_file) {
+    const std::string path = dir + "/base.yaml";
+    robot::test::write_file(path, text);
+    auto cfg = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/" + robot_file);
+    try {
+      robot::app::apply_scenario(cfg, path);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "no error for:\n" << text;
+    return std::string();
+  };
+  const std::string head = "name: b\nmission:\n  waypoints_m: [[1, 0]]\n";
+  const std::string range = fails(head + "base:\n  max_wheel_rate_radps: 0\n", "sim.yaml");
+  EXPECT_TRUE(has(range, dir + "/base.yaml:5:25: base.max_wheel_rate_radps: 0 is out of range")) << range;
+  const std::string slow = fails(head + "base:\n  max_wheel_rate_radps: 5\n", "sim.yaml");  // 0.5 m/s under sim.yaml's 0.6 m/s limit
+  EXPECT_TRUE(has(slow, ":5:3: base.max_wheel_rate_radps: limits.max_speed_mps 0.6 is more than the wheels can reach")) << slow;
+  const std::string other = fails(head + "base:\n  wheel_radius_m: 0.2\n", "sim.yaml");  // geometry stays the robot file's
+  EXPECT_TRUE(has(other, "base.wheel_radius_m: unknown key")) << other;
+  const std::string hil = fails(head + "base:\n  max_wheel_rate_radps: 24\n", "hil.yaml");
+  EXPECT_TRUE(has(hil, ":4:1: base: a scenario may change only the simulated base")) << hil;
 }
 
 TEST(RobotConfigSemantics, DriveIdentityKeysTakeHexAndRefuseMoreThan32Bits) {
