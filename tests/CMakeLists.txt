@@ -16,6 +16,7 @@ robot_test(robotd_integration_test
           integration/tof_odometry_test.cpp integration/robotd_failsafe_test.cpp integration/robotd_reset_test.cpp integration/robotd_signals_test.cpp
           integration/robotd_drive_protocol_test.cpp
           integration/mcap_damage_test.cpp integration/robotd_replay_test.cpp integration/robotd_follow_test.cpp
+          integration/robot_reconstruct_test.cpp
   DEPS robot_test_support
   LABELS integration TIMEOUT 300)
 target_compile_definitions(robotd_integration_test PRIVATE

@@ -70,6 +70,25 @@ void ReconstructEval::score_run(Run& r, const EvalFrame& f, const scene::FrameRe
   }
 }
 
+namespace {
+// The camera's tilt against gravity: the depression of its optical axis and its roll about that
+// axis (the odometry's yaw drift does not enter).
+Eigen::Vector2d tilt(const Eigen::Isometry3d& T_world_cam) {
+  const Eigen::Vector3d down = T_world_cam.linear().transpose() * Eigen::Vector3d(0, 0, -1);
+  return {std::atan2(down.x(), down.y()), std::asin(std::clamp(down.z(), -1.0, 1.0))};
+}
+}  // namespace
+
+void ReconstructEval::score_attitude(const Eigen::Isometry3d& T_world_cam_est, const EvalFrame& f) {
+  const Eigen::Vector2d truth = tilt(f.T_world_cam_true);
+  const Eigen::Vector2d est = tilt(T_world_cam_est) - truth;
+  // Without the correction the camera sits at its nominal mount on the odometry's level base.
+  const Eigen::Vector2d nominal = tilt(f.T_world_base_odom * runs_[0]->rec.rig().base_to_optical) - truth;
+  attitude_sq_ += est.cwiseProduct(est);
+  uncorrected_sq_ += nominal.cwiseProduct(nominal);
+  ++attitude_n_;
+}
+
 void ReconstructEval::process(const EvalFrame& f) {
   ++frames_;
   scene::FrameInput in{f.t_ns, f.pixels, f.stride, f.T_world_base_odom};
@@ -87,6 +106,7 @@ void ReconstructEval::process(const EvalFrame& f) {
     }
     if (f.has_truth) score_run(*runs_[i], f, fr, i == 0);
   }
+  if (f.has_truth) score_attitude(hybrid_result.T_world_cam, f);
   const scene::SceneReconstructor& rec = runs_[0]->rec;
   const scene::CameraRig& rig = rec.rig();
   // The map: converged points in the odom frame; for scoring, the same points carried to the world
@@ -220,6 +240,15 @@ std::string ReconstructEval::json() const {
     series("mean_model_error_m_by_iteration", runs_[2]->err);
     j.end_object();
   }
+  // How well the roll/pitch correction follows the body's rocking (against ground truth), beside the
+  // rocking itself (the nominal mount's error).
+  j.begin_object("attitude_rms_error_deg");
+  const double n = std::max(1.0, attitude_n_);
+  j.value("roll", std::sqrt(attitude_sq_.x() / n) * 180 / M_PI);
+  j.value("pitch", std::sqrt(attitude_sq_.y() / n) * 180 / M_PI);
+  j.value("uncorrected_roll", std::sqrt(uncorrected_sq_.x() / n) * 180 / M_PI);
+  j.value("uncorrected_pitch", std::sqrt(uncorrected_sq_.y() / n) * 180 / M_PI);
+  j.end_object();
   j.value("tracking_error_px", track_pairs_ ? track_err_sum_ / static_cast<double>(track_pairs_) : NAN);
   j.value("klt_tracking_error_px", track_pairs_ ? klt_err_sum_ / static_cast<double>(track_pairs_) : NAN);
   j.value("tracking_pairs", track_pairs_);

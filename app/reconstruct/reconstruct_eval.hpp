@@ -75,6 +75,7 @@ class ReconstructEval {
   };
   struct Klt;
   void score_run(Run& r, const EvalFrame& f, const scene::FrameResult& fr, bool hybrid);
+  void score_attitude(const Eigen::Isometry3d& T_world_cam_est, const EvalFrame& f);
 
   EvalOptions opt_;
   std::vector<std::unique_ptr<Run>> runs_;
@@ -84,11 +85,12 @@ class ReconstructEval {
   std::vector<EvalBox> boxes_;
   std::vector<std::array<double, 4>> walls_;
   double track_err_sum_ = 0, klt_err_sum_ = 0;
+  Eigen::Vector2d attitude_sq_ = Eigen::Vector2d::Zero(), uncorrected_sq_ = Eigen::Vector2d::Zero();  // (roll, pitch), rad^2
+  double attitude_n_ = 0;
   std::uint64_t track_pairs_ = 0;
   std::vector<double> ms_, klt_ms_;
   std::uint64_t frames_ = 0, features_born_ = 0, depth_refused_ = 0;
-  double tracked_sum_ = 0, attitude_err_sum_ = 0;
-  std::uint64_t attitude_n_ = 0;
+  double tracked_sum_ = 0;
 };
 
 }  // namespace robot::app
