@@ -1,5 +1,7 @@
 #include "app/runtime/bare_loop.hpp"
 
+#include <algorithm>
+
 #include <cstdio>
 
 #include "app/runtime/monotonic_sleep.hpp"
@@ -25,7 +27,8 @@ void run_bare_loop(const BareLoopSpec& spec, hal::timestamp_ns first_deadline, h
     sleep_until(deadline);
     const hal::duration_ns late = monotonic_now() - deadline;
     if (late >= period) {
-      const auto skipped = static_cast<std::uint64_t>(late / period);
+      // Only the deadlines before the end were missed; a wake-up past it ran the last one.
+      const auto skipped = static_cast<std::uint64_t>(std::min(late, end - 1 - deadline) / period);
       out.skipped_periods += skipped;
       deadline += static_cast<hal::duration_ns>(skipped) * period;
     }

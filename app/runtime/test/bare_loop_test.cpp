@@ -32,6 +32,16 @@ TEST(BareLoop, AWakeUpPeriodsLateSkipsTheMissedDeadlinesAsTheExecutorDoes) {
   EXPECT_EQ(r->lateness.count(), r->cycles);
 }
 
+TEST(BareLoop, AWakeUpPastTheEndSkipsOnlyTheDeadlinesBeforeIt) {
+  auto r = std::make_unique<runtime::BareLoopResult>();
+  const hal::timestamp_ns now = runtime::monotonic_now();
+  // Three deadlines (100 Hz) all in the past, the end 25 ms ago: one wake-up, late by far more than
+  // the three periods, and only the two deadlines after the first were skipped.
+  runtime::run_bare_loop({100, 0, -1}, now - 55 * hal::kNsPerMs, now - 25 * hal::kNsPerMs, *r);
+  EXPECT_EQ(r->cycles, 1u);
+  EXPECT_EQ(r->skipped_periods, 2u);
+}
+
 TEST(BareLoop, ARefusedCpuIsReportedNotFatal) {
   auto r = std::make_unique<runtime::BareLoopResult>();
   const hal::timestamp_ns start = runtime::monotonic_now();
