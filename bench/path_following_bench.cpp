@@ -13,6 +13,7 @@
 #include "estimation/path_following/map_builder.hpp"
 #include "estimation/path_following/route_follower.hpp"
 #include "estimation/path_following/test/synthetic_texture.hpp"
+#include "estimation/path_following/test/rendered_corridor.hpp"
 #include "estimation/render/procedural_texture.hpp"
 #include "estimation/render/renderer.hpp"
 #include "estimation/render/scene.hpp"
@@ -24,38 +25,6 @@ namespace {
 
 constexpr int kW = 320, kH = 240;
 
-render::Scene corridor() {
-  render::Scene s;
-  for (std::uint64_t seed : {201u, 202u, 203u}) {
-    render::ProceduralTextureParams p;
-    p.seed = seed;
-    p.base_period_px = 96;
-    p.octaves = 7;
-    p.speckles = 1500;
-    p.contrast = 0.3;
-    s.textures.push_back(render::make_procedural_texture(p));
-  }
-  s.rects.push_back(render::make_wall(-2, 2.0, 30, 2.0, 0, 3.0, 1, 120));
-  s.rects.push_back(render::make_wall(30, -2.0, -2, -2.0, 0, 3.0, 2, 120));
-  s.rects.push_back(render::make_wall(30, 2.0, 30, -2.0, 0, 3.0, 0, 120));
-  render::TexturedRect floor;
-  floor.origin = Eigen::Vector3d(-2, -2, 0);
-  floor.size_u_m = 32;
-  floor.size_v_m = 4;
-  floor.texture = 0;
-  floor.texels_per_m = 150;
-  s.rects.push_back(floor);
-  return s;
-}
-
-Eigen::Isometry3d camera_at(double x, double y, double yaw) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(x, y, 0.65);
-  Eigen::Matrix3d R;
-  R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
-  return T;
-}
 
 // The taught frames (on the path) and the repeat's (0.3 m beside it, turned, dimmer), and the map.
 struct Route {
@@ -63,17 +32,17 @@ struct Route {
   std::vector<std::vector<std::uint8_t>> teach, repeat;
   pf::KeyImageMap map;
   Route() {
-    const render::Scene scene = corridor();
+    const render::Scene scene = pf::test::rendered_corridor(false);
     const render::CameraIntrinsics k = render::CameraIntrinsics::from_hfov(kW, kH, 70 * M_PI / 180);
     cam = {k.width, k.height, k.fx, k.fy, k.cx, k.cy};
     render::Renderer r;
     r.configure(k);
     for (int i = 0; i < 150; ++i) {
       teach.emplace_back(static_cast<std::size_t>(kW * kH));
-      r.render(scene, {}, camera_at(i * 0.08, 0, 0));
+      r.render(scene, {}, pf::test::corridor_camera_at(i * 0.08, 0, 0));
       r.to_grey(teach.back().data(), kW, 1.0F, 0.0F, 1.5F, static_cast<std::uint64_t>(i));
       repeat.emplace_back(static_cast<std::size_t>(kW * kH));
-      r.render(scene, {}, camera_at(i * 0.08 + 0.02, 0.3, 0.03));
+      r.render(scene, {}, pf::test::corridor_camera_at(i * 0.08 + 0.02, 0.3, 0.03));
       r.to_grey(repeat.back().data(), kW, 0.8F, 15.0F, 1.5F, static_cast<std::uint64_t>(1000 + i));
     }
     pf::MapBuilder b;

@@ -10,6 +10,7 @@
 #include "app/runtime/alloc_counter.hpp"
 #include "estimation/path_following/map_builder.hpp"
 #include "estimation/path_following/route_follower.hpp"
+#include "estimation/path_following/test/rendered_corridor.hpp"
 #include "estimation/render/procedural_texture.hpp"
 #include "estimation/render/renderer.hpp"
 #include "estimation/render/scene.hpp"
@@ -18,51 +19,15 @@
 namespace robot::path_following {
 namespace {
 
-render::Scene corridor() {
-  render::Scene s;
-  for (std::uint64_t seed : {201u, 202u, 203u}) {
-    render::ProceduralTextureParams p;
-    p.seed = seed;
-    p.base_period_px = 96;
-    p.octaves = 7;
-    p.speckles = 1500;
-    p.contrast = 0.3;
-    s.textures.push_back(render::make_procedural_texture(p));
-  }
-  s.rects.push_back(render::make_wall(-2, 2.0, 30, 2.0, 0, 3.0, 1, 120));
-  s.rects.push_back(render::make_wall(30, -2.0, -2, -2.0, 0, 3.0, 2, 120));
-  s.rects.push_back(render::make_wall(30, 2.0, 30, -2.0, 0, 3.0, 0, 120));
-  render::add_box(s.rects, Eigen::Vector3d(8.0, 1.2, 0.4), Eigen::Vector3d(0.6, 0.6, 0.8), 0.2, 0, 300);
-  render::add_box(s.rects, Eigen::Vector3d(12.0, -1.3, 0.5), Eigen::Vector3d(0.6, 0.5, 1.0), -0.3, 1, 300);
-  render::TexturedRect floor;
-  floor.origin = Eigen::Vector3d(-2, -2, 0);
-  floor.size_u_m = 32;
-  floor.size_v_m = 4;
-  floor.texture = 0;
-  floor.texels_per_m = 150;
-  s.rects.push_back(floor);
-  return s;
-}
-
-// The forward camera 0.65 m up, level, at (x, y) with heading yaw.
-Eigen::Isometry3d camera_at(double x, double y, double yaw) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(x, y, 0.65);
-  Eigen::Matrix3d R;
-  R << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
-  return T;
-}
-
 TEST(TeachRepeat, RepeatBesideTheTaughtPathIsLocalisedBetweenTheRightKeyImages) {
-  const render::Scene scene = corridor();
+  const render::Scene scene = test::rendered_corridor(true);
   const render::CameraIntrinsics k = render::CameraIntrinsics::from_hfov(320, 240, 70 * M_PI / 180);
   render::Renderer r;
   r.configure(k);
   const PinholeCamera cam{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
   std::vector<std::uint8_t> img(static_cast<std::size_t>(k.width * k.height));
   auto render_at = [&](double x, double y, double yaw, std::uint64_t seed, float gain, float bias) {
-    r.render(scene, {}, camera_at(x, y, yaw));
+    r.render(scene, {}, test::corridor_camera_at(x, y, yaw));
     r.to_grey(img.data(), k.width, gain, bias, 1.5F, seed);
   };
   MapBuilder teach;
