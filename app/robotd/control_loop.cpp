@@ -188,6 +188,16 @@ void ControlLoop::handle_resets(hal::timestamp_ns now, bool line_request) noexce
       requested = true;
     }
   }
+  if (requested && estop_) {
+    // The e-stop first, then the reset: a request made while it is pressed is refused at once, not
+    // kept waiting for a release that would then restart the robot with no deliberate act.
+    ++resets_requested_;
+    ++resets_refused_;
+    last_refusal_ = "estop_pressed";
+    reset_pending_ = false;
+    external_done_ = external_pending_;
+    return;
+  }
   if (requested) {
     ++resets_requested_;
     ++fault_reset_seq_;  // the drives clear their latch if its cause has gone

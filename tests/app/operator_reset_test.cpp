@@ -101,6 +101,27 @@ TEST(OperatorReset, EStopDropsMotorEnableAndOnlyAResetAfterReleaseRestoresIt) {
   EXPECT_EQ(r.snap.motor_enable_drops, 1u);
 }
 
+TEST(OperatorReset, AResetPressedWithTheEStopDoesNotCountWhenTheEStopIsReleased) {
+  Rig r;
+  r.cycles(100);
+  r.inputs.now.estop_pressed = true;
+  r.inputs.now.reset_button = true;  // pressed with the e-stop, held ...
+  r.cycles(50);
+  r.inputs.now.estop_pressed = false;  // ... until the e-stop is released (within the second)
+  r.cycles(2);
+  r.inputs.now.reset_button = false;
+  r.cycles(150);
+  EXPECT_EQ(r.snap.resets_accepted, 0u);
+  EXPECT_EQ(r.snap.resets_refused, 1u);
+  EXPECT_STREQ(r.snap.last_reset_refusal, "estop_pressed");
+  EXPECT_EQ(r.snap.safety_state, control::SafetyState::EStopLatched);
+  EXPECT_FALSE(r.inputs.motor);
+  r.press_reset();  // a deliberate reset after the release restarts it
+  r.cycles(50);
+  EXPECT_EQ(r.snap.resets_accepted, 1u);
+  EXPECT_TRUE(r.inputs.motor);
+}
+
 TEST(OperatorReset, DriveFaultTravelsToTheDrivesAndClearsWhenTheirFaultHasGone) {
   Rig r;
   r.cycles(100);
