@@ -47,6 +47,7 @@ std::string load_replay_log(const std::string& path, ReplayLog& log) {
   std::uint32_t wheel_seq = 0, imu_seq = 0;
   std::vector<double> pos, vel;
   rec::StampConsistency wheel_times, imu_times, truth_times, inputs_times;
+  std::string refused;  // a message the replay cannot do without, and why
   err = reader.read([&](const rec::McapMessageView& m) {
     const std::string& topic = m.channel->topic;
     const std::string& schema = m.channel->schema_name;
@@ -86,11 +87,19 @@ std::string load_replay_log(const std::string& path, ReplayLog& log) {
       truth_times.add(stamp, m.log_time_ns);
       const double yaw = 2.0 * std::atan2(p.orientation_xyzw[2], p.orientation_xyzw[3]);
       log.truth.push_back({stamp, p.position[0], p.position[1], std::remainder(yaw, 2 * M_PI), lin[0], ang[2]});
-    } else if (topic == "/safety/inputs" && schema == rec::kSafetyInputsSchema.name) {
+    } else if (topic == "/safety/inputs") {
+      // Unlike a lost wheel reading, a lost change of the safety lines changes what the loop does
+      // for the rest of the replay (an e-stop press that never happened): refused, not skipped.
       rec::SafetyInputsReading r;
+      if (schema != rec::kSafetyInputsSchema.name || m.channel->message_encoding != "cdr") {
+        refused = path + ": /safety/inputs is " + schema + " (" + m.channel->message_encoding + "), not " +
+              rec::kSafetyInputsSchema.name + " (cdr): the recording is not robotd's";
+        return false;
+      }
       if (!rec::decode_safety_inputs(m.data, m.size, r)) {
-        ++log.malformed;
-        return true;
+        refused = path + ": message " + std::to_string(inputs_times.size() + 1) +
+              " on /safety/inputs does not decode: the recording is corrupt (the safety inputs would replay wrong)";
+        return false;
       }
       inputs_times.add(r.stamp_ns, m.log_time_ns);
       log.inputs.push_back({r.stamp_ns, r.read_ok, r.inputs});
@@ -101,6 +110,7 @@ std::string load_replay_log(const std::string& path, ReplayLog& log) {
     }
     return true;
   });
+  if (!refused.empty()) return refused;
   if (!err.empty()) return err;
   err = check_stamps(path, "/wheels/joint_states", wheel_times);
   if (err.empty()) err = check_stamps(path, "/imu", imu_times);

@@ -38,7 +38,10 @@ std::string ReplayRecording::open(const std::string& path) {
     const std::string& topic = m.channel->topic;
     topics_.insert(topic);
     end_ns_ = std::max(end_ns_, static_cast<std::int64_t>(m.log_time_ns));
-    start_ns_ = std::min(start_ns_, static_cast<std::int64_t>(m.log_time_ns));
+    // The clock starts with the data: what robotd writes once at its start (what it ran, the
+    // calibration) may carry another time base in a recording that was edited or merged.
+    if (topic != "/robotd/run_info" && topic.rfind("/calibration/", 0) != 0)
+      start_ns_ = std::min(start_ns_, static_cast<std::int64_t>(m.log_time_ns));
     std::int64_t stamp = 0;
     if (topic == "/tof/depth" || topic == "/tof/amplitude") {
       std::uint32_t w = 0, h = 0;

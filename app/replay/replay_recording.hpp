@@ -62,7 +62,7 @@ class ReplayRecording {
   const std::string& path() const { return log_.path; }
   // The last message's log time: where the recorded run ended.
   std::int64_t end_ns() const { return end_ns_; }
-  // Where a replay's clock starts: the first message's log time, down to a whole second. A
+  // Where a replay's clock starts: the first data message's log time, down to a whole second. A
   // lockstep simulation's recording starts at 0, so its replay runs on the very same instants; a
   // robot's (or a real-time run's) is stamped on the monotonic clock, seconds since boot, which a
   // replay from 0 would first idle through (on the wall clock with --realtime: for hours).

@@ -146,6 +146,15 @@ void apply_network_flags(const Args& args, robot::app::RobotConfig& cfg) {
 // clock, with the robot the recording names (/robotd/run_info: its scenario and seed), so that a
 // simulated run replays bit for bit. The recording cannot be steered: the controller holds still.
 int run_replay(const Args& args, const std::atomic<bool>& stop) {
+  // The recording stays mapped while it replays: writing the new one over it (the same file, a
+  // hard link, a symlink) would cut the mapping from under the replay.
+  struct stat in_st{}, out_st{};
+  if (!args.record_file.empty() && ::stat(args.replay_file.c_str(), &in_st) == 0 && ::stat(args.record_file.c_str(), &out_st) == 0 &&
+      in_st.st_dev == out_st.st_dev && in_st.st_ino == out_st.st_ino) {
+    std::fprintf(stderr, "robotd: replay: --record %s is the recording being replayed (%s): give another file\n",
+                 args.record_file.c_str(), args.replay_file.c_str());
+    return kExitConfig;
+  }
   robot::app::ReplayRecording recording;
   std::string err = recording.open(args.replay_file);
   if (!err.empty()) {
@@ -201,6 +210,12 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
     std::fprintf(stderr, "robotd: replaying %s (%s%s, %.1f s)%s\n", args.replay_file.c_str(), same_robot ? "scenario " : "robot ",
                  same_robot ? info.scenario.c_str() : (recording.has_run_info() ? info.robot.c_str() : "unknown"), opt.duration_s,
                  recording.log().truncated ? ", cut off: up to its last complete chunk" : "");
+    if (recording.log().inputs.empty())
+      std::fprintf(stderr, "robotd: replay: %s has no /safety/inputs: the e-stop, enable and reset lines are not replayed\n",
+                   args.replay_file.c_str());
+    if (recording.log().malformed > 0)
+      std::fprintf(stderr, "robotd: replay: %llu message(s) of %s did not decode and were skipped\n",
+                   static_cast<unsigned long long>(recording.log().malformed), args.replay_file.c_str());
     const robot::app::RunOutcome out = sys.run(stop);
     std::fprintf(stderr, "robotd: replayed %.1f s of %s in %.2f s wall\n", out.sim_time_s, args.replay_file.c_str(), out.wall_time_s);
     if (!args.record_file.empty() && !out.recording_error.empty()) {

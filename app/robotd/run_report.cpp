@@ -172,6 +172,11 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, c
 
   j.value("hardware", runs_on_hardware(cfg));
   if (sys.options().replay) j.value("replay", sys.options().replay->path()); else j.null("replay");
+  if (const ReplayRecording* rec = sys.options().replay) {
+    // What the replay could not give the loops: no safety lines recorded, messages that did not decode.
+    j.value("replay_safety_inputs", !rec->log().inputs.empty());
+    j.value("replay_malformed_messages", rec->log().malformed);
+  }
   // Every figure with "truth" in it needs the simulator; on the robot they are null and the
   // odometry's own figures stand in (distance_travelled_m, final_goal_error_odom_m).
   j.value("ground_truth", hk.has_truth());
@@ -219,7 +224,7 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, c
   j.value("hil", cfg.drivers.hil);
   device_section(j, "base", &sys.devices().base_device());
   device_section(j, "imu", sys.devices().imu_device());
-  device_section(j, "safety_io", &sys.devices().input_device());
+  device_section(j, "safety_io", sys.device_set().inputs);  // the inputs the loop read (on replay: the recorded ones)
   // The camera roles fed by real drivers (sensors.<role>.driver), with their drivers' counters.
   j.begin_object("camera_drivers");
   for (const auto& [role, dev] : sys.devices().cameras().devices()) device_section(j, role, dev);

@@ -8,7 +8,10 @@
 #include "app/recording/ros_messages.hpp"
 #include "app/recording/safety_inputs_message.hpp"
 #include "app/replay/replay_devices.hpp"
+#include "app/replay/replay_log.hpp"
 #include "drivers/hal/clock.hpp"
+#include "tests/support/run_process.hpp"
+#include "tests/support/test_recording.hpp"
 
 namespace rec = robot::recording;
 namespace hal = robot::hal;
@@ -79,4 +82,38 @@ TEST(ReplayDigitalInputs, HoldsTheLastRecordedChangeAndFailsWhereTheLiveReadFail
   EXPECT_EQ(dev.read(di), hal::Status::Fault);
   EXPECT_EQ(dev.read(di), hal::Status::Fault);
   EXPECT_EQ(dev.set_motor_enable(false), hal::Status::Ok);
+}
+
+// A change of the safety lines cannot be skipped as a wheel reading can (the e-stop press would
+// vanish from the replay): a message that does not decode, or a channel of another type, refuses the
+// recording.
+TEST(ReplayLog, ASafetyInputsMessageThatDoesNotDecodeRefusesTheRecording) {
+  const std::string dir = robot::test::make_temp_dir("replayinputs");
+  auto write = [&](const std::string& path, const rec::RosSchema& schema, bool corrupt_second) {
+    robot::test::TestRecording r;
+    EXPECT_EQ(r.open(path), "");
+    const std::uint16_t wheels = r.channel(rec::kJointStateSchema, "/wheels/joint_states");
+    const std::uint16_t inputs = r.channel(schema, "/safety/inputs");
+    for (int i = 1; i <= 100; ++i) r.put_wheels(wheels, i * 10'000'000LL, 0.01 * i, 1.0);
+    for (int k = 0; k < 2; ++k) {
+      rec::SafetyInputsReading s;
+      s.stamp_ns = (10 + 40 * k) * 10'000'000LL;
+      s.read_ok = true;
+      s.inputs.estop_pressed = k == 1;
+      rec::encode_safety_inputs(r.buf(), s);
+      if (k == 1 && corrupt_second) r.buf()[r.buf().size() - 3] = 2;  // estop_pressed neither 0 nor 1
+      r.put(inputs, s.stamp_ns);
+    }
+    EXPECT_EQ(r.close(), "");
+  };
+  robot::app::ReplayLog log;
+  write(dir + "/good.mcap", rec::kSafetyInputsSchema, false);
+  ASSERT_EQ(robot::app::load_replay_log(dir + "/good.mcap", log), "");
+  ASSERT_EQ(log.inputs.size(), 2u);
+  EXPECT_TRUE(log.inputs[1].inputs.estop_pressed);
+  write(dir + "/bad.mcap", rec::kSafetyInputsSchema, true);
+  EXPECT_EQ(robot::app::load_replay_log(dir + "/bad.mcap", log),
+            dir + "/bad.mcap: message 2 on /safety/inputs does not decode: the recording is corrupt (the safety inputs would replay wrong)");
+  write(dir + "/other.mcap", rec::kStringSchema, false);
+  EXPECT_NE(robot::app::load_replay_log(dir + "/other.mcap", log).find("/safety/inputs is std_msgs/msg/String"), std::string::npos);
 }

@@ -3,6 +3,8 @@
 // the safety inputs are in force from the start (no e-stop latched for the silence before them).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <string>
 #include <vector>
 
@@ -48,4 +50,18 @@ TEST(ReplayTimeOrigin, ABootStampedRecordingReplaysFromItsOwnFirstSecondWithItsI
   EXPECT_NE(j["safety"]["state"].str, "estop_latched");
   EXPECT_FALSE(j["ground_truth"].b);
   EXPECT_GT(j["distance_travelled_m"].num, 0.5);  // the odometry of the wheels rolling 6 rad in those 3 s
+}
+
+// The recording stays mapped while it replays: --record onto it (or a hard link to it) is refused
+// before anything is written, and the recording is left whole.
+TEST(ReplayTimeOrigin, RecordingTheReplayOverItsOwnRecordingIsRefused) {
+  const std::string dir = robot::test::make_temp_dir("replayorigin");
+  ASSERT_EQ(write_boot_stamped_recording(dir + "/boot.mcap"), "");
+  const std::string before = robot::test::read_file(dir + "/boot.mcap");
+  const auto p = robot::test::run_args({ROBOTD_BIN, "--replay", dir + "/boot.mcap", "--record", dir + "/boot.mcap", "--quiet"});
+  EXPECT_EQ(p.exit_code, 2);
+  EXPECT_NE(p.err.find("is the recording being replayed"), std::string::npos) << p.err;
+  ASSERT_EQ(::link((dir + "/boot.mcap").c_str(), (dir + "/alias.mcap").c_str()), 0);
+  EXPECT_EQ(robot::test::run_args({ROBOTD_BIN, "--replay", dir + "/boot.mcap", "--record", dir + "/alias.mcap", "--quiet"}).exit_code, 2);
+  EXPECT_EQ(robot::test::read_file(dir + "/boot.mcap"), before);
 }
