@@ -49,6 +49,16 @@ TexturedRect make_wall(double x0, double y0, double x1, double y1, double z0, do
   return r;
 }
 
+TexturedRect make_floor(double x0, double y0, double x1, double y1, double z, int texture, double texels_per_m) {
+  TexturedRect r;
+  r.origin = Eigen::Vector3d(x0, y0, z);
+  r.size_u_m = x1 - x0;
+  r.size_v_m = y1 - y0;
+  r.texture = texture;
+  r.texels_per_m = texels_per_m;
+  return r;
+}
+
 TexturedRect transformed(const TexturedRect& r, const Eigen::Isometry3d& T) {
   TexturedRect o = r;
   o.origin = T * r.origin;

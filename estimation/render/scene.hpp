@@ -35,6 +35,9 @@ void add_box(std::vector<TexturedRect>& out, const Eigen::Vector3d& centre, cons
 TexturedRect make_wall(double x0, double y0, double x1, double y1, double z0, double z1, int texture,
                        double texels_per_m);
 
+// A level rectangle (floor or ceiling) over x0..x1, y0..y1 at height z.
+TexturedRect make_floor(double x0, double y0, double x1, double y1, double z, int texture, double texels_per_m);
+
 // Rigid transform of a rectangle (for moving actors).
 TexturedRect transformed(const TexturedRect& r, const Eigen::Isometry3d& T);
 

@@ -44,21 +44,13 @@ render::Scene build_world(const WorldSpec& spec, const std::string& image_dir) {
     scene.textures.push_back(t.image.empty() ? render::make_procedural_texture(t.procedural) : load_photo(image_dir, t.image));
 
   if (!spec.floor_texture.empty()) {
-    render::TexturedRect floor;
-    floor.origin = {spec.floor_min_m[0], spec.floor_min_m[1], 0.0};
-    floor.size_u_m = spec.floor_max_m[0] - spec.floor_min_m[0];
-    floor.size_v_m = spec.floor_max_m[1] - spec.floor_min_m[1];
-    floor.texture = texture_index(spec, spec.floor_texture);
-    floor.texels_per_m = texels_per_m(spec, spec.floor_texture);
-    scene.rects.push_back(floor);
+    scene.rects.push_back(render::make_floor(spec.floor_min_m[0], spec.floor_min_m[1], spec.floor_max_m[0], spec.floor_max_m[1], 0.0,
+                                             texture_index(spec, spec.floor_texture), texels_per_m(spec, spec.floor_texture)));
   }
   if (!spec.ceiling_texture.empty()) {
-    render::TexturedRect c;
-    c.origin = {spec.floor_min_m[0], spec.floor_min_m[1], spec.ceiling_height_m};
-    c.size_u_m = spec.floor_max_m[0] - spec.floor_min_m[0];
-    c.size_v_m = spec.floor_max_m[1] - spec.floor_min_m[1];
-    c.texture = texture_index(spec, spec.ceiling_texture);
-    c.texels_per_m = texels_per_m(spec, spec.ceiling_texture);
+    render::TexturedRect c = render::make_floor(spec.floor_min_m[0], spec.floor_min_m[1], spec.floor_max_m[0], spec.floor_max_m[1],
+                                                spec.ceiling_height_m, texture_index(spec, spec.ceiling_texture),
+                                                texels_per_m(spec, spec.ceiling_texture));
     c.albedo_scale = 0.9F;
     scene.rects.push_back(c);
   }

@@ -29,13 +29,7 @@ inline render::Scene rendered_corridor(bool with_boxes) {
     render::add_box(s.rects, Eigen::Vector3d(8.0, 1.2, 0.4), Eigen::Vector3d(0.6, 0.6, 0.8), 0.2, 0, 300);
     render::add_box(s.rects, Eigen::Vector3d(12.0, -1.3, 0.5), Eigen::Vector3d(0.6, 0.5, 1.0), -0.3, 1, 300);
   }
-  render::TexturedRect floor;
-  floor.origin = Eigen::Vector3d(-2, -2, 0);
-  floor.size_u_m = 32;
-  floor.size_v_m = 4;
-  floor.texture = 0;
-  floor.texels_per_m = 150;
-  s.rects.push_back(floor);
+  s.rects.push_back(render::make_floor(-2, -2, 30, 2, 0, 0, 150));
   return s;
 }
 

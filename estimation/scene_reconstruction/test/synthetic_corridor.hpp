@@ -28,13 +28,7 @@ inline render::Scene corridor_scene() {
   s.rects.push_back(render::make_wall(20, -1.5, -2, -1.5, 0, 2.6, 1, 160));
   render::add_box(s.rects, Eigen::Vector3d(4.0, 0.5, 0.15), Eigen::Vector3d(0.4, 0.4, 0.3), 0.2, 2, 400);
   render::add_box(s.rects, Eigen::Vector3d(5.5, -0.6, 0.3), Eigen::Vector3d(0.5, 0.4, 0.6), -0.3, 2, 400);
-  render::TexturedRect floor;
-  floor.origin = Eigen::Vector3d(-2, -1.5, 0);
-  floor.size_u_m = 22;
-  floor.size_v_m = 3;
-  floor.texture = 0;
-  floor.texels_per_m = 220;
-  s.rects.push_back(floor);
+  s.rects.push_back(render::make_floor(-2, -1.5, 20, 1.5, 0, 0, 220));
   return s;
 }
 

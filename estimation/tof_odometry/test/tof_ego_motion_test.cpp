@@ -32,13 +32,7 @@ render::Scene room() {
   s.rects.push_back(render::make_wall(4, -3, -1, -3, 0, h, 1, 150));   // right
   render::add_box(s.rects, Eigen::Vector3d(2.5, 0.6, 0.4), Eigen::Vector3d(0.6, 0.5, 0.8), 0.3, 2, 250);
   render::add_box(s.rects, Eigen::Vector3d(2.8, -0.9, 0.5), Eigen::Vector3d(0.4, 0.7, 1.0), -0.2, 2, 250);
-  render::TexturedRect floor;
-  floor.origin = Eigen::Vector3d(-1, -3, 0);
-  floor.size_u_m = 5;
-  floor.size_v_m = 6;
-  floor.texture = 2;
-  floor.texels_per_m = 200;
-  s.rects.push_back(floor);
+  s.rects.push_back(render::make_floor(-1, -3, 4, 3, 0, 2, 200));
   return s;
 }
 
