@@ -96,6 +96,7 @@ void TofOdometry::on_motion(const PlanarMotion& motion) noexcept {
     return;
   }
   ++counters_.registrations;
+  if (m.timestamp_ns < ekf_.time_ns()) ++counters_.late_registrations;
   const double dt = m.dt_s();
   if (m.valid) {
     integrate_camera(m.planar);

@@ -69,6 +69,7 @@ struct TofOdometryCounters {
   std::uint64_t frames = 0, registrations = 0, invalid_registrations = 0, gaps = 0, fused = 0, gated = 0;
   std::uint64_t imu_samples = 0, wheel_updates = 0;
   std::uint64_t keyframe_updates = 0, keyframe_gated = 0;  // keyframe-relative observations
+  std::uint64_t late_registrations = 0;  // applied after the filter had passed their frame's time
 };
 
 class TofOdometry {

@@ -85,7 +85,7 @@ TEST(RobotdCameraHil, TofOdometryThroughTheSr3000DriverMatchesTheSimulatedDevice
   const Json& b = sim["tof_odometry"];
   std::printf("[ camera hil ] tof_odometry  sr3000 driver | simulated device (%d s, real time)\n", kDurationS);
   for (const char* k : {"frames", "registrations", "invalid_registrations", "fused_registrations", "gated_registrations",
-                        "fused_final_error_m", "fused_yaw_error_deg", "camera_only_final_error_m", "camera_only_yaw_error_deg",
+                        "late_registrations", "fused_final_error_m", "fused_yaw_error_deg", "camera_only_final_error_m", "camera_only_yaw_error_deg",
                         "fused_position_sigma_m"})
     std::printf("[ camera hil ]   %-28s %10.4f | %10.4f\n", k, a[k].num, b[k].num);
   std::printf("[ camera hil ]   %-28s %10.4f | %10.4f\n", "distance_travelled_m", drv["distance_travelled_m"].num,
@@ -97,6 +97,11 @@ TEST(RobotdCameraHil, TofOdometryThroughTheSr3000DriverMatchesTheSimulatedDevice
     EXPECT_TRUE(within(a[k].num, b[k].num, 0.10)) << k << ": " << a[k].num << " vs " << b[k].num;
   EXPECT_TRUE(within(drv["distance_travelled_m"].num, sim["distance_travelled_m"].num, 0.10));
   EXPECT_TRUE(within(drv.at("mission.time_s").num, sim.at("mission.time_s").num, 0.10));
+  // The fusion waits for the camera: a registration reaches it 40-60 ms after its frame through the
+  // driver, and applied late it lands on the wrong pose (fused error up to 0.19 m where 0.03 m is
+  // usual). On a loaded machine a frame may still come later than the wait: a few, not most.
+  EXPECT_LE(a["late_registrations"].num, 0.02 * a["registrations"].num);
+  EXPECT_LE(b["late_registrations"].num, 0.02 * b["registrations"].num);
   // The final errors are centimetres and tenths of a degree, and differ between two real-time runs
   // of the same simulated device by far more than 10 % (measured on this machine, simulated device:
   // fused 0.025 / 0.066 / 0.086 m and 0.02 / 0.37 / 1.84 deg): they must stay within that spread,

@@ -6,8 +6,9 @@
 namespace robot::app {
 
 OdometryFusionLoop::OdometryFusionLoop(const tof::TofOdometryParams& p, const tof::PlanarPose& start, ImuQueue& imu,
-                                       WheelFeedQueue& wheels, MotionQueue& motions, hal::Mailbox<FusedOdometry>& out)
-    : start_(start), imu_(imu), wheels_(wheels), motions_(motions), out_(out) {
+                                       WheelFeedQueue& wheels, MotionQueue& motions, hal::Mailbox<FusedOdometry>& out,
+                                       hal::timestamp_ns camera_wait_ns)
+    : start_(start), imu_(imu), wheels_(wheels), motions_(motions), out_(out), camera_wait_ns_(camera_wait_ns) {
   odo_.configure(p);
 }
 
@@ -21,7 +22,10 @@ void OdometryFusionLoop::step(hal::timestamp_ns now) noexcept {
     wheels_seen_ns_ = wheel_pending_.items[wheel_pending_.n].timestamp_ns;
     ++wheel_pending_.n;
   }
-  while (motion_pending_.n < kPending && motions_.try_pop(motion_pending_.items[motion_pending_.n])) ++motion_pending_.n;
+  while (motion_pending_.n < kPending && motions_.try_pop(motion_pending_.items[motion_pending_.n])) {
+    motion_seen_ns_ = std::max<std::int64_t>(motion_seen_ns_, motion_pending_.items[motion_pending_.n].timestamp_ns);
+    ++motion_pending_.n;
+  }
   const bool fresh = imu_pending_.n + motion_pending_.n > before;
   if (!started_) {
     odo_.reset(start_, now);
@@ -30,6 +34,8 @@ void OdometryFusionLoop::step(hal::timestamp_ns now) noexcept {
   // Everything up to the time both regular streams have reached; a full buffer forces progress.
   std::int64_t safe = std::min(imu_seen_ns_, wheels_seen_ns_);
   if (wheels_seen_ns_ == INT64_MIN) safe = imu_seen_ns_;  // no wheel readings (yet): do not wait for them
+  // Once the camera streams, up to its last frame, but never further than camera_wait behind now.
+  if (motion_seen_ns_ != INT64_MIN) safe = std::min(safe, std::max<std::int64_t>(motion_seen_ns_, now - camera_wait_ns_));
   if (imu_pending_.n == kPending || wheel_pending_.n == kPending || motion_pending_.n == kPending) safe = INT64_MAX;
   std::size_t i = 0, w = 0, m = 0;
   for (;;) {

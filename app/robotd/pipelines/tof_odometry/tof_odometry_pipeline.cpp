@@ -28,8 +28,10 @@ TofOdometryPipeline::TofOdometryPipeline(const PipelineContext& ctx) : tof_(ctx.
   if (!ctx.base_io.add_wheel_feed(&wheel_q_)) throw std::runtime_error("tof_odometry: cannot subscribe to the wheels");
   tof_loop_ = std::make_unique<TofPipelineLoop>(*tof_.device, p.intrinsics, p.base_to_optical, motion_q_);
   const auto& start = ctx.cfg.sim.base.start;
+  // Three frame periods: the transfer, the registration and a frame the pipeline was late for.
+  const auto camera_wait = static_cast<hal::timestamp_ns>(3e9 / tof_.rate_hz);
   fusion_loop_ = std::make_unique<OdometryFusionLoop>(p, tof::PlanarPose{start.x_m, start.y_m, start.yaw_rad}, imu_q_, wheel_q_,
-                                                      motion_q_, fused_);
+                                                      motion_q_, fused_, camera_wait);
   // Frame-driven: polled at twice the frame rate, so that a frame waits at most half a period.
   tof_runner_ = std::make_unique<runtime::LoopRunner>(*tof_loop_, pipeline_loop_config(ctx.cfg, "tof_pipeline", 2.0 * tof_.rate_hz, false));
   fusion_runner_ =
@@ -83,6 +85,7 @@ void TofOdometryPipeline::report(JsonWriter& j, const ReportView& view) const {
   j.value("frame_gaps", f.counters.gaps);
   j.value("fused_registrations", f.counters.fused);
   j.value("gated_registrations", f.counters.gated);
+  j.value("late_registrations", f.counters.late_registrations);
   j.value("fused_position_sigma_m", std::sqrt(std::max(0.0, f.cov_xy_yaw[0] + f.cov_xy_yaw[4])));
   if (view.truth) {
     const sim::GroundTruth& gt = *view.truth;
