@@ -1,6 +1,7 @@
 robot_library(hal_sim
   SOURCES diff_drive_model.cpp sim_base_device.cpp sim_digital_inputs.cpp sim_world.cpp
           world/world_builder.cpp world/photo_loader.cpp world/actors.cpp world/arm_models.cpp world/collision_monitor.cpp
+          world/person_waits.cpp world/pedestrian_yielding.cpp
           sensors/sim_camera.cpp sensors/sim_stereo_camera.cpp sensors/sim_tof.cpp sensors/sim_imu.cpp
   DEPS robot::hal robot::estimation_render robot::estimation_articulated
   PRIVATE_DEPS PNG::PNG JPEG::JPEG)

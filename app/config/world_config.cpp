@@ -161,6 +161,10 @@ void read_world(ConfigMap m, sim::WorldSpec& w) {
     s.speed_mps = e.number("speed_mps", s.speed_mps, 0.05, 5);
     s.start_s = e.number("start_s", s.start_s, 0, kBig);
     s.loop = e.boolean("loop", s.loop);
+    // People wait for a robot in their way (hal_sim/world/pedestrian_yielding.hpp); a gap beyond
+    // 3 m is not personal space, it would stop people across a room.
+    s.yields_to_robot = e.boolean("yields_to_robot", s.yields_to_robot);
+    s.personal_space_m = e.number("personal_space_m", s.personal_space_m, 0, 3);
     const auto pts = e.points("path_m", true, -kBig, kBig, 1000);
     // Optional pause at each path point (s), as many as there are points.
     const std::vector<double> pauses = e.numbers("pauses_s", pts.size(), std::vector<double>(pts.size(), 0.0), 0, kBig);

@@ -43,6 +43,10 @@ void collision_section(JsonWriter& j, const RobotSystem& sys) {
     j.null("first_contact_with");
   }
   j.value("footprint_radius_m", sys.sensors().collisions().params().footprint_radius_m);
+  // People who stopped for the robot in their way (their waits are why a crossing was no contact).
+  const sim::YieldStats& y = sys.sensors().yielding().stats();
+  j.value("pedestrian_waits", y.waits);
+  j.value("pedestrian_wait_s", round_to(y.wait_s, 3));
   j.end_object();
 }
 

@@ -36,6 +36,12 @@ SimSensorSuite::SimSensorSuite(const RobotConfig& cfg, sim::SimWorld& world)
   }
   sim::CollisionParams cp;
   cp.footprint_radius_m = cfg.base.footprint_radius_m;
+  // People decide whether to wait before the contact check of the same instant looks at them.
+  sim::YieldParams yp;
+  yp.footprint_radius_m = cp.footprint_radius_m;
+  yp.person_radius_m = cp.person_radius_m;
+  yielding_ = std::make_unique<sim::PedestrianYielding>(*actors_, ctx_, yp);
+  world.add_sensor(*yielding_);
   collisions_ = std::make_unique<sim::CollisionMonitor>(cfg.world, ctx_, cp);
   world.add_sensor(*collisions_);
 }

@@ -15,6 +15,7 @@
 #include "hal_sim/sim_world.hpp"
 #include "hal_sim/world/actors.hpp"
 #include "hal_sim/world/collision_monitor.hpp"
+#include "hal_sim/world/pedestrian_yielding.hpp"
 
 namespace robot::app {
 
@@ -57,6 +58,8 @@ class SimSensorSuite {
   void on_scenario_start(ScenarioStartListener fn, void* user) { scenario_listeners_.push_back({fn, user}); }
   // Ground truth of the robot's footprint touching the world (checked on the physics thread).
   const sim::CollisionMonitor& collisions() const { return *collisions_; }
+  // The people who waited for the robot (physics thread, before the collision check).
+  const sim::PedestrianYielding& yielding() const { return *yielding_; }
 
  private:
   template <typename Sensor>
@@ -69,6 +72,7 @@ class SimSensorSuite {
   std::unique_ptr<sim::SimStereoCamera> stereo_;
   std::unique_ptr<sim::SimTof> tof_;
   std::unique_ptr<sim::SimImu> imu_;
+  std::unique_ptr<sim::PedestrianYielding> yielding_;
   std::unique_ptr<sim::CollisionMonitor> collisions_;
   std::vector<std::unique_ptr<runtime::LoopBody>> bodies_;
   std::vector<std::unique_ptr<runtime::LoopRunner>> runners_;

@@ -8,7 +8,7 @@
 
 namespace robot::sim {
 
-Actors::Actors(const WorldSpec& spec) : spec_(spec) {
+Actors::Actors(const WorldSpec& spec) : spec_(spec), waits_(std::make_unique<PersonWaits>(spec.people.size())) {
   for (const auto& p : spec.people) {
     person_tex_.push_back(texture_index(spec, p.texture));
     person_tpm_.push_back(spec.textures[static_cast<std::size_t>(person_tex_.back())].texels_per_m);
@@ -25,8 +25,19 @@ Actors::Actors(const WorldSpec& spec) : spec_(spec) {
 }
 
 PersonState Actors::person(std::size_t i, double t_s) const {
+  PersonState st = scripted(i, t_s - waits_->waited_s(i, t_s));
+  if (waits_->waiting(i, t_s)) {
+    st.vx_mps = st.vy_mps = 0;
+    st.walking = false;
+    st.waiting = true;
+  }
+  return st;
+}
+
+PersonState Actors::scripted(std::size_t i, double t_s) const {
   const PersonSpec& p = spec_.people[i];
   PersonState st;
+  st.script_s = t_s;
   if (p.path.empty()) return st;
   st.x_m = p.path[0][0];
   st.y_m = p.path[0][1];
@@ -98,8 +109,9 @@ void Actors::rects_at(double t_s, std::vector<render::TexturedRect>& out) const 
     const double h = p.height_m;
     const Eigen::Vector3d fwd(std::cos(s.yaw_rad), std::sin(s.yaw_rad), 0), left(-fwd.y(), fwd.x(), 0);
     const Eigen::Vector3d base(s.x_m, s.y_m, 0);
-    // Legs swing while walking (a stride every ~1.1 s), which gives frame differencing something to see.
-    const double swing = s.walking ? 0.18 * h * 0.45 * std::sin(2 * M_PI * t_s / 1.1) : 0.0;
+    // Legs swing while walking (a stride every ~1.1 s), which gives frame differencing something to see;
+    // on script time, so a person who waited picks up the stride where they left it.
+    const double swing = s.walking ? 0.18 * h * 0.45 * std::sin(2 * M_PI * s.script_s / 1.1) : 0.0;
     const auto id = kPersonIdBase + static_cast<std::uint32_t>(i);
     const int tex = person_tex_[i];
     const double tpm = person_tpm_[i];

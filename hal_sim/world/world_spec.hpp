@@ -45,7 +45,10 @@ struct StairsSpec {
   std::string texture;
 };
 
-// A person: legs, torso, arms and head as textured boxes, walking a path with pauses.
+// A person: legs, torso, arms and head as textured boxes, walking a path with pauses. A person who
+// yields to the robot does what people crossing in front of a robot do: they stop short of it and
+// walk on when the way is clear (PedestrianYielding), keeping personal_space_m between their body and
+// the robot's footprint. Off, they walk their script into whatever is there.
 struct PersonSpec {
   std::string texture;
   double height_m = 1.75;
@@ -53,6 +56,8 @@ struct PersonSpec {
   double start_s = 0;
   std::vector<std::array<double, 3>> path;  // x, y, pause at that point (s)
   bool loop = false;
+  bool yields_to_robot = true;
+  double personal_space_m = 0.5;
 };
 
 // A chain of links: joint 0 turns the arm about the vertical at its base, joint l + 1 pitches link l

@@ -96,6 +96,31 @@ TEST(RobotConfig, ScenarioWorldErrorsNameTheKey) {
   }
 }
 
+TEST(RobotConfig, PeopleYieldToTheRobotUnlessTheScenarioSaysNot) {
+  const std::string dir = robot::test::make_temp_dir("scn");
+  const std::string head = "name: people\nmission:\n  waypoints_m: [[1, 0]]\nworld:\n  textures:\n    a: {procedural: {seed: 1}}\n  people:\n";
+  robot::test::write_file(dir + "/ok.yaml", head + "    - {texture: a, path_m: [[0, 0], [1, 0]]}\n"
+                                                   "    - {texture: a, path_m: [[0, 0], [1, 0]], yields_to_robot: false, personal_space_m: 1.2}\n");
+  auto cfg = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+  robot::app::apply_scenario(cfg, dir + "/ok.yaml");
+  ASSERT_EQ(cfg.world.people.size(), 2u);
+  EXPECT_TRUE(cfg.world.people[0].yields_to_robot);
+  EXPECT_DOUBLE_EQ(cfg.world.people[0].personal_space_m, 0.5);
+  EXPECT_FALSE(cfg.world.people[1].yields_to_robot);
+  EXPECT_DOUBLE_EQ(cfg.world.people[1].personal_space_m, 1.2);
+  // A negative or room-sized personal space is an error naming the key.
+  for (const char* bad : {"-0.1", "4", ".nan"}) {
+    robot::test::write_file(dir + "/bad.yaml", head + "    - {texture: a, path_m: [[0, 0], [1, 0]], personal_space_m: " + bad + "}\n");
+    auto c = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+    try {
+      robot::app::apply_scenario(c, dir + "/bad.yaml");
+      ADD_FAILURE() << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("world.people[0].personal_space_m"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(RobotConfig, UnknownKeyIsNamedWithItsLine) {
   const std::string msg = config_error(std::string(kMinimal) + "  max_sped_mps: 3\n");
   EXPECT_NE(msg.find("limits.max_sped_mps"), std::string::npos) << msg;

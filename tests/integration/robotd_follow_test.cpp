@@ -1,8 +1,9 @@
-// robotd --sim person following end to end, on the simulator's ground truth: the person who stops
-// for 5 s and turns round keeps the track (follow_stop_turn), and a person standing in the robot's
-// path is not run into (follow_blocked) -- the stereo corridor ranger feeds the safety
-// supervisor's obstacle stop; the same run with the obstacle stop switched off in the robot file
-// touches them, so the stop is what keeps them apart.
+// robotd --sim person following end to end, on the simulator's ground truth: the crossing person
+// waits for the robot rather than walk into it from outside the camera's view (follow; without
+// yielding they do), the person who stops for 5 s and turns round keeps the track
+// (follow_stop_turn), and a person standing in the robot's path is not run into (follow_blocked)
+// -- the stereo corridor ranger feeds the safety supervisor's obstacle stop; the same run with the
+// obstacle stop switched off in the robot file touches them, so the stop is what keeps them apart.
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -55,7 +56,47 @@ std::string robot_without_obstacle_stop() {
   return dir;
 }
 
+// A data directory whose `follow` scenario is the shipped one with the crossing person's yielding
+// switched off (the robot file still comes from the source tree).
+std::string follow_without_yielding() {
+  const std::string dir = robot::test::make_temp_dir("no_yielding");
+  ::mkdir((dir + "/scenarios").c_str(), 0755);
+  std::ifstream in(std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/follow.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string anchor = "      start_s: 6.0\n";
+  const std::size_t at = text.find(anchor);
+  if (at == std::string::npos) return {};
+  text.insert(at + anchor.size(), "      yields_to_robot: false\n");
+  robot::test::write_file(dir + "/scenarios/follow.yaml", text);
+  return dir;
+}
+
 }  // namespace
+
+TEST(RobotdFollow, TheCrossingPersonWaitsForTheRobotInsteadOfWalkingIntoIt) {
+  // The second person crosses the robot's way from its front right, outside the camera's view, at
+  // about 8-9 s; 20 s covers their wait and the crossing behind the robot.
+  const FollowRun yields = run_follow("follow", "20", "4");
+  ASSERT_EQ(yields.proc.exit_code, 0) << yields.proc.err;
+  ASSERT_TRUE(yields.ok);
+  const std::string no_yield_dir = follow_without_yielding();
+  ASSERT_FALSE(no_yield_dir.empty()) << "follow.yaml no longer has the crossing person's start_s: 6.0";
+  const FollowRun walks_in = run_follow("follow", "20", "4", {"ROBOTD_DATA_DIR=" + no_yield_dir});
+  ASSERT_EQ(walks_in.proc.exit_code, 0) << walks_in.proc.err;
+  ASSERT_TRUE(walks_in.ok);
+  std::printf("[ figures  ] crossing, seed 4: yielding %g contacts (%g waits, %.2f s, min clearance %.3f m); without it %g (%s at %.2f s)\n",
+              yields.report["collisions"].num, yields.report.at("collision.pedestrian_waits").num,
+              yields.report.at("collision.pedestrian_wait_s").num, yields.report.at("collision.min_clearance_m").num,
+              walks_in.report["collisions"].num, walks_in.report.at("collision.first_contact_with").str.c_str(),
+              walks_in.report.at("collision.first_contact_s").num);
+  EXPECT_EQ(yields.report["collisions"].num, 0);
+  EXPECT_GE(yields.report.at("collision.pedestrian_waits").num, 1);
+  EXPECT_EQ(walks_in.report.at("collision.pedestrian_waits").num, 0);
+  EXPECT_EQ(walks_in.report["collisions"].num, 1) << "without yielding the crossing person should walk into the robot";
+  EXPECT_EQ(walks_in.report.at("collision.first_contact_with").str, "person 1");
+}
 
 TEST(RobotdFollow, PersonStoppingAndTurningRoundKeepsTheTrack) {
   // The person stands still from 4.75 s to 9.75 s, turning to the side and round to face the robot,

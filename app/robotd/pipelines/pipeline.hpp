@@ -18,6 +18,7 @@
 #include "control/obstacle_guard.hpp"
 #include "app/runtime/loop_runner.hpp"
 #include "hal_sim/sim_world.hpp"
+#include "hal_sim/world/actors.hpp"
 
 namespace robot::app {
 
@@ -38,6 +39,9 @@ struct PipelineContext {
   // process): a simulated stand-in for a person (the teacher of a teach run) may subscribe to its
   // ground truth at start-up.
   sim::SimWorld* sim_world = nullptr;
+  // The simulated people as the world moves them (waits for the robot included): ground truth for
+  // a report. Null on a robot; in a replay they walk their scripts.
+  const sim::Actors* sim_actors = nullptr;
 };
 
 // Claims `device` for `pipeline`; throws the configuration error naming both pipelines if taken.

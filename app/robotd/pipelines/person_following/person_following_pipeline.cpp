@@ -37,7 +37,7 @@ PersonFollowingPipeline::PersonFollowingPipeline(const PipelineContext& ctx) {
   if (ctx.cfg.obstacle_stop)
     if (hal::Mailbox<control::ObstacleAhead>* feed = ctx.obstacles.claim("person_following")) loop_->set_obstacle_feed(feed, ctx.cfg.base.footprint_radius_m);
   runner_ = std::make_unique<runtime::LoopRunner>(*loop_, pipeline_loop_config(ctx.cfg, "person_following", 2.0 * st.rate_hz, false));
-  if (!runs_on_hardware(ctx.cfg) && !ctx.cfg.world.people.empty()) actors_ = std::make_unique<sim::Actors>(ctx.cfg.world);
+  if (!runs_on_hardware(ctx.cfg) && !ctx.cfg.world.people.empty()) actors_ = ctx.sim_actors;
   footprint_radius_m_ = 0.5 * ctx.cfg.base.wheel_separation_m + 0.05;
 }
 
@@ -100,7 +100,7 @@ void PersonFollowingPipeline::report(JsonWriter& j, const ReportView& view) cons
   in.log = &loop_->log();
   in.frames = loop_->frames();
   in.params = &params_;
-  in.actors = actors_.get();
+  in.actors = actors_;
   in.footprint_radius_m = footprint_radius_m_;
   if (loop_->feeds_obstacle_stop()) in.corridor = &loop_->corridor_stats();
   write_follow_report(j, view, in);

@@ -43,7 +43,7 @@ class PersonFollowingPipeline final : public Pipeline, public RecordSource {
   hal::StereoPool record_pool_;
   std::size_t pair_bytes_ = 0;
   PersonFollowingParams params_;
-  std::unique_ptr<sim::Actors> actors_;  // the scenario's people (ground truth for the report), when simulated
+  const sim::Actors* actors_ = nullptr;  // the simulator's people (ground truth for the report), when simulated
   double footprint_radius_m_ = 0.3;
   std::unique_ptr<PersonFollowingLoop> loop_;
   std::unique_ptr<runtime::LoopRunner> runner_;
