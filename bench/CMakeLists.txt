@@ -47,3 +47,12 @@ if(TARGET OpenCV::video)
   target_link_libraries(bench_path_following PRIVATE robot::estimation_path_following robot::estimation_render OpenCV::video OpenCV::core
                         benchmark::benchmark benchmark::benchmark_main)
 endif()
+
+# Scene reconstruction per 640 x 480 frame (robotd's pipeline step, allocations counted by the
+# project's hooks), and its guided matching beside OpenCV's pyramidal LK (video module).
+if(TARGET OpenCV::video)
+  add_executable(bench_scene_reconstruction scene_reconstruction_bench.cpp $<TARGET_OBJECTS:robot_alloc_hooks>)
+  robot_set_warnings(bench_scene_reconstruction)
+  target_link_libraries(bench_scene_reconstruction PRIVATE robot::robotd_core OpenCV::video OpenCV::core
+                        benchmark::benchmark benchmark::benchmark_main)
+endif()

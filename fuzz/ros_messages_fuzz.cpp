@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   robot::hal::BaseCommand c;
   decode_base_command(data, size, c);
   for (const RosSchema* s : {&kImageSchema, &kImuSchema, &kOdometrySchema, &kPoseStampedSchema, &kJointStateSchema,
-                             &kBaseCommandSchema, &kCameraInfoSchema})
+                             &kBaseCommandSchema, &kCameraInfoSchema, &kPointCloud2Schema, &kOccupancyGridSchema})
     check_message(s->name, "cdr", data, size, &stamp);
   return 0;
 }

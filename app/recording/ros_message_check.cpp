@@ -50,6 +50,28 @@ bool camera_info(const std::uint8_t* d, std::size_t n, std::int64_t* stamp) {
     if (!r.get(u)) return false;
   return r.get(rectify) && rectify <= 1 && finished(r);
 }
+bool point_cloud2(const std::uint8_t* d, std::size_t n, std::int64_t* stamp) {
+  CdrReader r(d, n);
+  std::uint32_t height = 0, width = 0, n_fields = 0, u = 0, point_step = 0, row_step = 0, len = 0;
+  std::uint8_t b = 0, dense = 0;
+  std::string name;
+  if (!header(r, stamp) || !r.get(height) || !r.get(width) || !r.get(n_fields) || n_fields > 64) return false;
+  for (std::uint32_t i = 0; i < n_fields; ++i)
+    if (!r.str(name) || !r.get(u) || !r.get(b) || b < 1 || b > 8 || !r.get(u)) return false;
+  if (!r.get(b) || b > 1 || !r.get(point_step) || !r.get(row_step)) return false;
+  const std::uint8_t* data = r.bytes(len);
+  return data != nullptr && static_cast<std::uint64_t>(row_step) * height == len &&
+         static_cast<std::uint64_t>(point_step) * width <= row_step && r.get(dense) && dense <= 1 && finished(r);
+}
+bool occupancy_grid(const std::uint8_t* d, std::size_t n, std::int64_t* stamp) {
+  CdrReader r(d, n);
+  std::int64_t load_time = 0;
+  float resolution = 0;
+  std::uint32_t width = 0, height = 0, len = 0;
+  if (!header(r, stamp) || !r.stamp(load_time) || !r.get(resolution) || !r.get(width) || !r.get(height) || !doubles(r, 7))
+    return false;
+  return r.bytes(len) != nullptr && len == static_cast<std::uint64_t>(width) * height && finished(r);
+}
 }  // namespace
 
 bool decode_base_command(const std::uint8_t* data, std::size_t n, hal::BaseCommand& c) {
@@ -93,6 +115,8 @@ MessageCheck check_message(const std::string& schema, const std::string& encodin
     return result(ok);
   }
   if (schema == kCameraInfoSchema.name) return result(camera_info(d, n, stamp));
+  if (schema == kPointCloud2Schema.name) return result(point_cloud2(d, n, stamp));
+  if (schema == kOccupancyGridSchema.name) return result(occupancy_grid(d, n, stamp));
   if (schema == kRunInfoSchema.name) {
     RunInfo info;
     const bool ok = decode_run_info(d, n, t, info);

@@ -42,6 +42,13 @@ const RosSchema kOccupancyGridSchema{"nav_msgs/msg/OccupancyGrid",
                                      "std_msgs/Header header\nMapMetaData info\nint8[] data\n" ROBOT_HEADER_DEPS ROBOT_SEP
                                      "MSG: nav_msgs/MapMetaData\nbuiltin_interfaces/Time map_load_time\nfloat32 resolution\n"
                                      "uint32 width\nuint32 height\ngeometry_msgs/Pose origin\n" ROBOT_POSE_DEPS};
+const RosSchema kPointCloud2Schema{"sensor_msgs/msg/PointCloud2",
+                                   "std_msgs/Header header\nuint32 height\nuint32 width\nsensor_msgs/PointField[] fields\n"
+                                   "bool is_bigendian\nuint32 point_step\nuint32 row_step\nuint8[] data\nbool is_dense\n"
+                                   ROBOT_HEADER_DEPS ROBOT_SEP
+                                   "MSG: sensor_msgs/PointField\nuint8 INT8    = 1\nuint8 UINT8   = 2\nuint8 INT16   = 3\n"
+                                   "uint8 UINT16  = 4\nuint8 INT32   = 5\nuint8 UINT32  = 6\nuint8 FLOAT32 = 7\n"
+                                   "uint8 FLOAT64 = 8\nstring name\nuint32 offset\nuint8 datatype\nuint32 count\n"};
 const RosSchema kJointStateSchema{"sensor_msgs/msg/JointState",
                                   "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
                                   ROBOT_HEADER_DEPS};
@@ -153,6 +160,26 @@ void encode_occupancy_grid(std::vector<std::uint8_t>& out, std::int64_t stamp_ns
   pose(w, origin);
   const std::size_t n = static_cast<std::size_t>(info.width) * info.height;
   w.bytes(cells, n);  // int8[]: a length and the bytes, as uint8[]
+}
+
+void encode_point_cloud2(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const PointField* fields,
+                         std::size_t n_fields, std::uint32_t point_step, std::uint32_t n_points, const std::uint8_t* data) {
+  CdrWriter w(out);
+  header(w, stamp_ns, frame_id);
+  w.put<std::uint32_t>(1);         // height: unorganised
+  w.put<std::uint32_t>(n_points);  // width
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(n_fields));
+  for (std::size_t i = 0; i < n_fields; ++i) {
+    w.str(fields[i].name);
+    w.put<std::uint32_t>(fields[i].offset);
+    w.put<std::uint8_t>(fields[i].datatype);
+    w.put<std::uint32_t>(fields[i].count);
+  }
+  w.put<std::uint8_t>(0);  // is_bigendian
+  w.put<std::uint32_t>(point_step);
+  w.put<std::uint32_t>(point_step * n_points);  // row_step: the one row
+  w.bytes(data, static_cast<std::size_t>(point_step) * n_points);
+  w.put<std::uint8_t>(1);  // is_dense: no invalid points
 }
 
 void encode_joint_state(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const std::vector<std::string>& names,

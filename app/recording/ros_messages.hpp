@@ -27,6 +27,7 @@ extern const RosSchema kRunInfoSchema;      // robotd_msgs/msg/RunInfo
 extern const RosSchema kStringSchema;       // std_msgs/msg/String
 extern const RosSchema kTwistStampedSchema; // geometry_msgs/msg/TwistStamped
 extern const RosSchema kOccupancyGridSchema; // nav_msgs/msg/OccupancyGrid
+extern const RosSchema kPointCloud2Schema;    // sensor_msgs/msg/PointCloud2
 
 struct Pose3 {
   double position[3] = {0, 0, 0};
@@ -50,6 +51,18 @@ struct GridInfo {
 // cells: width x height values, row-major from the origin (-1 unknown, 0 free, 100 occupied).
 void encode_occupancy_grid(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const GridInfo& info,
                            const std::int8_t* cells);
+// One field of a PointCloud2 point (datatype: sensor_msgs/PointField's constants).
+struct PointField {
+  const char* name;
+  std::uint32_t offset;
+  std::uint8_t datatype;
+  std::uint32_t count = 1;
+};
+inline constexpr std::uint8_t kPointFieldFloat32 = 7;
+// An unorganised cloud (height 1) of n_points little-endian points of point_step bytes each.
+// Writes into `out` only (its capacity reused: no allocation once it has held a cloud this big).
+void encode_point_cloud2(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, const PointField* fields,
+                         std::size_t n_fields, std::uint32_t point_step, std::uint32_t n_points, const std::uint8_t* data);
 // A planar body velocity: linear.x and angular.z (the rest zero).
 void encode_twist_stamped(std::vector<std::uint8_t>& out, std::int64_t stamp_ns, const char* frame_id, double linear_x,
                           double angular_z);

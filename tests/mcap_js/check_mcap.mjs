@@ -80,6 +80,30 @@ function summarise(schema, m) {
       return { position: m.pose.position };
     case "sensor_msgs/msg/JointState":
       return { name: m.name, position: Array.from(m.position) };
+    case "sensor_msgs/msg/PointCloud2": {
+      if (m.data.length !== m.row_step * m.height) failures.push(`PointCloud2 data ${m.data.length} != row_step*height`);
+      if (m.point_step * m.width > m.row_step) failures.push(`PointCloud2 point_step*width ${m.point_step * m.width} > row_step ${m.row_step}`);
+      // The points as a viewer reads them: each field at its offset (FLOAT32 = 7, little-endian).
+      const view = new DataView(m.data.buffer, m.data.byteOffset, m.data.byteLength);
+      const fields = m.fields.map((f) => ({ name: f.name, offset: f.offset, datatype: f.datatype, count: f.count }));
+      const first = {};
+      let finite = 0;
+      for (let i = 0; i < m.width * m.height; i++) {
+        let ok = true;
+        for (const f of fields) {
+          if (f.datatype !== 7) continue;
+          const v = view.getFloat32(i * m.point_step + f.offset, true);
+          if (!Number.isFinite(v)) ok = false;
+          if (i === 0) first[f.name] = v;
+        }
+        if (ok) finite++;
+      }
+      return { frame_id: m.header.frame_id, stamp: m.header.stamp, width: m.width, height: m.height, point_step: m.point_step,
+               fields, finite_points: finite, first_point: first };
+    }
+    case "nav_msgs/msg/OccupancyGrid":
+      if (m.data.length !== m.info.width * m.info.height) failures.push(`OccupancyGrid data ${m.data.length} != width*height`);
+      return { frame_id: m.header.frame_id, width: m.info.width, height: m.info.height, resolution: m.info.resolution };
     default:
       return Object.keys(m);
   }

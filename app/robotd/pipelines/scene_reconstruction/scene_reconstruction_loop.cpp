@@ -2,7 +2,9 @@
 
 #include "app/robotd/frame_copy.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace robot::app {
 
@@ -23,6 +25,7 @@ SceneReconstructionLoop::SceneReconstructionLoop(hal::CameraDevice& camera, cons
   map_.configure(p.grid);
   odometry_.configure(p.odometry);
   odometry_.reset(p.start);
+  cloud_.assign(std::max<std::size_t>(1, p.cloud_capacity), CloudPoint{});
 }
 
 bool SceneReconstructionLoop::base_pose_at(std::int64_t t, Eigen::Isometry3d& T) const {
@@ -73,8 +76,16 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
     last_base_ = T_base;
     const scene::FrameResult r = rec_.step({f.timestamp_ns, f.image.data, f.image.stride_bytes, T_base});
     for (std::int32_t idx : rec_.newly_converged()) {
-      map_.add_point(rec_.features()[static_cast<std::size_t>(idx)].ekf.position());
+      const scene::SceneFeature& feat = rec_.features()[static_cast<std::size_t>(idx)];
+      const Eigen::Vector3d x = feat.ekf.position();
+      map_.add_point(x);
       ++map_points_;
+      int grey = 0;
+      for (std::uint8_t v : feat.patch) grey += v;
+      cloud_[cloud_head_] = {static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z()),
+                             static_cast<float>(grey) / static_cast<float>(feat.patch.size())};
+      cloud_head_ = (cloud_head_ + 1) % cloud_.size();
+      cloud_n_ = std::min(cloud_n_ + 1, cloud_.size());
     }
     tracked_sum_ += r.tracked;
     if (!r.healthy) ++unhealthy_;
@@ -89,6 +100,7 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
     o.unhealthy_frames = unhealthy_;
     out_.publish(o);
     if (map_feed_ && (last_map_ns_ < 0 || f.timestamp_ns - last_map_ns_ >= map_interval_ns_)) publish_map(f.timestamp_ns);
+    if (cloud_feed_ && (last_cloud_ns_ < 0 || f.timestamp_ns - last_cloud_ns_ >= cloud_interval_ns_)) publish_cloud(f.timestamp_ns);
     if (feed_) {
       control::ObstacleAhead a;
       a.timestamp_ns = f.timestamp_ns;
@@ -114,6 +126,24 @@ void SceneReconstructionLoop::publish_map(std::int64_t t) noexcept {
   m.timestamp_ns = t;
   m.sequence = static_cast<std::uint32_t>(frames_);
   m.image = {slot.bytes(), g.cols, g.rows, g.cols, hal::PixelFormat::Mono8};
+  slot.commit();
+}
+
+void SceneReconstructionLoop::publish_cloud(std::int64_t t) noexcept {
+  if (cloud_n_ == 0) return;  // nothing converged yet: no message
+  hal::ImagePool::Lease slot = cloud_feed_->acquire_for_write();
+  if (!slot.valid()) return;  // the recorder has not taken the last ones: it gets the next
+  last_cloud_ns_ = t;
+  // Oldest first: from the ring's tail to its head. A slot smaller than the ring takes the newest.
+  const std::size_t n = std::min(cloud_n_, slot.size_bytes() / sizeof(CloudPoint));
+  const std::size_t first = (cloud_head_ + cloud_.size() - n) % cloud_.size();
+  const std::size_t run = std::min(n, cloud_.size() - first);
+  std::memcpy(slot.bytes(), cloud_.data() + first, run * sizeof(CloudPoint));
+  std::memcpy(slot.bytes() + run * sizeof(CloudPoint), cloud_.data(), (n - run) * sizeof(CloudPoint));
+  hal::ImageFrame& m = slot.meta();
+  m.timestamp_ns = t;
+  m.sequence = static_cast<std::uint32_t>(frames_);
+  m.image = {slot.bytes(), static_cast<int>(n), 1, static_cast<int>(n * sizeof(CloudPoint)), hal::PixelFormat::Float32};
   slot.commit();
 }
 

@@ -7,6 +7,7 @@
 // the frame rate. Everything is allocated in the constructor; step() never allocates.
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "app/robotd/loop_messages.hpp"
 #include "app/runtime/loop_body.hpp"
@@ -29,6 +30,13 @@ struct ObstacleReport {
   bool healthy = false;
 };
 
+// A point of the recorded cloud (/scene_reconstruction/points): a converged feature's position in
+// the odom frame and its grey level (the mean of its window), as PointCloud2 x, y, z, intensity.
+struct CloudPoint {
+  float x = 0, y = 0, z = 0, intensity = 0;
+};
+static_assert(sizeof(CloudPoint) == 16, "PointCloud2 point_step is 16");
+
 struct SceneLoopParams {
   scene::ReconstructionParams reconstruction;
   scene::ObstacleGridParams grid;
@@ -36,6 +44,7 @@ struct SceneLoopParams {
   control::Pose2d start;
   double corridor_half_width_m = 0.35;
   double look_ahead_m = 4.0;
+  std::size_t cloud_capacity = 4096;  // the recorded cloud: the newest this many converged points
 };
 
 class SceneReconstructionLoop final : public runtime::LoopBody {
@@ -57,6 +66,13 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
   void set_map_feed(hal::ImagePool* pool, std::int64_t map_interval_ns) {
     map_feed_ = pool;
     map_interval_ns_ = map_interval_ns;
+  }
+  // Start-up, when recording or serving the live view: once per cloud_interval_ns of frame time, the
+  // newest cloud_capacity converged points (oldest first) as CloudPoints into a pool whose slots
+  // hold cloud_capacity of them (the frame's width = the number of points).
+  void set_cloud_feed(hal::ImagePool* pool, std::int64_t cloud_interval_ns) {
+    cloud_feed_ = pool;
+    cloud_interval_ns_ = cloud_interval_ns;
   }
   std::uint64_t frames() const { return frames_; }
   std::uint64_t frames_without_odometry() const { return no_odometry_; }
@@ -87,6 +103,11 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
   hal::ImagePool* map_feed_ = nullptr;
   std::int64_t map_interval_ns_ = 1'000'000'000, last_map_ns_ = -1;
   void publish_map(std::int64_t t) noexcept;
+  void publish_cloud(std::int64_t t) noexcept;
+  std::vector<CloudPoint> cloud_;  // ring of the newest converged points (capacity from the params)
+  std::size_t cloud_n_ = 0, cloud_head_ = 0;  // head: where the next point goes
+  hal::ImagePool* cloud_feed_ = nullptr;
+  std::int64_t cloud_interval_ns_ = 500'000'000, last_cloud_ns_ = -1;
   double footprint_radius_m_ = 0.3;
 };
 

@@ -36,6 +36,7 @@ SceneReconstructionPipeline::SceneReconstructionPipeline(const PipelineContext& 
   p.reconstruction.map_min_updates = 12;
   // The corridor the footprint sweeps, with a margin for the odometry's drift since the frame.
   p.corridor_half_width_m = ctx.cfg.base.footprint_radius_m + 0.1;
+  cloud_capacity_ = p.cloud_capacity;
   frame_bytes_ = static_cast<std::size_t>(mono.calibration.intrinsics.width) * static_cast<std::size_t>(mono.calibration.intrinsics.height);
   if (!ctx.base_io.add_wheel_feed(&wheel_q_)) throw std::runtime_error("scene_reconstruction: cannot subscribe to the wheels");
   loop_ = std::make_unique<SceneReconstructionLoop>(*mono.device, mono.calibration.intrinsics, mono.calibration.base_to_optical, p,
@@ -57,12 +58,18 @@ std::string SceneReconstructionPipeline::attach_recording(PipelineRecording& rec
   if (map_pool_.configure(2, static_cast<std::size_t>(grid_.cols) * static_cast<std::size_t>(grid_.rows)) != hal::Status::Ok)
     return "cannot allocate the obstacle map's recording pool";
   loop_->set_map_feed(&map_pool_, 1'000'000'000);
+  // The points twice a second of frame time: the newest cloud_capacity converged points, so a
+  // message stays under 64 KB (a mono image is 300 KB, 15 of them a second).
+  if (cloud_pool_.configure(2, cloud_capacity_ * sizeof(CloudPoint)) != hal::Status::Ok)
+    return "cannot allocate the reconstructed points' recording pool";
+  loop_->set_cloud_feed(&cloud_pool_, 500'000'000);
   rec.add_source(*this);
   return {};
 }
 
 void SceneReconstructionPipeline::open(RecordingChannels& rec) {
   map_ch_ = rec.add_channel(recording::kOccupancyGridSchema, "/scene_reconstruction/obstacle_map");
+  cloud_ch_ = rec.add_channel(recording::kPointCloud2Schema, "/scene_reconstruction/points");
 }
 
 void SceneReconstructionPipeline::drain(RecordingChannels& rec) noexcept {
@@ -71,6 +78,15 @@ void SceneReconstructionPipeline::drain(RecordingChannels& rec) noexcept {
                              grid_.min_x_m, grid_.min_y_m};
     recording::encode_occupancy_grid(rec.buffer(), m.meta().timestamp_ns, "odom", info, reinterpret_cast<const std::int8_t*>(m.bytes()));
     rec.write(map_ch_, m.meta().timestamp_ns);
+  }
+  static constexpr recording::PointField kFields[] = {{"x", 0, recording::kPointFieldFloat32},
+                                                      {"y", 4, recording::kPointFieldFloat32},
+                                                      {"z", 8, recording::kPointFieldFloat32},
+                                                      {"intensity", 12, recording::kPointFieldFloat32}};
+  for (hal::ImagePool::Lease c = cloud_pool_.acquire_oldest(); c.valid(); c = cloud_pool_.acquire_oldest()) {
+    recording::encode_point_cloud2(rec.buffer(), c.meta().timestamp_ns, "odom", kFields, 4, sizeof(CloudPoint),
+                                   static_cast<std::uint32_t>(c.meta().image.width), c.bytes());
+    rec.write(cloud_ch_, c.meta().timestamp_ns);
   }
 }
 

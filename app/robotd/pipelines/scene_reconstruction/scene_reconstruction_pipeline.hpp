@@ -5,7 +5,8 @@
 // "scene_reconstruction" (frames, points, the nearest obstacle in the corridor at the end).
 // It feeds the safety supervisor's obstacle stop. When recording, the recorder takes copies of the
 // frames it reads (it is the camera's only reader), and /scene_reconstruction/obstacle_map carries the
-// obstacle map once a second (nav_msgs/OccupancyGrid in odom).
+// obstacle map once a second (nav_msgs/OccupancyGrid in odom) and /scene_reconstruction/points the
+// newest converged points twice a second (sensor_msgs/PointCloud2 in odom: x, y, z, intensity).
 #include <memory>
 
 #include "app/robotd/pipelines/pipeline.hpp"
@@ -29,6 +30,9 @@ class SceneReconstructionPipeline final : public Pipeline, public RecordSource {
  private:
   hal::ImagePool map_pool_;
   std::uint16_t map_ch_ = 0;
+  hal::ImagePool cloud_pool_;
+  std::uint16_t cloud_ch_ = 0;
+  std::size_t cloud_capacity_ = 0;
   scene::ObstacleGridParams grid_;
   WheelFeedQueue wheel_q_;
   hal::ImagePool record_pool_;
