@@ -30,9 +30,11 @@ SimSensorSuite::SimSensorSuite(const RobotConfig& cfg, sim::SimWorld& world)
     tof_ = std::make_unique<sim::SimTof>(s.tof, ctx_);
     add_loop(*tof_, s.tof.rate_hz, world);
   }
-  if (s.imu.enabled) {
+  // An IMU fed by its driver (imu.driver xsens; on HIL the MTi twin has its own) is not simulated here.
+  if (s.imu.enabled && cfg.drivers.imu_driver == "none") {
     imu_ = std::make_unique<sim::SimImu>(s.imu, cfg.sim.seed);
-    add_loop(*imu_, s.imu.rate_hz, world);
+    world.add_sensor(*imu_);  // sampled on the physics thread (sim_imu.hpp says why)
+    devices_.push_back(imu_.get());
   }
   sim::CollisionParams cp;
   cp.footprint_radius_m = cfg.base.footprint_radius_m;

@@ -91,6 +91,9 @@ std::string run_tof_odometry(const TofRecording& recording, const TofRunOptions&
   std::size_t imu_i = 0, wheel_i = 0;
   bool started = false;
   std::vector<double> ms;
+  auto next_imu = [&](tof::TofOdometry& o) {  // the sample whose interval holds what comes next
+    if (imu_i < recording.imu.size()) o.next_imu(recording.imu[imu_i]);
+  };
   auto feed_until = [&](std::int64_t t) {  // IMU and wheel samples merged in time order
     for (;;) {
       const bool imu = imu_i < recording.imu.size() && recording.imu[imu_i].timestamp_ns <= t;
@@ -100,10 +103,12 @@ std::string run_tof_odometry(const TofRecording& recording, const TofRunOptions&
         for (tof::TofOdometry* o : all) o->on_imu(recording.imu[imu_i]);
         ++imu_i;
       } else {
+        for (tof::TofOdometry* o : all) next_imu(*o);
         for (tof::TofOdometry* o : all) o->on_wheels(recording.wheels[wheel_i]);
         ++wheel_i;
       }
     }
+    for (tof::TofOdometry* o : all) next_imu(*o);  // for the frame at t
   };
   auto process = [&](std::int64_t t) {
     TruthPose gt;

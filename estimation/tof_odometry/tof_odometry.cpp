@@ -22,20 +22,26 @@ void TofOdometry::reset(const PlanarPose& start, std::int64_t t_ns) {
   clone_ns_ = -1;
   keyframe_observed_ns_ = t_ns;
   last_imu_ns_ = -1;
+  next_imu_ns_ = -1;
   counters_ = {};
   last_ = {};
 }
 
 void TofOdometry::bring_filter_to(std::int64_t t_ns) noexcept {
-  // Zero-order hold of the last IMU sample up to an observation's time.
-  if (have_imu_ && t_ns > ekf_.time_ns()) ekf_.predict(gz_, ax_, ay_, t_ns);
+  if (t_ns <= ekf_.time_ns()) return;
+  // The sample whose interval holds t if the caller gave it, else a zero-order hold of the last.
+  if (next_imu_ns_ >= t_ns) {
+    ekf_.predict(next_gz_, next_ax_, next_ay_, t_ns);
+  } else if (have_imu_) {
+    ekf_.predict(gz_, ax_, ay_, t_ns);
+  }
 }
 
-void TofOdometry::on_imu(const hal::ImuSample& s) noexcept {
+bool TofOdometry::imu_in_base(const hal::ImuSample& s, double& gz, double& ax, double& ay) const noexcept {
   const Eigen::Matrix3d& R = p_.base_to_imu.linear();
   const Eigen::Vector3d w = R * Eigen::Vector3d(s.rate_of_turn_radps[0], s.rate_of_turn_radps[1], s.rate_of_turn_radps[2]);
   Eigen::Vector3d a = R * Eigen::Vector3d(s.acceleration_mps2[0], s.acceleration_mps2[1], s.acceleration_mps2[2]);
-  if (!w.allFinite() || !a.allFinite()) return;
+  if (!w.allFinite() || !a.allFinite()) return false;
   // The accelerometer sits at r from base_link: remove the tangential (alpha x r) and centripetal
   // (w x (w x r)) terms, which while the robot turns are as large as its own acceleration.
   const Eigen::Vector3d r = p_.base_to_imu.translation();
@@ -43,12 +49,26 @@ void TofOdometry::on_imu(const hal::ImuSample& s) noexcept {
   const double alpha = have_imu_ && dt > 1e-4 && dt < 0.1 ? (w.z() - gz_) / dt : 0.0;
   a.x() += alpha * r.y() + w.z() * w.z() * r.x();
   a.y() += -alpha * r.x() + w.z() * w.z() * r.y();
+  gz = w.z();
+  ax = a.x();
+  ay = a.y();
+  return true;
+}
+
+void TofOdometry::next_imu(const hal::ImuSample& s) noexcept {
+  if (s.timestamp_ns > ekf_.time_ns() && imu_in_base(s, next_gz_, next_ax_, next_ay_)) next_imu_ns_ = s.timestamp_ns;
+}
+
+void TofOdometry::on_imu(const hal::ImuSample& s) noexcept {
+  next_imu_ns_ = -1;
+  double gz, ax, ay;
+  if (!imu_in_base(s, gz, ax, ay)) return;
   last_imu_ns_ = s.timestamp_ns;
   // An MTi-class sample is the mean over the interval that ends at its stamp: integrate it over
   // that interval (from the filter's time, which the previous sample or an observation left there).
-  gz_ = w.z();
-  ax_ = a.x();
-  ay_ = a.y();
+  gz_ = gz;
+  ax_ = ax;
+  ay_ = ay;
   if (s.timestamp_ns > ekf_.time_ns()) ekf_.predict(gz_, ax_, ay_, s.timestamp_ns);
   have_imu_ = true;
   ++counters_.imu_samples;

@@ -77,6 +77,12 @@ class TofOdometry {
   void configure(const TofOdometryParams& p);
   void reset(const PlanarPose& start, std::int64_t t_ns);
   void on_imu(const hal::ImuSample& s) noexcept;
+  // The IMU sample that will end the interval the next observations fall in, when the caller
+  // already has it: an MTi-class sample is the mean over the interval up to its stamp, so the
+  // filter is brought to an observation inside that interval at this sample's rate, not at the
+  // previous one's (on real threads the wheels and the camera land between IMU samples, and in a
+  // turn the previous rate is the wrong one for a whole interval each time).
+  void next_imu(const hal::ImuSample& s) noexcept;
   void on_wheels(const hal::WheelState& w) noexcept;
   const TofMotion& on_tof(const hal::TofFrame& f) noexcept;
   // A motion computed elsewhere (another TofOdometry's last_motion()): lets several filter
@@ -94,6 +100,8 @@ class TofOdometry {
 
  private:
   void bring_filter_to(std::int64_t t_ns) noexcept;
+  // The sample's rate of turn and acceleration in base_link, at base_link's origin; false if not finite.
+  bool imu_in_base(const hal::ImuSample& s, double& gz, double& ax, double& ay) const noexcept;
   void integrate_camera(const PlanarDelta& d) noexcept;
   void observe_keyframe_motion(const PlanarMotion& m) noexcept;
   void start_keyframe(std::int64_t t_ns) noexcept;
@@ -109,6 +117,8 @@ class TofOdometry {
   bool have_rate_ = false;
   double gz_ = 0, ax_ = 0, ay_ = 0;  // last IMU sample in base_link, at base_link's origin
   std::int64_t last_imu_ns_ = -1;
+  double next_gz_ = 0, next_ax_ = 0, next_ay_ = 0;  // next_imu()'s sample, until on_imu takes it
+  std::int64_t next_imu_ns_ = -1;
   bool have_imu_ = false;
   hal::WheelState last_wheels_{};
   bool have_wheels_ = false;

@@ -23,6 +23,16 @@ hal::Status SimImu::read(hal::ImuSample& out) noexcept {
   return queue_.try_pop(out) ? hal::Status::Ok : hal::Status::NoData;
 }
 
+void SimImu::sim_step(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
+  if (!active()) return;
+  if (next_sample_ns_ < 0) next_sample_ns_ = now;
+  if (now < next_sample_ns_) return;
+  capture(now, truth);
+  const hal::timestamp_ns period = hal::period_from_rate_hz(spec_.rate_hz);
+  next_sample_ns_ += period;
+  if (next_sample_ns_ <= now) next_sample_ns_ = now + period;  // the physics thread skipped periods: no burst
+}
+
 void SimImu::capture(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
   if (!active()) return;
   const double dt = last_ns_ < 0 ? 1.0 / spec_.rate_hz : hal::to_seconds(now - last_ns_);

@@ -110,13 +110,14 @@ void HilTwins::step_drives(hal::timestamp_ns now) noexcept {
 
 void HilTwins::step_imu(hal::timestamp_ns now) noexcept {
   // The IMU sees the true motion at its own rate; the MTi twin streams it at the rate the driver
-  // configured.
+  // configured. A sample is taken at the newest truth's instant (as app/robotd/sim_sensor_loop.hpp
+  // says why), once per truth.
   if (mti_) {
-    GroundTruth gt;
-    if (truth_.read(gt)) {
+    if (truth_.read(imu_truth_)) {
       if (next_imu_ < 0) next_imu_ = now;
-      if (now >= next_imu_) {
-        imu_->capture(now, gt);
+      if (now >= next_imu_ && imu_truth_.timestamp_ns > imu_captured_ns_) {
+        imu_->capture(imu_truth_.timestamp_ns, imu_truth_);
+        imu_captured_ns_ = imu_truth_.timestamp_ns;
         next_imu_ += hal::period_from_rate_hz(p_.imu.rate_hz);
       }
     }

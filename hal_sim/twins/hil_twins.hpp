@@ -66,6 +66,8 @@ class HilTwins {
   drivers::gpio::EmulatedLines lines_;
   hal::ImuSample imu_sample_{};
   hal::timestamp_ns next_imu_ = -1;
+  hal::timestamp_ns imu_captured_ns_ = -1;
+  GroundTruth imu_truth_{};
   std::uint32_t seq_ = 0;
   double rad_per_count_;
 };

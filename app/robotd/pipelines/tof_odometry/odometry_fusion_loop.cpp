@@ -46,7 +46,10 @@ void OdometryFusionLoop::step(hal::timestamp_ns now) noexcept {
     if (t == INT64_MAX || t > safe) break;
     if (ti == t) {
       odo_.on_imu(imu_pending_.items[i++]);
-    } else if (tw == t) {
+      continue;
+    }
+    if (i < imu_pending_.n) odo_.next_imu(imu_pending_.items[i]);  // the sample whose interval holds t
+    if (tw == t) {
       odo_.on_wheels(wheel_pending_.items[w++]);
     } else {
       odo_.on_motion(motion_pending_.items[m++]);
