@@ -156,7 +156,9 @@ void BM_ScenePipelinePerFrame(benchmark::State& state) {
   state.counters["allocation_counting"] = robot::runtime::allocation_counting_active() && robot::runtime::malloc_counting_active() ? 1 : 0;
 }
 // The argument: FAST's cap on corners a frame (300: the figure; 500: robotd's default).
-BENCHMARK(BM_ScenePipelinePerFrame)->Arg(300)->Arg(500)->Unit(benchmark::kMillisecond);
+// One pass of the drive after its warm-up per repetition, so that every repetition times the same
+// frames (and the counters are the same but for the times).
+BENCHMARK(BM_ScenePipelinePerFrame)->Arg(300)->Arg(500)->Iterations(kFrames - kWarmUp)->Unit(benchmark::kMillisecond);
 
 // One frame pair of the drive as the reconstruction matches it: the queries of the features seen
 // in the earlier frame (prediction from the estimate, epipolar line from the odometry, their
@@ -302,6 +304,6 @@ void BM_GuidedMatchingBesidePyrLK(benchmark::State& state) {
   state.counters["lk_tracked_fraction"] = static_cast<double>(lk_ok) / static_cast<double>(std::max<std::uint64_t>(1, n));
   cv::setNumThreads(cv_threads);
 }
-BENCHMARK(BM_GuidedMatchingBesidePyrLK)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GuidedMatchingBesidePyrLK)->Iterations(kFrames - kWarmUp)->Unit(benchmark::kMillisecond);
 
 }  // namespace

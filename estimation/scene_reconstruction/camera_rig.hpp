@@ -30,6 +30,11 @@ struct CameraRig {
   bool project(const Eigen::Vector3d& xw, const Eigen::Isometry3d& T_world_cam, Eigen::Vector2d& px) const {
     return lens.project(T_world_cam.inverse() * xw, px);
   }
+  // The same with the camera's inverse given (T_cam_world = T_world_cam.inverse()), for many points
+  // into one camera: the same result as project(), without inverting the pose for each.
+  bool project_into(const Eigen::Vector3d& xw, const Eigen::Isometry3d& T_cam_world, Eigen::Vector2d& px) const {
+    return lens.project(T_cam_world * xw, px);
+  }
   int width() const { return lens.intrinsics().width; }
   int height() const { return lens.intrinsics().height; }
 };

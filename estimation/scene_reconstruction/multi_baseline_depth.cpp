@@ -17,7 +17,7 @@ double MultiBaselineDepth::cost_at(const CameraRig& rig, const FrameHistory& h, 
   for (int k = 1; k <= frames; ++k) {
     const StoredFrame& f = h.at(k * p_.frame_stride);
     Eigen::Vector2d px;
-    if (!rig.project(xw, f.T_world_cam, px)) return std::numeric_limits<double>::infinity();
+    if (!rig.project_into(xw, cam_world_[static_cast<std::size_t>(k)], px)) return std::numeric_limits<double>::infinity();
     const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
     if (!vision::window_inside(u, v, hw, w, ht)) return std::numeric_limits<double>::infinity();
     sum += vision::patch_sad(cur.pixels, w, x, y, f.pixels, w, u, v, hw);
@@ -42,6 +42,7 @@ DepthEstimate MultiBaselineDepth::search(const CameraRig& rig, const FrameHistor
     return out;
   }
   const Eigen::Vector3d ray = rig.ray({static_cast<double>(x), static_cast<double>(y)});
+  for (int k = 1; k <= frames; ++k) cam_world_[static_cast<std::size_t>(k)] = h.at(k * p_.frame_stride).T_world_cam.inverse();
   const double i0 = 1.0 / p_.max_depth_m, i1 = 1.0 / p_.min_depth_m;
   const int n = p_.hypotheses;
   const double step = (i1 - i0) / (n - 1);

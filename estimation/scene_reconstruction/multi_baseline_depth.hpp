@@ -44,6 +44,7 @@ class MultiBaselineDepth {
     p_ = p;
     cost_.assign(static_cast<std::size_t>(p.hypotheses), 0.0);
     sorted_.assign(static_cast<std::size_t>(p.hypotheses), 0.0);
+    cam_world_.assign(static_cast<std::size_t>(p.max_frames) + 1, Eigen::Isometry3d::Identity());
   }
   // Depth of the feature at distorted pixel (x, y) of the newest frame of `history`.
   DepthEstimate search(const CameraRig& rig, const FrameHistory& history, int x, int y);
@@ -54,6 +55,7 @@ class MultiBaselineDepth {
                  int frames) const;
   DepthSearchParams p_;
   std::vector<double> cost_, sorted_;
+  std::vector<Eigen::Isometry3d> cam_world_;  // per earlier frame k: its T_cam_world, once per search
 };
 
 }  // namespace robot::scene

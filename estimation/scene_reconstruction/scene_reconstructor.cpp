@@ -79,12 +79,13 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
   queries_.clear();
   query_feature_.clear();
   std::span<SceneFeature> feats = pool_.all();
+  const Eigen::Isometry3d T_pred_inv = T_pred.inverse();
   for (std::size_t i = 0; i < feats.size(); ++i) {
     SceneFeature& f = feats[i];
     f.updated_this_frame = f.born_this_frame = false;
     if (f.state == FeatureState::Free) continue;
     Eigen::Vector2d pred;
-    if (!rig_.project(f.ekf.position(), T_pred, pred) || pred.x() < 0 || pred.y() < 0 || pred.x() > rig_.width() - 1 ||
+    if (!rig_.project_into(f.ekf.position(), T_pred_inv, pred) || pred.x() < 0 || pred.y() < 0 || pred.x() > rig_.width() - 1 ||
         pred.y() > rig_.height() - 1)
       continue;
     MatchQuery q;

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cstdlib>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace robot::vision {
 
 namespace {
@@ -77,7 +81,37 @@ std::span<const FastCorner> FastDetector::detect(const std::uint8_t* img, int st
     // and the score only where it passes.
     std::uint8_t* cand = cand_.data();
     const int t = p_.threshold;
-    for (int x = b; x < width_ - b; ++x) {
+    int x0 = b;
+#if defined(__SSE2__)
+    // Sixteen pixels at a time (SSE2, every x86-64): with saturating arithmetic, a > c + t is
+    // subs(a, min(c + t, 255)) != 0 and a < c - t is subs(max(c - t, 0), a) != 0, as the scalar
+    // test below. A zero lane of z* means "brighter" (zb) or "darker" (zd) at that compass point;
+    // a pixel fails when no two neighbouring points are both, and is scored where it passes.
+    if (t >= 0 && t <= 255) {
+      const __m128i vt = _mm_set1_epi8(static_cast<char>(t)), zero = _mm_setzero_si128();
+      auto load = [](const std::uint8_t* q) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(q)); };
+      for (; x0 + 16 <= width_ - b; x0 += 16) {
+        const __m128i c = load(row + x0);
+        const __m128i hi = _mm_adds_epu8(c, vt), lo = _mm_subs_epu8(c, vt);
+        const __m128i a0 = load(up + x0), a4 = load(row + x0 + 3), a8 = load(down + x0), a12 = load(row + x0 - 3);
+        const __m128i zb0 = _mm_cmpeq_epi8(_mm_subs_epu8(a0, hi), zero), zb4 = _mm_cmpeq_epi8(_mm_subs_epu8(a4, hi), zero);
+        const __m128i zb8 = _mm_cmpeq_epi8(_mm_subs_epu8(a8, hi), zero), zb12 = _mm_cmpeq_epi8(_mm_subs_epu8(a12, hi), zero);
+        const __m128i zd0 = _mm_cmpeq_epi8(_mm_subs_epu8(lo, a0), zero), zd4 = _mm_cmpeq_epi8(_mm_subs_epu8(lo, a4), zero);
+        const __m128i zd8 = _mm_cmpeq_epi8(_mm_subs_epu8(lo, a8), zero), zd12 = _mm_cmpeq_epi8(_mm_subs_epu8(lo, a12), zero);
+        const __m128i no_bright = _mm_and_si128(_mm_and_si128(_mm_or_si128(zb0, zb4), _mm_or_si128(zb4, zb8)),
+                                                _mm_and_si128(_mm_or_si128(zb8, zb12), _mm_or_si128(zb12, zb0)));
+        const __m128i no_dark = _mm_and_si128(_mm_and_si128(_mm_or_si128(zd0, zd4), _mm_or_si128(zd4, zd8)),
+                                              _mm_and_si128(_mm_or_si128(zd8, zd12), _mm_or_si128(zd12, zd0)));
+        auto pass = static_cast<unsigned>(_mm_movemask_epi8(_mm_and_si128(no_bright, no_dark))) ^ 0xFFFFU;
+        while (pass) {
+          const int x = x0 + __builtin_ctz(pass);
+          pass &= pass - 1;
+          srow[x] = static_cast<std::int16_t>(std::min(32767, fast9_score(row + x, off, t)));
+        }
+      }
+    }
+#endif
+    for (int x = x0; x < width_ - b; ++x) {
       const int c = row[x], hi = c + t, lo = c - t;
       const int a0 = up[x], a4 = row[x + 3], a8 = down[x], a12 = row[x - 3];
       const unsigned bright = static_cast<unsigned>(a0 > hi) | static_cast<unsigned>(a4 > hi) << 1 |
@@ -86,7 +120,7 @@ std::span<const FastCorner> FastDetector::detect(const std::uint8_t* img, int st
                             static_cast<unsigned>(a8 < lo) << 2 | static_cast<unsigned>(a12 < lo) << 3;
       cand[x] = static_cast<std::uint8_t>(((bright & ((bright >> 1) | (bright << 3))) | (dark & ((dark >> 1) | (dark << 3)))) & 15U);
     }
-    for (int x = b; x < width_ - b; ++x)
+    for (int x = x0; x < width_ - b; ++x)
       if (cand[x]) srow[x] = static_cast<std::int16_t>(std::min(32767, fast9_score(row + x, off, t)));
   }
   std::fill(cell_count_.begin(), cell_count_.end(), 0);
@@ -94,6 +128,14 @@ std::span<const FastCorner> FastDetector::detect(const std::uint8_t* img, int st
   for (int y = b; y < height_ - b; ++y) {
     const std::int16_t* s = score_.data() + static_cast<std::ptrdiff_t>(y) * width_;
     for (int x = b; x < width_ - b; ++x) {
+#if defined(__SSE2__)
+      // Most pixels are no corner: eight zero scores skipped at once.
+      if (x + 8 <= width_ - b &&
+          _mm_movemask_epi8(_mm_cmpeq_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(s + x)), _mm_setzero_si128())) == 0xFFFF) {
+        x += 7;
+        continue;
+      }
+#endif
       const int v = s[x];
       if (v == 0) continue;
       // 3x3 non-maximum suppression (ties broken by position so exactly one survives).
