@@ -40,11 +40,17 @@ string(REPLACE ";" ":" _pc "${_pc}")
 set(ENV{PKG_CONFIG_LIBDIR} "${_pc}")
 unset(ENV{PKG_CONFIG_PATH})
 
-# Test binaries (and gtest_discover_tests at build time) run under qemu-user, with the cross libc the
-# binaries were linked against; libraries not in /usr/<triplet> come from the multiarch directories.
+# Test binaries (and gtest_discover_tests at build time) run under qemu-user on the target's own
+# runtime from Debian's multiarch packages: the dynamic loader, libc6, libstdc++6 and libgcc-s1 of
+# <deb-arch> in /lib/<triplet> (scripts/packages-cross.txt), which is what a Debian robot runs, one
+# glibc with the :<deb-arch> libraries. Not `-L /usr/<triplet>`: that takes the loader from the cross
+# toolchain's libc6-<arch>-cross (2.36-8cross1) while libc.so.6 is still found in /lib/<triplet>
+# (libc6:<deb-arch>, 2.36-9+deb12uN, pulled in by the -dev packages); the two halves of a mismatched
+# glibc share private structures, and every pthread_create spun forever in the stack cache list
+# (robotd right after blocking its signals, any test that starts a thread).
 find_program(ROBOT_CROSS_QEMU_PROGRAM ${ROBOT_CROSS_QEMU})
 if(ROBOT_CROSS_QEMU_PROGRAM)
-  set(CMAKE_CROSSCOMPILING_EMULATOR ${ROBOT_CROSS_QEMU_PROGRAM} -L /usr/${ROBOT_CROSS_TRIPLET})
+  set(CMAKE_CROSSCOMPILING_EMULATOR ${ROBOT_CROSS_QEMU_PROGRAM} -L /)
 endif()
 
 # CPack: the Debian architecture of the package (dpkg --print-architecture would say the host's).
