@@ -132,9 +132,9 @@ robot_library(path_following_map
 target_link_libraries(robot_robotd_core PUBLIC robot::path_following_map robot::estimation_path_following)
 if(TARGET robot_estimation_path_teach)
   robot_library(path_following_tools
-    SOURCES path_following/image_sequence.cpp path_following/map_plot.cpp path_following/path_following_commands.cpp
+    SOURCES path_following/image_sequence.cpp path_following/frame_source.cpp path_following/map_plot.cpp path_following/path_following_commands.cpp
     DEPS robot::path_following_map robot::estimation_path_teach robot::estimation_path_following robot::report robot::hal_sim
-         robot::control yaml-cpp PNG::PNG)
+         robot::control robot::recording yaml-cpp PNG::PNG)
   if(ROBOT_BUILD_TESTS)
     add_subdirectory(path_following/test)
   endif()

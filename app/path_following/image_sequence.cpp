@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 std::string ImageSequence::open(const std::string& dir) {
   files.clear();
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return dir + ": not a folder of images (MCAP input is not read yet: give the image folder)";
+  if (!fs::is_directory(dir, ec)) return dir + ": neither a folder of images nor a .mcap recording";
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     if (!e.is_regular_file()) continue;
     std::string ext = e.path().extension().string();

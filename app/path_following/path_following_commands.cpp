@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/path_following/frame_source.hpp"
 #include "app/path_following/image_sequence.hpp"
 #include "app/path_following/map_directory.hpp"
 #include "app/path_following/map_plot.hpp"
@@ -22,7 +23,7 @@ namespace robot::app {
 namespace {
 
 struct Args {
-  std::string input, map_dir, calib, plot;
+  std::string input, map_dir, calib, plot, topic = FrameSource::kDefaultTopic;
   bool json = false;
   int start_node = -1;
   double hfov_deg = 70;
@@ -46,6 +47,7 @@ bool parse(const char* cmd, int argc, char** argv, Args& a, std::string& err) {
     else if (s == "--map") { if (!value(a.map_dir)) return false; }
     else if (s == "--calib") { if (!value(a.calib)) return false; }
     else if (s == "--plot") { if (!value(a.plot)) return false; }
+    else if (s == "--topic") { if (!value(a.topic)) return false; }
     else if (s == "--start-node") {
       if (!value(v)) return false;
       char* end = nullptr;
@@ -96,34 +98,32 @@ path_following::RepeatParams repeat_params_for(const path_following::PinholeCame
 }
 
 std::string run_teach(const std::string& images, const std::string& calib, double hfov_deg, const std::string& map_dir, TeachRun& out,
-                      bool& input_error) {
+                      bool& input_error, const std::string& topic) {
   input_error = true;
-  ImageSequence seq;
+  FrameSource src;
   std::string err;
-  if (!(err = seq.open(images)).empty()) return err;
-  sim::GreyImage img;
-  if (!(err = seq.load(0, img)).empty()) return err;
+  if (!(err = src.open(images, topic)).empty()) return err;
   path_following::PinholeCamera cam;
   if (!calib.empty()) {
-    if (!(err = read_kitti_camera(calib, img.width, img.height, cam)).empty()) return err;
+    if (!(err = read_kitti_camera(calib, src.width(), src.height(), cam)).empty()) return err;
+  } else if (src.recorded_camera()) {
+    cam = *src.recorded_camera();
   } else {
-    cam = {img.width, img.height, 0, 0, 0.5 * (img.width - 1), 0.5 * (img.height - 1)};
-    cam.fx = cam.fy = 0.5 * img.width / std::tan(0.5 * hfov_deg * M_PI / 180);
+    cam = {src.width(), src.height(), 0, 0, 0.5 * (src.width() - 1), 0.5 * (src.height() - 1)};
+    cam.fx = cam.fy = 0.5 * src.width() / std::tan(0.5 * hfov_deg * M_PI / 180);
   }
   path_following::MapBuilder builder;
   builder.configure(cam, teach_params_for(cam));
   std::vector<double> ms;
-  for (std::size_t i = 0; i < seq.files.size(); ++i) {
-    if (i > 0 && !(err = seq.load(i, img)).empty()) return err;
-    if (img.width != cam.width || img.height != cam.height)
-      return seq.files[i] + ": " + std::to_string(img.width) + " x " + std::to_string(img.height) + ", the first image is " +
-             std::to_string(cam.width) + " x " + std::to_string(cam.height);
+  err = src.for_each([&](const SourceFrame& f) {
     const auto t0 = std::chrono::steady_clock::now();
-    builder.step(img.pixels.data(), img.width, static_cast<std::int64_t>(i), static_cast<std::int64_t>(i) * 100'000'000);
+    builder.step(f.pixels, f.stride, static_cast<std::int64_t>(f.index), f.stamp_ns);
     ms.push_back(ms_since(t0));
-  }
+    return std::string();
+  });
+  if (!err.empty()) return err;
   builder.finish();
-  out.frames = static_cast<int>(seq.files.size());
+  out.frames = static_cast<int>(src.frames());
   out.map = std::move(builder.map());
   if (out.map.keys.size() < 2) return images + ": the sequence gave fewer than two key images (no motion?)";
   input_error = false;
@@ -131,7 +131,7 @@ std::string run_teach(const std::string& images, const std::string& calib, doubl
   out.segment_points = 0;
   for (const auto& s : out.map.segments) out.segment_points += s.points.size();
   out.failed_segments = builder.stats().failed_segments;
-  out.mean_tracked_points = static_cast<double>(builder.stats().tracked_sum) / static_cast<double>(seq.files.size());
+  out.mean_tracked_points = static_cast<double>(builder.stats().tracked_sum) / static_cast<double>(src.frames());
   out.ms_per_frame = median(ms);
   out.map_bytes = map_directory_bytes(map_dir);
   return {};
@@ -141,10 +141,10 @@ int teach_command(int argc, char** argv) {
   Args a;
   std::string err;
   if (!parse("teach", argc, argv, a, err)) return usage_error("teach", err);
-  if (a.input.empty() || a.map_dir.empty()) return usage_error("teach", "usage: robot teach IMAGES --map DIR [--calib FILE] [--json]");
+  if (a.input.empty() || a.map_dir.empty()) return usage_error("teach", "usage: robot teach IMAGES_OR_MCAP --map DIR [--calib FILE] [--topic T] [--hfov-deg D] [--json]");
   TeachRun r;
   bool input_error = true;
-  if (!(err = run_teach(a.input, a.calib, a.hfov_deg, a.map_dir, r, input_error)).empty()) {
+  if (!(err = run_teach(a.input, a.calib, a.hfov_deg, a.map_dir, r, input_error, a.topic)).empty()) {
     std::fprintf(stderr, "robot teach: %s\n", err.c_str());
     return input_error ? 2 : 1;
   }
@@ -165,12 +165,15 @@ int teach_command(int argc, char** argv) {
   return 0;
 }
 
-std::string run_repeat(const std::string& images, const std::string& map_dir, int start_node, RepeatRun& out) {
+std::string run_repeat(const std::string& images, const std::string& map_dir, int start_node, RepeatRun& out, const std::string& topic) {
   path_following::KeyImageMap map;
   std::string err;
   if (!(err = read_map_directory(map_dir, map)).empty()) return err;
-  ImageSequence seq;
-  if (!(err = seq.open(images)).empty()) return err;
+  FrameSource src;
+  if (!(err = src.open(images, topic)).empty()) return err;
+  if (src.width() != map.camera.width || src.height() != map.camera.height)
+    return images + ": " + std::to_string(src.width()) + " x " + std::to_string(src.height()) + " images, the map's camera is " +
+           std::to_string(map.camera.width) + " x " + std::to_string(map.camera.height);
   if (start_node >= static_cast<int>(map.segments.size()))
     return "--start-node " + std::to_string(start_node) + " is beyond the map's last segment (" + std::to_string(map.segments.size() - 1) + ")";
   path_following::RepeatParams rp = repeat_params_for(map.camera);
@@ -182,27 +185,27 @@ std::string run_repeat(const std::string& images, const std::string& map_dir, in
   double tracked_sum = 0;
   out = {};
   out.key_images = map.keys.size();
-  sim::GreyImage img;
-  for (std::size_t i = 0; i < seq.files.size(); ++i) {
-    if (!(err = seq.load(i, img)).empty()) return err;
-    if (img.width != map.camera.width || img.height != map.camera.height)
-      return seq.files[i] + ": " + std::to_string(img.width) + " x " + std::to_string(img.height) + ", the map's camera is " +
-             std::to_string(map.camera.width) + " x " + std::to_string(map.camera.height);
+  std::int64_t last_stamp = -1;
+  err = src.for_each([&](const SourceFrame& fr) {
     const auto t0 = std::chrono::steady_clock::now();
-    const path_following::RepeatOutput& o = follower.step(img.pixels.data(), img.width);
+    const path_following::RepeatOutput& o = follower.step(fr.pixels, fr.stride);
     ms.push_back(ms_since(t0));
+    // The feed-forward is per frame: the frame rate from the stamps (a folder's are 10 frames/s).
+    const double rate_hz = last_stamp >= 0 && fr.stamp_ns > last_stamp ? 1e9 / static_cast<double>(fr.stamp_ns - last_stamp) : 10.0;
+    last_stamp = fr.stamp_ns;
     control::ImageSteeringInput in;
     in.localised = o.state == path_following::RepeatState::Tracking;
     in.goal_reached = o.state == path_following::RepeatState::GoalReached;
     in.centroid_error_px = o.centroid_error_px;
-    in.feed_forward_radps = o.turn_per_frame_rad * 10.0;  // an image folder has no stamps: KITTI's 10 frames/s
+    in.feed_forward_radps = o.turn_per_frame_rad * rate_hz;
     in.turn_ahead_rad = o.turn_ahead_rad;
     in.lateral_over_lookahead = o.lateral_over_lookahead;
     in.turn_on_spot = o.turn_on_spot;
     in.fx_px = map.camera.fx;
     const control::ImageSteeringCommand c = control::image_based_steering(sp, in);
     RepeatFrame f;
-    f.frame = static_cast<int>(i);
+    f.frame = static_cast<int>(fr.index);
+    f.stamp_ns = fr.stamp_ns;
     f.state = path_following::to_string(o.state);
     f.localised = o.state == path_following::RepeatState::Tracking || o.state == path_following::RepeatState::GoalReached;
     if (f.localised) {
@@ -219,8 +222,10 @@ std::string run_repeat(const std::string& images, const std::string& map_dir, in
     out.localised_frames += f.localised ? 1 : 0;
     tracked_sum += o.tracked_points;
     out.per_frame.push_back(f);
-  }
-  out.mean_tracked_points = tracked_sum / static_cast<double>(seq.files.size());
+    return std::string();
+  });
+  if (!err.empty()) return err;
+  out.mean_tracked_points = tracked_sum / static_cast<double>(src.frames());
   out.ms_per_frame = median(ms);
   return {};
 }
@@ -229,9 +234,9 @@ int repeat_command(int argc, char** argv) {
   Args a;
   std::string err;
   if (!parse("repeat", argc, argv, a, err)) return usage_error("repeat", err);
-  if (a.input.empty() || a.map_dir.empty()) return usage_error("repeat", "usage: robot repeat IMAGES --map DIR [--start-node N] [--json]");
+  if (a.input.empty() || a.map_dir.empty()) return usage_error("repeat", "usage: robot repeat IMAGES_OR_MCAP --map DIR [--start-node N] [--topic T] [--json]");
   RepeatRun r;
-  if (!(err = run_repeat(a.input, a.map_dir, a.start_node, r)).empty()) return usage_error("repeat", err);
+  if (!(err = run_repeat(a.input, a.map_dir, a.start_node, r, a.topic)).empty()) return usage_error("repeat", err);
   std::printf("robot repeat: %zu frames, %d localised, %.0f points tracked per frame, %.1f ms per frame\n", r.per_frame.size(),
               r.localised_frames, r.mean_tracked_points, r.ms_per_frame);
   if (a.json) {
@@ -241,7 +246,7 @@ int repeat_command(int argc, char** argv) {
         .value("ms_per_frame", r.ms_per_frame);
     j.begin_array("per_frame");
     for (const RepeatFrame& f : r.per_frame) {
-      j.begin_object().value("frame", f.frame).value("state", f.state);
+      j.begin_object().value("frame", f.frame).value("t_s", 1e-9 * static_cast<double>(f.stamp_ns)).value("state", f.state);
       if (f.localised) {
         j.value("prev_node", f.prev_node).value("next_node", f.next_node).value("prev_frame", f.prev_frame).value("next_frame", f.next_frame);
       } else {

@@ -76,8 +76,10 @@ const char* kUsage =
     "                      ego-motion homography between two frames (corners, pyramidal LK, robust fit)\n"
     "  stereo LEFT RIGHT [--max-disparity D] [--out disp.png]   dense disparity of a rectified pair\n"
     "  detect-motion VIDEO|DIR|FILE.mcap [--out annotated.mp4|DIR]   moving objects, per-frame detections\n"
-    "  teach IMAGES --map DIR [--calib KITTI_CALIB]   visual teach: key-image map from an image folder\n"
-    "  repeat IMAGES --map DIR [--start-node N]       visual repeat: localisation and steering along a map\n"
+    "  teach IMAGES_OR_MCAP --map DIR [--calib KITTI_CALIB] [--topic T]\n"
+    "                      visual teach: key-image map from an image folder or a recorded camera\n"
+    "  repeat IMAGES_OR_MCAP --map DIR [--start-node N] [--topic T]\n"
+    "                      visual repeat: localisation and steering along a map\n"
     "  map-info DIR [--plot OUT.png]                  a key-image map's summary and its key-image poses\n"
     "With --json the last line of stdout is one JSON object.\n";
 
