@@ -42,6 +42,13 @@ void ParticleTracker::reset() {
   last_t_ = -1;
   candidate_frames_ = 0;
   miss_s_ = lost_s_ = 0;
+  last_dt_ = 0.08;
+  occluder_ = {};
+  occ_vx_ = occ_vy_ = 0;
+  occluder_left_s_ = doubt_s_ = 0;
+  anchor_ = {};
+  anchor_vx_ = anchor_vy_ = 0;
+  has_anchor_ = false;
 }
 
 void ParticleTracker::set_window_size(float half_w, float half_h) noexcept {
@@ -118,6 +125,17 @@ void ParticleTracker::predict(double dt, const Eigen::Matrix3d& H) noexcept {
   const bool lost = est_.state == TrackState::Lost;
   const double dv = p_.accel_std_pxps2 * dt, diff = lost ? p_.lost_diffusion_px : p_.diffusion_px;
   const auto damp = static_cast<float>(lost ? p_.velocity_damping_lost : 1.0);
+  if (occluder_left_s_ > 0) {
+    transfer(H, occluder_.cx, occluder_.cy);
+    occluder_.cx += static_cast<float>(occ_vx_ * dt);
+    occluder_.cy += static_cast<float>(occ_vy_ * dt);
+    occluder_left_s_ -= dt;
+  }
+  if (has_anchor_) {
+    transfer(H, anchor_.cx, anchor_.cy);
+    anchor_.cx = std::clamp(anchor_.cx + static_cast<float>(anchor_vx_ * dt), 0.0F, static_cast<float>(w_ - 1));
+    anchor_.cy = std::clamp(anchor_.cy + static_cast<float>(anchor_vy_ * dt), 0.0F, static_cast<float>(h_ - 1));
+  }
   for (Particle& q : particles_) {
     transfer(H, q.x, q.y);  // where the background at the particle went
     q.vx = damp * q.vx + static_cast<float>(dv * rng_.normal());
@@ -138,7 +156,9 @@ void ParticleTracker::weigh(const MotionMask& mask, const std::uint8_t* img, int
     const double bc = has_model_ ? bhattacharyya(model_, scratch_) : 0.5;
     const int moving = mask.count_in(static_cast<int>(q.x - half_w_), static_cast<int>(q.y - half_h_), static_cast<int>(q.x + half_w_),
                                      static_cast<int>(q.y + half_h_));
-    const double lik = std::exp(-p_.appearance_gain * (1.0 - bc)) * (p_.motion_floor + moving / area);
+    double lik = std::exp(-p_.appearance_gain * (1.0 - bc)) * (p_.motion_floor + moving / area);
+    if (occluder_left_s_ > 0 && std::abs(q.x - occluder_.cx) < occluder_.half_w && std::abs(q.y - occluder_.cy) < occluder_.half_h)
+      lik *= p_.occluder_weight;
     q.w *= static_cast<float>(lik);
     sum += q.w;
   }
@@ -198,6 +218,7 @@ const TrackEstimate& ParticleTracker::step(std::int64_t t_ns, const Eigen::Matri
                                            int stride) noexcept {
   const double dt = last_t_ < 0 ? 0.08 : std::clamp(1e-9 * static_cast<double>(t_ns - last_t_), 1e-3, 1.0);
   last_t_ = t_ns;
+  last_dt_ = dt;
   est_.timestamp_ns = t_ns;
   est_.acquired = false;
   if (est_.state == TrackState::Searching) {
@@ -216,14 +237,13 @@ const TrackEstimate& ParticleTracker::step(std::int64_t t_ns, const Eigen::Matri
   if (est_.ess < p_.ess_fraction * static_cast<double>(particles_.size())) resample();
 
   const double need = est_.state == TrackState::Lost ? p_.reacquire_confidence : p_.track_confidence;
-  if (est_.confidence >= need) {
+  // An estimate that has sat on someone else for lost_after_s is a miss whatever it looks like,
+  // until a stereo check confirms it (confirm()).
+  if (est_.confidence >= need && doubt_s_ < p_.lost_after_s) {
     est_.state = TrackState::Tracking;
     miss_s_ = lost_s_ = 0;
     est_.unseen_s = 0;
-    if (est_.confidence >= p_.learn_confidence) {
-      window_histogram(img, stride, w_, h_, est_.window, p_.histogram_step, scratch_);
-      blend_histogram(model_, scratch_, p_.learning_rate);
-    }
+    if (p_.learn_in_step) learn(img, stride);
   } else {
     miss_s_ += dt;
     est_.unseen_s += dt;
@@ -233,11 +253,79 @@ const TrackEstimate& ParticleTracker::step(std::int64_t t_ns, const Eigen::Matri
       if (lost_s_ >= p_.give_up_s) {
         est_.state = TrackState::Searching;
         candidate_frames_ = 0;
+        doubt_s_ = occluder_left_s_ = 0;
       }
     }
   }
   est_.healthy = est_.state == TrackState::Tracking && est_.confidence >= p_.track_confidence;
   return est_;
+}
+
+void ParticleTracker::learn(const std::uint8_t* img, int stride) noexcept {
+  if (est_.state != TrackState::Tracking || est_.confidence < p_.learn_confidence) return;
+  window_histogram(img, stride, w_, h_, est_.window, p_.histogram_step, scratch_);
+  blend_histogram(model_, scratch_, p_.learning_rate);
+}
+
+void ParticleTracker::mark_occluder(const ImageWindow& occ, bool estimate_rejected) noexcept {
+  if (est_.state == TrackState::Searching) return;
+  if (occluder_left_s_ > 0) {
+    // occluder_ is the last sighting carried to this frame: the residual is the occluder's own motion.
+    const double idt = 1.0 / std::max(last_dt_, 1e-3);
+    occ_vx_ += static_cast<float>(0.5 * (occ.cx - occluder_.cx) * idt);
+    occ_vy_ += static_cast<float>(0.5 * (occ.cy - occluder_.cy) * idt);
+  } else {
+    occ_vx_ = occ_vy_ = 0;
+  }
+  occluder_ = occ;
+  occluder_left_s_ = p_.occluder_hold_s;
+  // The particles on the occluder lose their weight now (the next frame's weighing goes on doing
+  // it); when the estimate was them, they are put back around the target's coasting position.
+  double sum = 0;
+  const float w0 = 1.0F / static_cast<float>(particles_.size());
+  for (Particle& q : particles_) {
+    if (std::abs(q.x - occ.cx) < occ.half_w && std::abs(q.y - occ.cy) < occ.half_h) {
+      if (estimate_rejected && has_anchor_) {
+        const float spread = 0.5F * half_w_ + static_cast<float>(20.0 * doubt_s_);
+        q.x = std::clamp(anchor_.cx + static_cast<float>(rng_.normal()) * spread, 0.0F, static_cast<float>(w_ - 1));
+        q.y = std::clamp(anchor_.cy + static_cast<float>(rng_.normal()) * 0.25F * half_h_, 0.0F, static_cast<float>(h_ - 1));
+        q.vx = anchor_vx_ + static_cast<float>(rng_.normal() * 10.0);
+        q.vy = anchor_vy_ + static_cast<float>(rng_.normal() * 5.0);
+        q.w = w0 * static_cast<float>(p_.occluder_weight);
+      } else {
+        q.w *= static_cast<float>(p_.occluder_weight);
+      }
+    }
+    sum += q.w;
+  }
+  if (sum > 1e-30) {
+    for (Particle& q : particles_) q.w = static_cast<float>(q.w / sum);
+    resample();
+  }
+  if (!estimate_rejected) return;
+  doubt_s_ += last_dt_;
+  miss_s_ = std::max(miss_s_, doubt_s_);
+  est_.unseen_s += est_.unseen_s > 0 ? 0.0 : last_dt_;
+  if (est_.state == TrackState::Tracking && doubt_s_ >= p_.lost_after_s) est_.state = TrackState::Lost;
+  est_.healthy = false;
+}
+
+void ParticleTracker::confirm(const std::uint8_t* img, int stride, bool learn_now) noexcept {
+  if (est_.state == TrackState::Searching) return;
+  doubt_s_ = 0;
+  if (est_.state == TrackState::Lost && est_.confidence >= p_.reacquire_confidence) {
+    est_.state = TrackState::Tracking;
+    miss_s_ = lost_s_ = 0;
+    est_.unseen_s = 0;
+  }
+  est_.healthy = est_.state == TrackState::Tracking && est_.confidence >= p_.track_confidence;
+  if (est_.healthy) {
+    anchor_ = est_.window;
+    anchor_vx_ = est_.vx_pxps;
+    anchor_vy_ = est_.vy_pxps;
+    has_anchor_ = true;
+  }
+  if (learn_now) learn(img, stride);
 }
 
 }  // namespace robot::moving_objects

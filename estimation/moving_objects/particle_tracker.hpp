@@ -13,7 +13,15 @@
 // track_confidence), Lost (matched too poorly for lost_after_s: the particles spread wider and the
 // track comes back when the match is above reacquire_confidence again; after give_up_s the filter
 // searches anew, still asking a new target to look like the old one).
-// configure() allocates; step() never allocates.
+// Identity (beyond the paper; fed by MovingObjectTracker's stereo checks after each step): a window
+// the stereo pair shows to hold someone nearer than the target, or a depth the target cannot have
+// reached, is an occluder -- particles inside it weigh occluder_weight for occluder_hold_s after it
+// was last seen (carried by the ego-motion and its own image velocity), nothing is learnt, and an
+// estimate sitting on it is a miss (Lost after lost_after_s of them). The track comes back only on
+// a frame whose appearance reaches reacquire_confidence and whose depth the stereo check confirms.
+// The particles an occluder holds are put back around the target's last confirmed position carried
+// on at its velocity (the target's hypothesis coasts behind the occluder).
+// configure() allocates; step(), mark_occluder() and confirm() never allocate.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -50,6 +58,9 @@ struct ParticleTrackerParams {
   int histogram_step = 3;
   float min_half_px = 6, max_half_w_px = 70, max_half_h_px = 100;
   double velocity_damping_lost = 0.85;  // per frame while Lost
+  double occluder_weight = 0.05;        // likelihood factor of a particle inside a known occluder
+  double occluder_hold_s = 0.5;         // an occluder not seen again is forgotten after this
+  bool learn_in_step = true;            // false: the appearance is learnt in confirm() only
   std::uint64_t seed = 7;
 };
 
@@ -79,6 +90,15 @@ class ParticleTracker {
   // H: previous -> current frame (identity when unknown); mask: motion of the current frame.
   const TrackEstimate& step(std::int64_t t_ns, const Eigen::Matrix3d& H, const MotionMask& mask, const std::uint8_t* img,
                             int stride) noexcept;
+  // After step(): someone else (stereo: nearer than the target) is at `occluder`; estimate_rejected:
+  // the estimate's own window is them, so this frame is a miss and is not healthy.
+  void mark_occluder(const ImageWindow& occluder, bool estimate_rejected) noexcept;
+  // After step(): the stereo check found the estimate at the target's depth (or could not tell);
+  // a Lost track matching reacquire_confidence is re-acquired; learn: update the appearance model.
+  void confirm(const std::uint8_t* img, int stride, bool learn) noexcept;
+  bool occluder_active() const { return occluder_left_s_ > 0; }
+  const ImageWindow& occluder() const { return occluder_; }
+  double doubt_s() const { return doubt_s_; }
   // The window's size from elsewhere (stereo distance and a person's metric size); clamped.
   void set_window_size(float half_w, float half_h) noexcept;
   const TrackEstimate& estimate() const { return est_; }
@@ -108,6 +128,18 @@ class ParticleTracker {
   ImageWindow candidate_;
   int candidate_frames_ = 0;
   double miss_s_ = 0, lost_s_ = 0;
+  double last_dt_ = 0.08;
+  // Identity: the occluder's window (in the current frame), its own image velocity, how long it is
+  // still remembered, and the time the estimate has sat on someone else.
+  ImageWindow occluder_;
+  float occ_vx_ = 0, occ_vy_ = 0;
+  double occluder_left_s_ = 0, doubt_s_ = 0;
+  // The target where it was last confirmed, carried on at its velocity: the particles the occluder
+  // took are put back around it.
+  ImageWindow anchor_;
+  float anchor_vx_ = 0, anchor_vy_ = 0;
+  bool has_anchor_ = false;
+  void learn(const std::uint8_t* img, int stride) noexcept;
 };
 
 }  // namespace robot::moving_objects

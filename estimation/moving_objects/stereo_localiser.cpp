@@ -20,21 +20,29 @@ Eigen::Vector3d triangulate_rectified(const StereoRig& rig, double xl, double xr
 
 StereoFix StereoLocaliser::locate(const std::uint8_t* left, const std::uint8_t* right, int stride, int width, int height,
                                   const ImageWindow& win, double disparity_prior) const noexcept {
-  StereoFix fix;
-  constexpr int kMaxMatches = 512;
-  std::array<float, kMaxMatches> xl{}, xr{}, yy{}, disp{};
-  int n = 0;
-  const int r = std::clamp(p_.patch_radius, 1, 7), side = 2 * r + 1;
-  const double np = static_cast<double>(side * side);
   int dmin = p_.min_disparity_px, dmax = p_.max_disparity_px;
   if (disparity_prior > 0) {
     const double band = std::max(3.0, p_.prior_band * disparity_prior);
     dmin = std::max(dmin, static_cast<int>(std::floor(disparity_prior - band)));
     dmax = std::min(dmax, static_cast<int>(std::ceil(disparity_prior + band)));
   }
+  return locate_between(left, right, stride, width, height, win, dmin, dmax);
+}
+
+StereoFix StereoLocaliser::locate_between(const std::uint8_t* left, const std::uint8_t* right, int stride, int width, int height,
+                                          const ImageWindow& win, int dmin, int dmax, int step_px) const noexcept {
+  StereoFix fix;
+  constexpr int kMaxMatches = 512;
+  std::array<float, kMaxMatches> xl{}, xr{}, yy{}, disp{};
+  int n = 0;
+  const int r = std::clamp(p_.patch_radius, 1, 7), side = 2 * r + 1;
+  const double np = static_cast<double>(side * side);
+  dmin = std::max(dmin, p_.min_disparity_px);
+  dmax = std::min(dmax, p_.max_disparity_px);
+  if (dmax < dmin) return fix;
   const int x0 = std::max(static_cast<int>(win.cx - win.half_w), r + dmin + 1), x1 = std::min(static_cast<int>(win.cx + win.half_w), width - r - 2);
   const int y0 = std::max(static_cast<int>(win.cy - win.half_h), r), y1 = std::min(static_cast<int>(win.cy + win.half_h), height - r - 1);
-  const int step = std::max(1, p_.sample_step);
+  const int step = std::max(1, step_px > 0 ? step_px : p_.sample_step);
   for (int y = y0; y <= y1 && n < kMaxMatches; y += step)
     for (int x = x0; x <= x1 && n < kMaxMatches; x += step) {
       // The left patch's mean and spread.

@@ -55,6 +55,10 @@ class StereoLocaliser {
   // disparity_prior <= 0: search the whole range.
   StereoFix locate(const std::uint8_t* left, const std::uint8_t* right, int stride, int width, int height, const ImageWindow& win,
                    double disparity_prior = 0) const noexcept;
+  // The same within disparities [dmin, dmax] only, sampling every `step` pixels (0: the params'):
+  // the tracker's look for someone nearer than its target (larger disparities) in the target's window.
+  StereoFix locate_between(const std::uint8_t* left, const std::uint8_t* right, int stride, int width, int height, const ImageWindow& win,
+                           int dmin, int dmax, int step = 0) const noexcept;
   const StereoRig& rig() const { return rig_; }
   const StereoLocaliserParams& params() const { return p_; }
 

@@ -45,8 +45,10 @@ world:
       speed_mps: 0.8
       path_m: [[2.0, 0.0], [5.5, 0.0], [8.5, 1.5], [10.0, 4.5], [7.5, 8.0]]
       pauses_s: [1.0, 0.0, 3.0, 0.0, 2.0]
+    # Crosses between the robot and the followed person, inside the camera's view, while the
+    # latter stands at (8.5, 1.5) (9.6-12.6 s): follow.crossing_in_view_s, crossing_occluding_s.
     - texture: shirt_b
       height_m: 1.65
       speed_mps: 1.1
       start_s: 6.0
-      path_m: [[6.5, -3.0], [6.5, 6.0]]
+      path_m: [[10.33, -3.73], [5.2, 6.5]]

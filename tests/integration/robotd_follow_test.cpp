@@ -1,5 +1,8 @@
-// robotd --sim person following end to end, on the simulator's ground truth: the crossing person
-// waits for the robot rather than walk into it from outside the camera's view (follow; without
+// robotd --sim person following end to end, on the simulator's ground truth: the second person
+// crosses between the robot and the followed person inside the camera's view and does not capture
+// the track, nor does a look-alike in the same shirt (follow; the crossing's geometry is checked on
+// the ground truth so that wrong_target_s = 0 cannot pass vacuously), a person crossing the
+// robot's way from outside the camera's view waits for it rather than walk into it (without
 // yielding they do), the person who stops for 5 s and turns round keeps the track
 // (follow_stop_turn), and a person standing in the robot's path is not run into (follow_blocked)
 // -- the stereo corridor ranger feeds the safety supervisor's obstacle stop; the same run with the
@@ -56,33 +59,78 @@ std::string robot_without_obstacle_stop() {
   return dir;
 }
 
-// A data directory whose `follow` scenario is the shipped one with the crossing person's yielding
-// switched off (the robot file still comes from the source tree).
-std::string follow_without_yielding() {
-  const std::string dir = robot::test::make_temp_dir("no_yielding");
+// A data directory whose `follow` scenario is the shipped one with the second person's entry
+// replaced: `replace` swaps one line of it for the text given (the robot file still comes from the
+// source tree). Empty: the line is not in follow.yaml any more.
+std::string follow_variant(const std::string& tag, const std::string& line, const std::string& replacement) {
+  const std::string dir = robot::test::make_temp_dir(tag);
   ::mkdir((dir + "/scenarios").c_str(), 0755);
   std::ifstream in(std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/follow.yaml");
   std::stringstream ss;
   ss << in.rdbuf();
   std::string text = ss.str();
-  const std::string anchor = "      start_s: 6.0\n";
-  const std::size_t at = text.find(anchor);
+  const std::size_t at = text.find(line);
   if (at == std::string::npos) return {};
-  text.insert(at + anchor.size(), "      yields_to_robot: false\n");
+  text.replace(at, line.size(), replacement);
   robot::test::write_file(dir + "/scenarios/follow.yaml", text);
   return dir;
 }
 
+// The second person's path in follow.yaml: they cross between the robot and the followed person
+// while the latter stands at (8.5, 1.5) (9.6-12.6 s).
+const std::string kCrossingPath = "      path_m: [[10.33, -3.73], [5.2, 6.5]]\n";
+// The path they had before: across the robot's way at x = 6.5 from its front right, about 70 deg
+// off the camera's axis (outside its view), reaching the robot's line at about 8-9 s.
+const std::string kSideEntryPath = "      path_m: [[6.5, -3.0], [6.5, 6.0]]\n";
+
 }  // namespace
 
+TEST(RobotdFollow, TheSecondPersonCrossesInViewWithoutCapturingTheTrack) {
+  // The crossing is at 10.5-12.5 s; 20 s covers it and the walk on. The geometry first (ground
+  // truth alone): the crosser was inside the camera's view and nearer than the followed person, and
+  // covered them in bearing -- without that, wrong_target_s = 0 would show nothing.
+  const FollowRun r = run_follow("follow", "20", "4");
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  ASSERT_TRUE(r.ok);
+  const Json& f = r.report["follow"];
+  // The same crossing by a look-alike: the crosser wears the followed person's shirt, so the
+  // appearance histogram cannot tell them apart and the stereo identity checks have to.
+  const std::string twin_dir = follow_variant("follow_twin", "    - texture: shirt_b\n", "    - texture: shirt_a\n");
+  ASSERT_FALSE(twin_dir.empty()) << "follow.yaml's second person no longer wears shirt_b";
+  const FollowRun twin = run_follow("follow", "20", "4", {"ROBOTD_DATA_DIR=" + twin_dir});
+  ASSERT_EQ(twin.proc.exit_code, 0) << twin.proc.err;
+  ASSERT_TRUE(twin.ok);
+  const Json& g = twin.report["follow"];
+  for (const auto& [name, rep] : {std::pair<const char*, const Json*>{"shirt_b", &f}, {"look-alike", &g}})
+    std::printf("[ figures  ] crossing in view, seed 4, %s: in view %.2f s, covering %.2f s, min separation %.2f deg; wrong target %.2f s, "
+                "occluded %g frames, rejected %g, lost %.2f s, track error %.3f m\n",
+                name, (*rep)["crossing_in_view_s"].num, (*rep)["crossing_occluding_s"].num, (*rep)["crossing_min_separation_deg"].num,
+                (*rep)["wrong_target_s"].num, (*rep)["occluded_frames"].num, (*rep)["identity_rejected_frames"].num, (*rep)["target_lost_s"].num,
+                (*rep)["track_error_m"].num);
+  for (const Json* rep : {&f, &g}) {
+    EXPECT_GE((*rep)["crossing_in_view_s"].num, 0.6) << "the second person did not cross in the camera's view";
+    EXPECT_GE((*rep)["crossing_occluding_s"].num, 0.4) << "the second person did not pass between the robot and the followed one";
+    EXPECT_LT((*rep)["crossing_min_separation_deg"].num, 5.0);
+    EXPECT_EQ((*rep)["wrong_target_s"].num, 0) << "the crossing person captured the track";
+    EXPECT_GE((*rep)["occluded_frames"].num, 2) << "the tracker did not see the crosser in front of its target";
+    EXPECT_GE((*rep)["identity_rejected_frames"].num, 1);
+    EXPECT_LE((*rep)["target_lost_s"].num, 0.5);
+    EXPECT_LT((*rep)["track_error_m"].num, 0.2);
+  }
+  EXPECT_EQ(r.report["collisions"].num, 0);
+  EXPECT_EQ(twin.report["collisions"].num, 0);
+}
+
 TEST(RobotdFollow, TheCrossingPersonWaitsForTheRobotInsteadOfWalkingIntoIt) {
-  // The second person crosses the robot's way from its front right, outside the camera's view, at
-  // about 8-9 s; 20 s covers their wait and the crossing behind the robot.
-  const FollowRun yields = run_follow("follow", "20", "4");
+  // The second person on the path they had before follow's crossing moved into view: across the
+  // robot's way from its front right, outside the camera's view, at about 8-9 s; 20 s covers their
+  // wait and the crossing behind the robot.
+  const std::string yields_dir = follow_variant("side_entry", kCrossingPath, kSideEntryPath);
+  ASSERT_FALSE(yields_dir.empty()) << "follow.yaml no longer has the second person's crossing path";
+  const FollowRun yields = run_follow("follow", "20", "4", {"ROBOTD_DATA_DIR=" + yields_dir});
   ASSERT_EQ(yields.proc.exit_code, 0) << yields.proc.err;
   ASSERT_TRUE(yields.ok);
-  const std::string no_yield_dir = follow_without_yielding();
-  ASSERT_FALSE(no_yield_dir.empty()) << "follow.yaml no longer has the crossing person's start_s: 6.0";
+  const std::string no_yield_dir = follow_variant("side_entry_no_yielding", kCrossingPath, kSideEntryPath + "      yields_to_robot: false\n");
   const FollowRun walks_in = run_follow("follow", "20", "4", {"ROBOTD_DATA_DIR=" + no_yield_dir});
   ASSERT_EQ(walks_in.proc.exit_code, 0) << walks_in.proc.err;
   ASSERT_TRUE(walks_in.ok);
@@ -92,6 +140,9 @@ TEST(RobotdFollow, TheCrossingPersonWaitsForTheRobotInsteadOfWalkingIntoIt) {
               walks_in.report["collisions"].num, walks_in.report.at("collision.first_contact_with").str.c_str(),
               walks_in.report.at("collision.first_contact_s").num);
   EXPECT_EQ(yields.report["collisions"].num, 0);
+  // They never come between the robot and the followed person in the camera's view: this geometry
+  // tests the yielding, not the tracker.
+  EXPECT_EQ(yields.report.at("follow.crossing_in_view_s").num, 0);
   EXPECT_GE(yields.report.at("collision.pedestrian_waits").num, 1);
   EXPECT_EQ(walks_in.report.at("collision.pedestrian_waits").num, 0);
   EXPECT_EQ(walks_in.report["collisions"].num, 1) << "without yielding the crossing person should walk into the robot";

@@ -177,6 +177,83 @@ TEST(BlockMatcher, DenseDisparityOfTwoPlanes) {
   }
 }
 
+namespace {
+
+// A stereo pair per frame, fixed camera: a textured wall at disparity 8, the target (disparity 16,
+// 1.95 m) walking right, and from frame 20 a look-alike -- the same texture, so the appearance
+// histogram cannot tell them apart -- nearer the camera (disparity 30, 1.04 m) crossing leftwards
+// in front of it, covering it from about frame 47 to 58.
+struct StereoCrossing {
+  static constexpr int kTargetD = 16, kNearD = 30;
+  double target_x(int k) const { return 60 + 2.0 * k; }
+  double crosser_x(int k) const { return 300 - 6.0 * (k - 20); }
+  void frame(int k, Grey& left, Grey& right) const {
+    mo::test::render_plane(left, Eigen::Matrix3d::Identity(), 3, 1.5, 2 * k);
+    mo::test::render_plane(right, pan(-8, 0), 3, 1.5, 2 * k + 1);
+    const int tx = static_cast<int>(target_x(k));
+    mo::test::paste_rect(left, tx, 60, 44, 100, 50, 0, 0, 0.9);
+    mo::test::paste_rect(right, tx - kTargetD, 60, 44, 100, 50, 0, 0, 0.9);
+    if (k >= 20) {
+      const int cx = static_cast<int>(crosser_x(k));
+      mo::test::paste_rect(left, cx, 50, 56, 120, 50, 0, 0, 0.9);
+      mo::test::paste_rect(right, cx - kNearD, 50, 56, 120, 50, 0, 0, 0.9);
+    }
+  }
+};
+
+struct CrossingResult {
+  int captured = 0, healthy_after = 0, occluded = 0, rejected = 0;
+  double last_err = 1e9;
+  mo::TrackState last_state = mo::TrackState::Searching;
+};
+
+CrossingResult run_stereo_crossing(bool identity_checks) {
+  const StereoCrossing seq;
+  Grey left(320, 240), right(320, 240);
+  mo::MovingObjectParams p;
+  p.identity_checks = identity_checks;
+  mo::MovingObjectTracker t;
+  t.configure(320, 240, {260, 260, 160, 120, 0.12}, p);
+  CrossingResult r;
+  for (int k = 0; k < 90; ++k) {
+    seq.frame(k, left, right);
+    const mo::TargetObservation& o = t.step(k * 80'000'000LL, left.data(), right.data(), 320);
+    const double tx = seq.target_x(k) + 22, cx = seq.crosser_x(k) + 28;
+    r.occluded += o.occluded;
+    r.rejected += o.depth_rejected;
+    if (o.healthy) {
+      // Captured: claiming (healthy) a position nearer the look-alike than the target.
+      if (k >= 20 && std::abs(o.track.window.cx - cx) < std::abs(o.track.window.cx - tx)) ++r.captured;
+      if (k >= 70) ++r.healthy_after;
+      r.last_err = std::abs(o.track.window.cx - tx);
+    }
+    if (std::getenv("TRACKER_DEBUG"))
+      std::printf("k %d st %s healthy %d occ %d rej %d est %.1f target %.1f crosser %.1f conf %.2f z %.2f\n", k, mo::to_string(o.track.state),
+                  o.healthy, o.occluded, o.depth_rejected, o.track.window.cx, tx, cx, o.track.confidence, o.fix.ok ? o.fix.p_cam.z() : 0.0);
+  }
+  r.last_state = t.tracker().estimate().state;
+  return r;
+}
+
+}  // namespace
+
+TEST(MovingObjectTracker, ALookAlikeCrossingNearerDoesNotCaptureTheTrack) {
+  // The same crossing with the identity checks (occluder search nearer than the target, depth gate,
+  // re-acquisition by appearance and depth) and without them (appearance and motion only).
+  const CrossingResult with = run_stereo_crossing(true);
+  const CrossingResult without = run_stereo_crossing(false);
+  std::printf("[ figures  ] look-alike crossing: with identity checks %d captured frames (%d occluded, %d rejected, %d healthy after, "
+              "last error %.1f px); without %d captured\n",
+              with.captured, with.occluded, with.rejected, with.healthy_after, with.last_err, without.captured);
+  EXPECT_GT(without.captured, 5) << "the look-alike does not capture the published tracker: the test shows nothing";
+  EXPECT_EQ(with.captured, 0);
+  EXPECT_GE(with.occluded, 3) << "the nearer person was not seen as an occluder";
+  EXPECT_GE(with.rejected, 1);
+  EXPECT_EQ(with.last_state, mo::TrackState::Tracking) << "not re-acquired after the crossing";
+  EXPECT_GE(with.healthy_after, 15);
+  EXPECT_LT(with.last_err, 30.0) << "not on the target (44 px wide) at the end";
+}
+
 TEST(MovingObjectTracker, StepAllocatesNothingAfterWarmUp) {
   ROBOT_CHECK_ALLOCATION_COUNTING(robot::runtime::allocation_counting_active(), robot::runtime::malloc_counting_active());
   const Sequence seq;

@@ -97,8 +97,10 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
   j.value("frames", in.frames);
   double tracking_s = 0, lost_s = 0, prev_t = -1;
   bool acquired = false;
-  std::uint64_t healthy = 0;
+  std::uint64_t healthy = 0, occluded = 0, rejected = 0;
   for (const FollowFrame& f : log) {
+    occluded += f.occluded;
+    rejected += f.rejected;
     const double t = 1e-9 * static_cast<double>(f.timestamp_ns - start_ns);
     const double dt = prev_t < 0 ? 0.0 : t - prev_t;
     prev_t = t;
@@ -108,6 +110,8 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
     healthy += f.healthy;
   }
   j.value("healthy_frames", healthy);
+  j.value("occluded_frames", occluded);
+  j.value("identity_rejected_frames", rejected);
   j.value("tracking_s", tracking_s);
   j.value("target_lost_s", lost_s);
   if (in.corridor) {
@@ -124,7 +128,7 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
     j.null("corridor");
   }
   if (!view.trajectory || !in.actors || in.actors->people() == 0 || view.trajectory->size() == 0) {
-    j.null("distance_rms_error_m").null("min_distance_m").null("track_error_m").null("wrong_target_s").null("person_contacts");
+    j.null("distance_rms_error_m").null("min_distance_m").null("track_error_m").null("wrong_target_s").null("crossing_in_view_s").null("person_contacts");
     j.end_object();
     return;
   }
@@ -188,6 +192,47 @@ void write_follow_report(JsonWriter& j, const ReportView& view, const FollowRepo
     j.value("track_error_m", errs[errs.size() / 2]);
   }
   j.value("wrong_target_s", wrong_s);
+  // The crossing, from the ground truth alone: the time another person was inside the camera's
+  // horizontal view and nearer the camera than the followed person (who was in view too), the part
+  // of it they covered the followed person (their discs overlapping in bearing), and the smallest
+  // bearing between the two meanwhile. Zero means no one crossed in view: wrong_target_s = 0 then
+  // shows nothing about a crossing.
+  double in_view_s = 0, occluding_s = 0, min_sep = 1e9;
+  prev = -1;
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    const TrajectorySample& s = traj.at(i);
+    if (!s.has_truth) continue;
+    const double t = 1e-9 * static_cast<double>(s.timestamp_ns - start_ns);
+    const double dt = prev < 0 ? 0.0 : t - prev;
+    prev = t;
+    const double c = std::cos(s.true_yaw_rad), sn = std::sin(s.true_yaw_rad);
+    const double camx = s.true_x_m + c * in.camera_x_m - sn * in.camera_y_m, camy = s.true_y_m + sn * in.camera_x_m + c * in.camera_y_m;
+    const double axis = s.true_yaw_rad + in.camera_yaw_rad;
+    auto seen = [&](double x, double y, double& range, double& bearing) {
+      range = std::hypot(x - camx, y - camy);
+      bearing = std::remainder(std::atan2(y - camy, x - camx) - axis, 2 * M_PI);
+      return std::abs(bearing) < in.camera_half_fov_rad;
+    };
+    const auto p0 = in.actors->person(0, t);
+    double r0 = 0, b0 = 0;
+    if (!seen(p0.x_m, p0.y_m, r0, b0)) continue;
+    bool crossing = false, covering = false;
+    for (std::size_t k = 1; k < in.actors->people(); ++k) {
+      const auto pk = in.actors->person(k, t);
+      double rk = 0, bk = 0;
+      if (!seen(pk.x_m, pk.y_m, rk, bk) || rk >= r0) continue;
+      crossing = true;
+      const double sep = std::abs(bk - b0);
+      min_sep = std::min(min_sep, sep);
+      covering = covering || sep < std::asin(std::min(1.0, in.person_radius_m / rk)) + std::asin(std::min(1.0, in.person_radius_m / r0));
+    }
+    if (crossing) in_view_s += dt;
+    if (covering) occluding_s += dt;
+  }
+  j.value("crossing_in_view_s", in_view_s);
+  j.value("crossing_occluding_s", occluding_s);
+  if (min_sep < 1e9) j.value("crossing_min_separation_deg", min_sep * 180.0 / M_PI);
+  else j.null("crossing_min_separation_deg");
   j.value("person_contacts", contacts);
   j.value("person_contact_s", contact_s);
   if (!view.report_dir.empty()) {

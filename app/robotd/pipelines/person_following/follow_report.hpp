@@ -3,7 +3,9 @@
 // lost) and, with the simulator's ground truth, how well -- the true distance from the robot to the
 // followed person (error from the desired distance after the first 5 s, minimum), the tracked
 // position against the true one, the time the track sat on the other person, and the robot's
-// footprint touching a person (a ground-truth check of the robot's disc against the people's).
+// footprint touching a person (a ground-truth check of the robot's disc against the people's), and
+// whether another person really came between the robot and the followed one inside the camera's
+// view (crossing_*: the geometry the wrong-target figure is measured on).
 #include <string>
 #include <vector>
 
@@ -22,6 +24,9 @@ struct FollowReportInputs {
   const PersonFollowingLoop::CorridorStats* corridor = nullptr;  // null: the ranger does not feed the obstacle stop
   double footprint_radius_m = 0.3;
   double person_radius_m = 0.22;
+  // The stereo camera's horizontal half view and its pose in base_link (for the crossing figures).
+  double camera_half_fov_rad = 0.54;
+  double camera_x_m = 0, camera_y_m = 0, camera_yaw_rad = 0;
 };
 
 void write_follow_report(JsonWriter& j, const ReportView& view, const FollowReportInputs& in);

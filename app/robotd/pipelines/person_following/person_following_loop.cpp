@@ -48,6 +48,8 @@ void PersonFollowingLoop::step(hal::timestamp_ns now) noexcept {
     rec.healthy = o.healthy;
     rec.fix = o.fix.ok;
     rec.confidence = o.track.confidence;
+    rec.occluded = o.occluded;
+    rec.rejected = o.depth_rejected;
     control::FollowObservation obs;
     obs.timestamp_ns = f.timestamp_ns;
     obs.robot_speed_mps = robot_speed_mps_;

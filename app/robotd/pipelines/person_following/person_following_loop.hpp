@@ -35,6 +35,8 @@ struct FollowFrame {
   double confidence = 0;
   control::FollowMode mode = control::FollowMode::Waiting;
   double linear_mps = 0, angular_radps = 0;
+  bool occluded = false;     // the tracker found someone nearer than its target in the target's window
+  bool rejected = false;     // ... and withheld the frame's estimate (identity checks)
   bool obstacle = false;     // the corridor ranger found something ahead (when it runs)
   double obstacle_m = 0;     // its forward distance from base_link
 };

@@ -1,6 +1,7 @@
 #include "app/robotd/pipelines/person_following/person_following_pipeline.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -39,6 +40,12 @@ PersonFollowingPipeline::PersonFollowingPipeline(const PipelineContext& ctx) {
   runner_ = std::make_unique<runtime::LoopRunner>(*loop_, pipeline_loop_config(ctx.cfg, "person_following", 2.0 * st.rate_hz, false));
   if (!runs_on_hardware(ctx.cfg) && !ctx.cfg.world.people.empty()) actors_ = ctx.sim_actors;
   footprint_radius_m_ = 0.5 * ctx.cfg.base.wheel_separation_m + 0.05;
+  const render::CameraIntrinsics& k = st.left.intrinsics;
+  camera_half_fov_rad_ = std::atan2(0.5 * k.width, k.fx);
+  const Eigen::Vector3d axis = st.left.base_to_optical.linear() * Eigen::Vector3d::UnitZ();
+  camera_x_m_ = st.left.base_to_optical.translation().x();
+  camera_y_m_ = st.left.base_to_optical.translation().y();
+  camera_yaw_rad_ = std::atan2(axis.y(), axis.x());
 }
 
 std::string PersonFollowingPipeline::attach_recording(PipelineRecording& rec) {
@@ -102,6 +109,10 @@ void PersonFollowingPipeline::report(JsonWriter& j, const ReportView& view) cons
   in.params = &params_;
   in.actors = actors_;
   in.footprint_radius_m = footprint_radius_m_;
+  in.camera_half_fov_rad = camera_half_fov_rad_;
+  in.camera_x_m = camera_x_m_;
+  in.camera_y_m = camera_y_m_;
+  in.camera_yaw_rad = camera_yaw_rad_;
   if (loop_->feeds_obstacle_stop()) in.corridor = &loop_->corridor_stats();
   write_follow_report(j, view, in);
 }

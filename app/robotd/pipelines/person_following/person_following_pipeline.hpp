@@ -45,6 +45,7 @@ class PersonFollowingPipeline final : public Pipeline, public RecordSource {
   PersonFollowingParams params_;
   const sim::Actors* actors_ = nullptr;  // the simulator's people (ground truth for the report), when simulated
   double footprint_radius_m_ = 0.3;
+  double camera_half_fov_rad_ = 0.54, camera_x_m_ = 0, camera_y_m_ = 0, camera_yaw_rad_ = 0;
   std::unique_ptr<PersonFollowingLoop> loop_;
   std::unique_ptr<runtime::LoopRunner> runner_;
 };
