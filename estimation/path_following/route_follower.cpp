@@ -18,6 +18,31 @@ const char* to_string(RepeatState s) noexcept {
   return "?";
 }
 
+namespace {
+// Grey levels 0..255 to 0..1 with the image's 1st and 99th percentiles at the ends, for a view in
+// which SIFT found too few features: its contrast threshold is absolute, and in the repeat's dimmer
+// light a view the teach run saw with a hundred features gives a quarter of them, too few to
+// re-localise (a corner facing a bare wall held the robot lost for three minutes). A view with
+// features enough is left as it is. Allocation-free: a histogram on the stack.
+void stretch_contrast(vision::ImageF32& img) noexcept {
+  std::uint32_t hist[256] = {};
+  for (const float v : img.pixels) ++hist[static_cast<std::size_t>(std::clamp(v, 0.0F, 1.0F) * 255.0F)];
+  const std::size_t n = img.pixels.size(), lo_count = n / 100, hi_count = n - n / 100;
+  std::size_t acc = 0;
+  int lo = 0, hi = 255;
+  for (int b = 0; b < 256; ++b) {
+    if (acc <= lo_count) lo = b;
+    acc += hist[b];
+    if (acc >= hi_count) {
+      hi = b;
+      break;
+    }
+  }
+  const float l = static_cast<float>(lo) / 255.0F, range = static_cast<float>(std::max(hi - lo, 16)) / 255.0F;  // flat stays flat
+  for (float& v : img.pixels) v = std::clamp((v - l) / range, 0.0F, 1.0F);
+}
+}  // namespace
+
 void RouteFollower::configure(const KeyImageMap& map, const RepeatParams& p) {
   if (map.keys.size() < 2 || map.segments.size() + 1 != map.keys.size()) throw std::invalid_argument("RouteFollower: a map needs two key images or more");
   if (p.start_node >= static_cast<int>(map.segments.size())) throw std::invalid_argument("RouteFollower: start node beyond the last segment");
@@ -105,7 +130,11 @@ bool RouteFollower::localise() noexcept {
   out_.relocalised = true;
   const vision::ImageF32& l0 = cur_.image(0);
   for (std::size_t i = 0; i < l0.pixels.size(); ++i) unit_image_.pixels[i] = l0.pixels[i] / 255.0F;
-  const auto feats = sift_.detect(unit_image_);
+  auto feats = sift_.detect(unit_image_);
+  if (static_cast<int>(feats.size()) < p_.few_features_for_stretch) {
+    stretch_contrast(unit_image_);
+    feats = sift_.detect(unit_image_);
+  }
   int best = -1;
   std::size_t best_n = 0;
   const bool forced = p_.start_node >= 0 && seg_ < 0;

@@ -19,17 +19,28 @@
 namespace robot::path_following {
 namespace {
 
-TEST(TeachRepeat, RepeatBesideTheTaughtPathIsLocalisedBetweenTheRightKeyImages) {
-  const render::Scene scene = test::rendered_corridor(true);
-  const render::CameraIntrinsics k = render::CameraIntrinsics::from_hfov(320, 240, 70 * M_PI / 180);
+constexpr float kDimGain = 0.35F;  // the teach's light times 0.35: the tracker still copes, SIFT alone does not
+
+// The textured corridor, its camera, and a frame rendered at a pose with a gain and bias of its light.
+struct CorridorRig {
+  render::Scene scene = test::rendered_corridor(true);
+  render::CameraIntrinsics k = render::CameraIntrinsics::from_hfov(320, 240, 70 * M_PI / 180);
   render::Renderer r;
-  r.configure(k);
-  const PinholeCamera cam{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
-  std::vector<std::uint8_t> img(static_cast<std::size_t>(k.width * k.height));
-  auto render_at = [&](double x, double y, double yaw, std::uint64_t seed, float gain, float bias) {
+  PinholeCamera cam{k.width, k.height, k.fx, k.fy, k.cx, k.cy};
+  std::vector<std::uint8_t> img = std::vector<std::uint8_t>(static_cast<std::size_t>(k.width * k.height));
+  CorridorRig() { r.configure(k); }
+  void render_at(double x, double y, double yaw, std::uint64_t seed, float gain, float bias) {
     r.render(scene, {}, test::corridor_camera_at(x, y, yaw));
     r.to_grey(img.data(), k.width, gain, bias, 1.5F, seed);
-  };
+  }
+};
+
+TEST(TeachRepeat, RepeatBesideTheTaughtPathIsLocalisedBetweenTheRightKeyImages) {
+  CorridorRig rig;
+  const render::CameraIntrinsics& k = rig.k;
+  const PinholeCamera& cam = rig.cam;
+  std::vector<std::uint8_t>& img = rig.img;
+  auto render_at = [&](double x, double y, double yaw, std::uint64_t seed, float gain, float bias) { rig.render_at(x, y, yaw, seed, gain, bias); };
   MapBuilder teach;
   teach.configure(cam, TeachParams{});
   const double step_m = 0.08;
@@ -82,6 +93,38 @@ TEST(TeachRepeat, RepeatBesideTheTaughtPathIsLocalisedBetweenTheRightKeyImages) 
   EXPECT_EQ(localised, repeat_frames);
   EXPECT_GE(between, repeat_frames - 2);
   EXPECT_EQ(allocations, 0u);
+}
+
+// A view in dim light with few SIFT features (the repeat's light at a bare corner): the initial
+// localisation stretches its contrast and searches again, and finds the right key image; without
+// the stretch it finds too few matches and stays not localised.
+TEST(TeachRepeat, ADimViewWithFewFeaturesIsLocalisedOnceItsContrastIsStretched) {
+  CorridorRig rig;
+  MapBuilder teach;
+  teach.configure(rig.cam, TeachParams{});
+  for (int i = 0; i < 100; ++i) {
+    rig.render_at(i * 0.08, 0, 0, static_cast<std::uint64_t>(i), 1.0F, 0.0F);
+    teach.step(rig.img.data(), rig.k.width, i, i * 66'666'667LL);
+  }
+  teach.finish();
+  const KeyImageMap& map = teach.map();
+  ASSERT_GE(map.keys.size(), 4u);
+  auto first_state = [&](int few_features_for_stretch) {
+    RouteFollower repeat;
+    RepeatParams rp;
+    rp.few_features_for_stretch = few_features_for_stretch;
+    repeat.configure(map, rp);
+    rig.render_at(4.0, 0.1, 0.02, 77, kDimGain, 10.0F);
+    return repeat.step(rig.img.data(), rig.k.width);
+  };
+  const RepeatOutput off = first_state(0);
+  EXPECT_NE(off.state, RepeatState::Tracking) << "the dim view must be too poor without the stretch, or this test proves nothing";
+  const RepeatOutput on = first_state(RepeatParams{}.few_features_for_stretch);
+  ASSERT_EQ(on.state, RepeatState::Tracking);
+  const double xa = 0.08 * static_cast<double>(map.keys[static_cast<std::size_t>(on.prev_node)].frame_index);
+  const double xb = 0.08 * static_cast<double>(map.keys[static_cast<std::size_t>(on.next_node)].frame_index);
+  EXPECT_LE(xa - 0.1, 4.0);
+  EXPECT_GE(xb + 0.1, 4.0);
 }
 
 }  // namespace
