@@ -131,9 +131,13 @@ bool RouteFollower::localise() noexcept {
   const vision::ImageF32& l0 = cur_.image(0);
   for (std::size_t i = 0; i < l0.pixels.size(); ++i) unit_image_.pixels[i] = l0.pixels[i] / 255.0F;
   auto feats = sift_.detect(unit_image_);
+  int window = p_.relocalisation_window;
   if (static_cast<int>(feats.size()) < p_.few_features_for_stretch) {
     stretch_contrast(unit_image_);
     feats = sift_.detect(unit_image_);
+    // A stretched view's features are fewer and weaker: matched only against the key images next
+    // to where the robot was, lest a similar view of the same wall metres back wins.
+    window = std::min(window, p_.stretched_relocalisation_window);
   }
   int best = -1;
   std::size_t best_n = 0;
@@ -144,7 +148,7 @@ bool RouteFollower::localise() noexcept {
   const int centre = anchor_seg_ >= 0 ? anchor_seg_ : seg_;
   for (std::size_t k = 0; k < key_features_.size(); ++k) {
     if (forced && static_cast<int>(k) != p_.start_node) continue;
-    if (!forced && centre >= 0 && std::abs(static_cast<int>(k) - centre) > p_.relocalisation_window) continue;
+    if (!forced && centre >= 0 && std::abs(static_cast<int>(k) - centre) > window) continue;
     const std::size_t n = matcher_.match(key_features_[k], feats).size();
     if (n > best_n) {
       best_n = n;

@@ -40,6 +40,7 @@ struct RepeatParams {
   int lost_frames_to_relocalise = 1;  // frames without a pose before the SIFT search
   int min_localisation_matches = 12;
   int few_features_for_stretch = 60;  // fewer SIFT features in a view: its contrast is stretched and it is searched again
+  int stretched_relocalisation_window = 6;  // ... against this many key images either side only
   int relocalisation_window = 20;  // key images either side of the last tracked segment searched
   double max_jump_fraction = 0.5;   // of the segment length: a pose further from the prediction is degraded
   double backward_hysteresis = 0.25;  // progress below -this switches to the segment behind
