@@ -65,7 +65,7 @@ void PlanarVelocityEkf::propagate(double gz, double ax, double ay, double dt) no
   Q(WheelCurvature, WheelCurvature) = p_.wheel_curvature_walk * p_.wheel_curvature_walk * dt;
   x_ = xn;
   P_ = F * P_ * F.transpose() + Q;
-  P_ = 0.5 * (P_ + P_.transpose());
+  P_ = (0.5 * (P_ + P_.transpose())).eval();  // eval: P_ is read transposed while written
 }
 
 void PlanarVelocityEkf::predict(double gz, double ax, double ay, std::int64_t t_ns) noexcept {
@@ -96,7 +96,7 @@ double PlanarVelocityEkf::update(const Eigen::Matrix<double, M, 1>& y, const Eig
   // Joseph form: stays symmetric positive definite in floating point.
   const Covariance IKH = Covariance::Identity() - K * H;
   P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
-  P_ = 0.5 * (P_ + P_.transpose());
+  P_ = (0.5 * (P_ + P_.transpose())).eval();  // eval: P_ is read transposed while written
   return nis;
 }
 
