@@ -98,14 +98,14 @@ TEST(RobotHomography, RecoversAKnownCameraRotationOnSimulatorFrames) {
 
 TEST(RobotHomography, TwoPassAndRansacResistCornersOnWalkingPeople) {
   mo::test::FollowWorld world;
-  // Near the crossing at t = 8.7 s: the second person walks across 0.7-0.8 m in front of the camera
-  // and the first walks away behind; the camera turns between the frames. Four views, turned
-  // towards the crossing person, that put 30-38 % of the tracked corners on the people.
+  // In the crossing at t = 9.7 s: the second person walks across about 2 m in front of the camera,
+  // the first stands behind, 2 m further; the camera turns between the frames. Four views, turned
+  // left towards both, that put 33-38 % of the tracked corners on the people.
   struct View {
     double x, yaw;
   };
-  const View views[] = {{5.7, 0.15}, {5.75, 0.15}, {5.7, 0.25}, {5.75, 0.2}};
-  const double t = 8.7, dt = 0.08;
+  const View views[] = {{6.6, 0.3}, {6.9, 0.3}, {7.1, 0.35}, {6.75, 0.35}};
+  const double t = 9.7, dt = 0.08;
   int k = 0;
   for (const View& v : views) {
     const Eigen::Isometry3d a = world.camera({v.x, 0.0, 1.0}, v.yaw, 0.09);
