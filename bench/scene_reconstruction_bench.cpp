@@ -7,6 +7,7 @@
 // `robot reconstruct` runs it) on the same features and frame pairs (target: 3 x faster), timed
 // frame by frame in one run and reported as medians and their ratio.
 #include <benchmark/benchmark.h>
+#include "estimation/scene_reconstruction/essential_matrix.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -171,13 +172,6 @@ struct MatchPair {
   std::vector<cv::Point2f> from;
 };
 
-Eigen::Matrix3d essential(const Eigen::Isometry3d& T_wc1, const Eigen::Isometry3d& T_wc2) {
-  const Eigen::Isometry3d T21 = T_wc2.inverse() * T_wc1;
-  const Eigen::Vector3d t = T21.translation();
-  Eigen::Matrix3d tx;
-  tx << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-  return tx * T21.linear();
-}
 
 // The queries as SceneReconstructor::step builds them for a feature seen in the last frame.
 struct Matching {
@@ -198,7 +192,7 @@ struct Matching {
         m.prev = i - 1;
         m.cur = i;
         const Eigen::Isometry3d T_pred = scene::camera_pose(T_wb, last.attitude.roll_rad, last.attitude.pitch_rad, rig.base_to_optical);
-        const Eigen::Matrix3d E = essential(last.T_world_cam, T_pred);
+        const Eigen::Matrix3d E = scene::essential_between(last.T_world_cam, T_pred);
         const robot::filters::PinholeK& K = rig.ideal;
         for (const scene::SceneFeature& f : rec.features()) {
           if (f.state != scene::FeatureState::Active || f.last_seen_frame != last.frame) continue;

@@ -1,4 +1,5 @@
 #include "estimation/scene_reconstruction/attitude_correction.hpp"
+#include "estimation/scene_reconstruction/essential_matrix.hpp"
 
 #include <cmath>
 
@@ -20,15 +21,6 @@ double sampson(const Eigen::Matrix3d& E, const Eigen::Vector2d& a, const Eigen::
   return den > 1e-18 ? num / std::sqrt(den) : 0.0;
 }
 
-namespace {
-Eigen::Matrix3d essential(const Eigen::Isometry3d& T_wc1, const Eigen::Isometry3d& T_wc2) {
-  const Eigen::Isometry3d T21 = T_wc2.inverse() * T_wc1;
-  const Eigen::Vector3d t = T21.translation();
-  Eigen::Matrix3d tx;
-  tx << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-  return tx * T21.linear();
-}
-}  // namespace
 
 AttitudeResult AttitudeCorrection::estimate(const Eigen::Isometry3d& T_wc_prev, const Eigen::Isometry3d& T_wb,
                                             const Eigen::Isometry3d& T_bo, double f, std::span<const CorrespondencePair> pairs) const {
@@ -39,7 +31,7 @@ AttitudeResult AttitudeCorrection::estimate(const Eigen::Isometry3d& T_wc_prev, 
   Eigen::Vector2d th(0, 0);
   const double s2 = p_.pixel_sigma * p_.pixel_sigma, ps2 = p_.prior_sigma_rad * p_.prior_sigma_rad;
   auto rms = [&](const Eigen::Vector2d& a) {
-    const Eigen::Matrix3d E = essential(T_wc_prev, camera_pose(T_wb, a.x(), a.y(), T_bo));
+    const Eigen::Matrix3d E = essential_between(T_wc_prev, camera_pose(T_wb, a.x(), a.y(), T_bo));
     double s = 0;
     for (const CorrespondencePair& c : pairs) {
       const double r = f * sampson(E, c.prev, c.cur);
@@ -53,9 +45,9 @@ AttitudeResult AttitudeCorrection::estimate(const Eigen::Isometry3d& T_wc_prev, 
   // pairs beyond trim_px dropped: a mismatch a dozen pixels off otherwise still leans on roll.
   for (int it = 0; it < 2 * p_.iterations; ++it) {
     const bool trimming = it >= p_.iterations;
-    const Eigen::Matrix3d E0 = essential(T_wc_prev, camera_pose(T_wb, th.x(), th.y(), T_bo));
-    const Eigen::Matrix3d Er = essential(T_wc_prev, camera_pose(T_wb, th.x() + kEps, th.y(), T_bo));
-    const Eigen::Matrix3d Ep = essential(T_wc_prev, camera_pose(T_wb, th.x(), th.y() + kEps, T_bo));
+    const Eigen::Matrix3d E0 = essential_between(T_wc_prev, camera_pose(T_wb, th.x(), th.y(), T_bo));
+    const Eigen::Matrix3d Er = essential_between(T_wc_prev, camera_pose(T_wb, th.x() + kEps, th.y(), T_bo));
+    const Eigen::Matrix3d Ep = essential_between(T_wc_prev, camera_pose(T_wb, th.x(), th.y() + kEps, T_bo));
     Eigen::Matrix2d H = Eigen::Matrix2d::Identity() / ps2;
     Eigen::Vector2d g = th / ps2;
     for (const CorrespondencePair& c : pairs) {

@@ -1,4 +1,5 @@
 #include "estimation/scene_reconstruction/scene_reconstructor.hpp"
+#include "estimation/scene_reconstruction/essential_matrix.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,13 +12,6 @@ namespace {
 Eigen::Vector2d normalised(const CameraRig& rig, const Eigen::Vector2f& px) {
   const Eigen::Vector3d r = rig.ray(px.cast<double>());
   return {r.x(), r.y()};
-}
-Eigen::Matrix3d essential(const Eigen::Isometry3d& T_wc1, const Eigen::Isometry3d& T_wc2) {
-  const Eigen::Isometry3d T21 = T_wc2.inverse() * T_wc1;
-  const Eigen::Vector3d t = T21.translation();
-  Eigen::Matrix3d tx;
-  tx << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-  return tx * T21.linear();
 }
 }  // namespace
 
@@ -75,7 +69,7 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
 
   // Queries: every feature whose estimate projects into the new view.
   const filters::PinholeK& K = rig_.ideal;
-  const Eigen::Matrix3d E = essential(T_prev, T_pred);
+  const Eigen::Matrix3d E = essential_between(T_prev, T_pred);
   queries_.clear();
   query_feature_.clear();
   std::span<SceneFeature> feats = pool_.all();
