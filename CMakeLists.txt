@@ -14,6 +14,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# The same floating-point arithmetic on every architecture: GCC fuses a*b+c into one FMA wherever the
+# target has it (aarch64 always; x86-64's baseline has none), so the ARM build computed other numbers
+# than the x86 build its figures and tolerances were measured on (an attitude test missed its bound by
+# 1 %), and a recording replayed on the robot did not reproduce the desktop's run bit for bit.
+add_compile_options($<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-ffp-contract=off>
+                    $<$<COMPILE_LANG_AND_ID:C,GNU,Clang>:-ffp-contract=off>)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

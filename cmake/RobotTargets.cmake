@@ -25,6 +25,8 @@ function(robot_library name)
   add_library(robot::${name} ALIAS robot_${name})
 endfunction()
 
+set(ROBOT_EMULATED_TIMEOUT_SCALE 10 CACHE STRING "Factor on test time limits when tests run under CMAKE_CROSSCOMPILING_EMULATOR")
+
 # robot_test(NAME SOURCES... DEPS ... [LABELS one_label] [TIMEOUT s] [ENV NAME=VALUE] [PREFIX name.])
 function(robot_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT;ENV;PREFIX" "SOURCES;DEPS;LABELS" ${ARGN})
@@ -37,6 +39,11 @@ function(robot_test name)
   endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
+  endif()
+  # Under an emulator (qemu-user runs the cross build's tests) code runs 5-15x slower than natively,
+  # so a test's time limit, set for a native run, is scaled rather than the test left out.
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * ${ROBOT_EMULATED_TIMEOUT_SCALE}")
   endif()
   set(_props LABELS "${ARG_LABELS}" SKIP_RETURN_CODE 77 TIMEOUT ${ARG_TIMEOUT})
   if(ARG_ENV)
