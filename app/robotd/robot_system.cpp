@@ -135,7 +135,8 @@ void RobotSystem::stop_live_servers() {
 void RobotSystem::build_pipelines(bool simulated_truth) {
   DeviceReaders readers;
   const PipelineContext ctx{cfg_, device_set_, imu_loop_.get(), *base_io_, steering_, obstacles_, readers,
-                            simulated_truth ? world_.get() : nullptr, runs_on_hardware(cfg_) ? nullptr : &sensors_->actors()};
+                            simulated_truth ? world_.get() : nullptr, runs_on_hardware(cfg_) ? nullptr : &sensors_->actors(),
+                            simulated_truth ? &trajectory_ : nullptr};
   for (const PipelineEntry& e : pipeline_registry()) {
     if (!e.wanted(cfg_, device_set_)) {
       pipelines_.push_back(nullptr);

@@ -101,7 +101,7 @@ MapBuilder::Geometry MapBuilder::evaluate_geometry(double& median_scale) {
   const bool usable = rp_.ok;
   // No parallax worth the name, but the bearings agree with a rotation: a turn on the spot.
   Eigen::Matrix3d R;
-  if (rotation_between(R) && Eigen::AngleAxisd(R).angle() >= p_.min_rotation_deg * M_PI / 180.0) return Geometry::Rotation;
+  if (rotation_between(R) && turned_on_spot(R)) return Geometry::Rotation;
   if (usable) return Geometry::Usable;
   return rp_.ok ? Geometry::Poor : Geometry::None;
 }
@@ -240,6 +240,10 @@ Segment MapBuilder::new_segment() {
   return s;
 }
 
+bool MapBuilder::turned_on_spot(const Eigen::Matrix3d& R) const {
+  return is_turn_on_spot(R, p_.min_rotation_deg * M_PI / 180.0, p_.min_turn_axis_vertical);
+}
+
 void MapBuilder::close_segment(const Frame& f, bool from_candidate) {
   gather(from_candidate);
   p_.solver(cam_, a_, b_, p_.pose, rp_);
@@ -247,7 +251,8 @@ void MapBuilder::close_segment(const Frame& f, bool from_candidate) {
   Segment seg = new_segment();
   for (Point& pt : points_) pt.has_prior = false;
   Eigen::Matrix3d R_rot;
-  if (!rp_.ok && rotation_between(R_rot)) {
+  if (!rp_.ok && rotation_between(R_rot) &&
+      (turned_on_spot(R_rot) || Eigen::AngleAxisd(R_rot).angle() < p_.standstill_rotation_deg * M_PI / 180.0)) {
     // No parallax, but the bearings agree with a rotation: the robot turned on the spot. The
     // points go far away (30 baselines) along their bearings; no prior carries over.
     seg.rotation_only = true;

@@ -26,6 +26,7 @@
 #include "estimation/path_following/harris_detector.hpp"
 #include "estimation/path_following/image_pyramid.hpp"
 #include "estimation/path_following/key_image_map.hpp"
+#include "estimation/path_following/turn_on_spot.hpp"
 
 namespace robot::path_following {
 
@@ -45,7 +46,9 @@ struct TeachParams {
   double max_reprojection_px = 1.0;  // the reconstruction error that makes a key image due
   double min_parallax_px = 3.0;      // median displacement before the geometry is worth estimating
   int min_segment_points = 20;       // good triangulated points a segment must keep to close there
-  double min_rotation_deg = 2.0;     // a turn on the spot this large may close a rotation-only segment
+  double min_rotation_deg = 2.0;     // a turn on the spot this large (about the vertical) may close a rotation-only segment
+  double min_turn_axis_vertical = 0.9;  // |vertical component| of its rotation axis: a camera tilted up to 25 deg
+  double standstill_rotation_deg = 0.5;  // a segment without parallax turning less than this: the robot stood still
   int max_frames_between_keys = 0;   // 0: no limit
   int max_key_images = 400;          // preallocated; beyond it the map grows by allocation (counted)
 };
@@ -102,6 +105,7 @@ class MapBuilder {
   void detect_new_points(float vx, float vy);
   void close_segment(const Frame& f, bool from_candidate);
   bool rotation_between(Eigen::Matrix3d& R);
+  bool turned_on_spot(const Eigen::Matrix3d& R) const;
   void track_frame(bool add_velocity);
   void gather(bool from_candidate);
   KeyImage new_key_image(const Frame& f);

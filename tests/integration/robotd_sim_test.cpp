@@ -1,6 +1,7 @@
 // robotd --sim end to end: the mission, the report, determinism, the e-stop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/support/allocation_counting.hpp"
@@ -127,4 +128,19 @@ TEST(RobotdSim, UnknownScenarioIsAConfigError) {
   const auto p = run_args({ROBOTD_BIN, "--sim", "no_such_world", "--duration", "1"});
   EXPECT_EQ(p.exit_code, 2);
   EXPECT_NE(p.err.find("unknown scenario 'no_such_world'"), std::string::npos) << p.err;
+}
+
+// The acceptance drive teaches without --report: the map must still carry the true path the
+// repeat run's lateral error is measured against (it was written only when a report was asked for,
+// and the repeat then reported lateral_rms_m null).
+TEST(RobotdSim, ATeachRunWithoutAReportStillStoresTheTruePathForTheRepeat) {
+  const std::string dir = robot::test::make_temp_dir("teach_no_report");
+  const auto teach = run_args({ROBOTD_BIN, "--sim", "teach_repeat", "--duration", "8", "--seed", "5", "--teach", dir + "/map", "--quiet"});
+  ASSERT_EQ(teach.exit_code, 0) << teach.err;
+  const std::string path = read_file(dir + "/map/true_path.txt");
+  EXPECT_GT(std::count(path.begin(), path.end(), '\n'), 20);  // 0.1 m apart over ~4 m
+  const SimRun r = run_sim({"teach_repeat_repeat", "--duration", "4", "--seed", "6", "--repeat", dir + "/map"});
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  ASSERT_EQ(r.report["repeat"]["lateral_rms_m"].type, Json::Type::Number) << r.report_text;
+  EXPECT_LT(r.report["repeat"]["lateral_rms_m"].num, 1.0);
 }

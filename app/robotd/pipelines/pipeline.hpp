@@ -42,6 +42,9 @@ struct PipelineContext {
   // The simulated people as the world moves them (waits for the robot included): ground truth for
   // a report. Null on a robot; in a replay they walk their scripts.
   const sim::Actors* sim_actors = nullptr;
+  // The run's trajectory with the simulator's truth (null without one): what a pipeline writes when
+  // the run ends (a teach map's true path) must not depend on whether a report was asked for.
+  const TrajectoryLog* truth_trajectory = nullptr;
 };
 
 // Claims `device` for `pipeline`; throws the configuration error naming both pipelines if taken.

@@ -43,6 +43,7 @@ double distance_to_path(const std::vector<Eigen::Vector2d>& path, const Eigen::V
 TeachRepeatPipeline::TeachRepeatPipeline(const PipelineContext& ctx) {
   const CameraSlot& fwd = ctx.devices.forward;
   teach_ = !ctx.cfg.teach_map_dir.empty();
+  truth_ = ctx.truth_trajectory;
   dir_ = teach_ ? ctx.cfg.teach_map_dir : ctx.cfg.repeat_map_dir;
   const char* flag = teach_ ? "--teach" : "--repeat";
   if (!fwd.device) throw ConfigError(dir_, 0, 0, flag, "visual teach and repeat needs the forward camera (sensors.forward_camera)");
@@ -84,7 +85,7 @@ TeachRepeatPipeline::TeachRepeatPipeline(const PipelineContext& ctx) {
 
 TeachRepeatPipeline::~TeachRepeatPipeline() {
   if (teach_ && !map_written_) {
-    write_teach_map(nullptr);
+    write_teach_map(truth_);  // the loops have stopped: the log is no longer written
     if (!map_error_.empty()) std::fprintf(stderr, "robotd: teach: %s\n", map_error_.c_str());
   }
 }

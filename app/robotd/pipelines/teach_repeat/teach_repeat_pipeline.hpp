@@ -50,6 +50,7 @@ class TeachRepeatPipeline final : public Pipeline {
   std::unique_ptr<TeachDriver> driver_;  // simulation: the teacher (teach_driver.hpp)
   std::unique_ptr<runtime::LoopRunner> driver_runner_;
   mutable bool map_written_ = false;
+  const TrajectoryLog* truth_ = nullptr;  // the simulated run's truth, for the map's true path
   mutable std::string map_error_;
   mutable std::uint64_t written_bytes_ = 0;
 };
