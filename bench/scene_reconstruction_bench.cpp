@@ -42,7 +42,8 @@ const app::test::CorridorDrive& drive() {
 scene::ReconstructionParams bench_params(int max_corners = 300) {
   scene::ReconstructionParams p;
   p.fast.max_corners = max_corners;
-  p.map_min_updates = 12;  // as robotd's pipeline
+  p.map_min_updates = 4;  // as robotd's pipeline
+  p.map_min_parallax_deg = 7;
   return p;
 }
 

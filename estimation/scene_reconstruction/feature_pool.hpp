@@ -27,6 +27,7 @@ struct SceneFeature {
   bool mapped = false;             // already handed to the obstacle map
   Eigen::Vector2f px{0, 0};        // distorted pixel, last seen (or where it was born)
   Eigen::Vector2f born_px{0, 0};
+  Eigen::Vector3d born_cam_m = Eigen::Vector3d::Zero();  // the camera's centre (world) at the birth
   filters::PointFeatureEkf ekf;
   Patch patch{};                   // appearance at the last sighting
 };

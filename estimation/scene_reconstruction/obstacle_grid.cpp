@@ -18,16 +18,27 @@ bool ObstacleGrid::cell_of(double x, double y, int& col, int& row) const {
   return col >= 0 && row >= 0 && col < p_.cols && row < p_.rows;
 }
 
-void ObstacleGrid::add_point(const Eigen::Vector3d& p) {
+GridContribution ObstacleGrid::contribution_of(const Eigen::Vector3d& p) const {
   int c = 0, r = 0;
-  if (!cell_of(p.x(), p.y(), c, r) || p.z() > p_.max_height_m) return;
-  GridCell& g = cells_[static_cast<std::size_t>(r * p_.cols + c)];
-  if (p.z() > p_.obstacle_height_m) {
-    if (g.obstacle_points < 65535) ++g.obstacle_points;
-  } else if (g.floor_points < 65535) {
-    ++g.floor_points;
-  }
+  if (!cell_of(p.x(), p.y(), c, r) || p.z() > p_.max_height_m) return {};
+  return {r * p_.cols + c, p.z() > p_.obstacle_height_m};
+}
+
+GridContribution ObstacleGrid::add_point(const Eigen::Vector3d& p) {
+  const GridContribution k = contribution_of(p);
+  if (k.cell < 0) return k;
+  GridCell& g = cells_[static_cast<std::size_t>(k.cell)];
+  std::uint16_t& n = k.obstacle ? g.obstacle_points : g.floor_points;
+  if (n < 65535) ++n;
   g.max_height_m = std::max(g.max_height_m, static_cast<float>(p.z()));
+  return k;
+}
+
+void ObstacleGrid::remove(const GridContribution& k) {
+  if (k.cell < 0 || static_cast<std::size_t>(k.cell) >= cells_.size()) return;
+  GridCell& g = cells_[static_cast<std::size_t>(k.cell)];
+  std::uint16_t& n = k.obstacle ? g.obstacle_points : g.floor_points;
+  if (n > 0 && n < 65535) --n;  // a saturated count stays saturated
 }
 
 // A cell whose floor was seen more often than anything above it is floor with a stray point in it

@@ -2,8 +2,9 @@
 // The obstacle map: a 2D grid in the odom frame filled with the reconstructed points. A cell is an
 // obstacle when enough points above the floor threshold (0.2 m by default) fell into it; points
 // below count as floor, so the map also says what was seen free. The nearest obstacle inside the
-// driving corridor ahead of the robot is what the safety supervisor needs. Allocation-free after
-// configure().
+// driving corridor ahead of the robot is what the safety supervisor needs. A point's contribution
+// can be taken back (remove), so that a point whose estimate is refined moves with it
+// (FeatureMapLink). Allocation-free after configure().
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,14 @@ struct GridCell {
   float max_height_m = 0;
 };
 
+// What one point added to the grid: its cell (row * cols + col; -1: nothing, the point fell off the
+// grid or above max_height_m) and whether it counted there as obstacle or floor.
+struct GridContribution {
+  std::int32_t cell = -1;
+  bool obstacle = false;
+  bool operator==(const GridContribution&) const = default;
+};
+
 struct NearestObstacle {
   bool found = false;
   double distance_m = 0;  // along the robot's x axis, from base_link
@@ -36,7 +45,11 @@ class ObstacleGrid {
  public:
   void configure(const ObstacleGridParams& p);
   void reset();
-  void add_point(const Eigen::Vector3d& p_odom);
+  GridContribution add_point(const Eigen::Vector3d& p_odom);
+  // Where add_point would put the point, without adding it.
+  GridContribution contribution_of(const Eigen::Vector3d& p_odom) const;
+  // Takes back what an add_point returned (a cell's max_height_m stays: it is the highest ever seen).
+  void remove(const GridContribution& c);
   bool is_obstacle(int col, int row) const;
   bool is_seen(int col, int row) const;
   // The nearest obstacle cell whose centre lies ahead of base_link within the corridor's half width

@@ -13,6 +13,11 @@ Eigen::Vector2d normalised(const CameraRig& rig, const Eigen::Vector2f& px) {
   const Eigen::Vector3d r = rig.ray(px.cast<double>());
   return {r.x(), r.y()};
 }
+// The angle at the feature's estimate between the camera at its birth and the camera now.
+double parallax_rad(const SceneFeature& f, const Eigen::Isometry3d& T_world_cam) {
+  const Eigen::Vector3d a = f.born_cam_m - f.ekf.position(), b = T_world_cam.translation() - f.ekf.position();
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
 }  // namespace
 
 void SceneReconstructor::configure(const ReconstructionParams& p, const render::CameraIntrinsics& k,
@@ -166,7 +171,7 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
     ++cell_count_[static_cast<std::size_t>(cell)];
     if (!f.mapped && f.updates >= p_.map_min_updates) {
       const double s = std::sqrt(f.ekf.covariance().diagonal().maxCoeff());
-      if (s < p_.map_max_sigma_m) {
+      if (s < p_.map_max_sigma_m && parallax_rad(f, T_cur) >= p_.map_min_parallax_deg * (M_PI / 180.0)) {
         f.mapped = true;
         converged_.push_back(query_feature_[q]);
       }
@@ -243,6 +248,7 @@ void SceneReconstructor::add_features(std::span<const vision::FastCorner> corner
     if (!f) return;
     f->ekf.init(xw, P);
     f->px = f->born_px = Eigen::Vector2f(c.x, c.y);
+    f->born_cam_m = history_.at(0).T_world_cam.translation();
     store_patch(*f, img, stride, c.x, c.y);
     ++cell_count_[static_cast<std::size_t>(cell)];
     ++r.new_features;

@@ -47,6 +47,11 @@ struct ReconstructionParams {
   double max_position_sigma_m = 3.0;  // ... and one whose covariance explodes at once
   int map_min_updates = 6;       // a feature goes to the map after this many updates ...
   double map_max_sigma_m = 0.05; // ... with its largest standard deviation below this
+  // ... and seen under at least this angle between its first and its current view (0: no test).
+  // The filter's covariance is only as good as its linearisation: from a short baseline (the robot
+  // starting off, the camera pitching as it accelerates) it is confident and wrong, while the
+  // angle says how well the depth is triangulated whatever the filter thinks.
+  double map_min_parallax_deg = 0;
 };
 
 struct FrameInput {

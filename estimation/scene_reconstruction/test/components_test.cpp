@@ -9,6 +9,7 @@
 
 #include "estimation/filters/point_feature_ekf.hpp"
 #include "estimation/scene_reconstruction/attitude_correction.hpp"
+#include "estimation/scene_reconstruction/feature_map_link.hpp"
 #include "estimation/scene_reconstruction/guided_matcher.hpp"
 #include "estimation/scene_reconstruction/multi_baseline_depth.hpp"
 #include "estimation/scene_reconstruction/obstacle_grid.hpp"
@@ -215,6 +216,93 @@ TEST(ObstacleGrid, PointsAboveTheThresholdAreObstaclesAndTheNearestInTheCorridor
   ASSERT_TRUE(n.found);
   EXPECT_NEAR(n.distance_m, 1.55, 1e-6);
   EXPECT_FALSE(g.nearest_in_corridor(base_at(0.5, 0, M_PI), 0.4, 4.0).found);  // behind
+}
+
+TEST(ObstacleGrid, RemoveTakesBackWhatAddPointAdded) {
+  ObstacleGrid g;
+  ObstacleGridParams p;
+  g.configure(p);
+  const GridContribution a = g.add_point({2.05, 0.05, 0.3}), b = g.add_point({2.05, 0.05, 0.35}), f = g.add_point({2.05, 0.05, 0.05});
+  EXPECT_TRUE(a.obstacle);
+  EXPECT_FALSE(f.obstacle);
+  EXPECT_EQ(a.cell, f.cell);
+  EXPECT_EQ(g.contribution_of({2.05, 0.05, 0.3}), a);
+  EXPECT_EQ(g.add_point({2.05, 0.05, 5.0}).cell, -1);   // above max_height_m: nothing added
+  EXPECT_EQ(g.add_point({-50, 0, 0.3}).cell, -1);       // off the grid
+  int c = 0, r = 0;
+  ASSERT_TRUE(g.cell_of(2.05, 0.05, c, r));
+  EXPECT_TRUE(g.is_obstacle(c, r));
+  g.remove(b);
+  EXPECT_EQ(g.cell(c, r).obstacle_points, 1);
+  EXPECT_FALSE(g.is_obstacle(c, r));  // one obstacle point is not enough
+  g.remove(a);
+  g.remove(f);
+  EXPECT_FALSE(g.is_seen(c, r));
+  g.remove(f);  // nothing left to take: stays at zero
+  EXPECT_EQ(g.cell(c, r).floor_points, 0);
+}
+
+// A mapped feature whose estimate is refined moves its contribution with it; one that is retired
+// leaves its last contribution; a slot reused by another feature does not take the old one's back.
+TEST(FeatureMapLink, TheMapFollowsTheFeaturesEstimatesUntilTheyAreRetired) {
+  ObstacleGrid g;
+  ObstacleGridParams p;
+  g.configure(p);
+  std::vector<SceneFeature> feats(3);
+  auto place = [&](std::size_t i, const Eigen::Vector3d& x) {
+    feats[i].ekf.init(x, Eigen::Matrix3d::Identity() * 1e-4);
+    feats[i].updated_this_frame = true;
+  };
+  for (std::size_t i = 0; i < feats.size(); ++i) {
+    feats[i].state = FeatureState::Active;
+    feats[i].id = static_cast<std::uint32_t>(i + 1);
+  }
+  // Two points of a box mapped 0.3 m too far and too high for the floor under them, one of the floor.
+  place(0, {3.05, 0.05, 0.4});
+  place(1, {3.05, 0.05, 0.5});
+  place(2, {2.55, 0.05, 0.02});
+  FeatureMapLink link;
+  link.configure(static_cast<int>(feats.size()));
+  const std::int32_t converged[] = {0, 1, 2};
+  EXPECT_EQ(link.update(feats, converged, g), 3);
+  EXPECT_EQ(link.live(), 3);
+  int c = 0, r = 0;
+  ASSERT_TRUE(g.cell_of(3.05, 0.05, c, r));
+  EXPECT_TRUE(g.is_obstacle(c, r));
+  EXPECT_NEAR(g.nearest_in_corridor(base_at(0), 0.4, 4.0).distance_m, 3.05, 1e-9);
+  // Refined: the box is 0.3 m nearer than it was mapped.
+  place(0, {2.75, 0.05, 0.4});
+  place(1, {2.75, 0.05, 0.5});
+  feats[2].updated_this_frame = false;
+  EXPECT_EQ(link.update(feats, {}, g), 0);
+  EXPECT_EQ(link.moved(), 2u);
+  EXPECT_FALSE(g.is_seen(c, r));
+  const NearestObstacle n = g.nearest_in_corridor(base_at(0), 0.4, 4.0);
+  ASSERT_TRUE(n.found);
+  EXPECT_NEAR(n.distance_m, 2.75, 1e-9);
+  // A small refinement inside the same cell moves nothing.
+  place(0, {2.76, 0.06, 0.41});
+  link.update(feats, {}, g);
+  EXPECT_EQ(link.moved(), 2u);
+  // Retired (its slot freed), then the slot reused by a new feature far away: the box's point
+  // stays in the map, and the new feature's updates do not take it back.
+  feats[0].state = FeatureState::Free;
+  link.update(feats, {}, g);
+  EXPECT_EQ(link.live(), 2);
+  feats[0].state = FeatureState::Active;
+  feats[0].id = 10;
+  place(0, {5.05, 1.05, 0.1});
+  link.update(feats, {}, g);
+  ASSERT_TRUE(g.cell_of(2.75, 0.05, c, r));
+  EXPECT_EQ(g.cell(c, r).obstacle_points, 2);
+  ASSERT_TRUE(g.cell_of(5.05, 1.05, c, r));
+  EXPECT_FALSE(g.is_seen(c, r));  // not mapped: it has not converged
+  // A floor point refined upwards becomes an obstacle point in the same cell: it changes class.
+  place(2, {2.55, 0.05, 0.3});
+  link.update(feats, {}, g);
+  ASSERT_TRUE(g.cell_of(2.55, 0.05, c, r));
+  EXPECT_EQ(g.cell(c, r).floor_points, 0);
+  EXPECT_EQ(g.cell(c, r).obstacle_points, 1);
 }
 
 }  // namespace

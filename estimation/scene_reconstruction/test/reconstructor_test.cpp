@@ -4,6 +4,7 @@
 // matters, and step() allocates nothing after warm-up.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -98,6 +99,43 @@ TEST(SceneReconstructor, StepAllocatesNothingAfterWarmUp) {
   ROBOT_CHECK_ALLOCATION_COUNTING(runtime::allocation_counting_active(), runtime::malloc_counting_active());
   const DriveRun run = drive(DepthInit::MultiBaseline, true, true, 30);
   EXPECT_EQ(run.allocations_after_warmup, 0u);
+}
+
+// The parallax at the moment each feature is handed to the map (degrees), on the same drive.
+std::vector<double> parallax_when_mapped(double min_parallax_deg, int frames = 40) {
+  const render::CameraIntrinsics k = test::corridor_intrinsics();
+  render::Renderer r;
+  r.configure(k);
+  const render::Scene s = test::corridor_scene();
+  const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  ReconstructionParams p;
+  p.map_min_parallax_deg = min_parallax_deg;
+  SceneReconstructor rec;
+  rec.configure(p, k, T_bo);
+  std::vector<double> out;
+  std::vector<std::uint8_t> img;
+  for (int i = 0; i < frames; ++i) {
+    const Eigen::Isometry3d T_wb = base_at(0.04 * i * ramp(i), 0.002 * i, 0.001 * i);
+    test::render_grey(r, s, camera_pose(T_wb, roll_at(i), pitch_at(i), T_bo), img, static_cast<std::uint64_t>(i + 1));
+    const FrameResult fr = rec.step({i * 66'666'667LL, img.data(), k.width, T_wb});
+    for (std::int32_t idx : rec.newly_converged()) {
+      const SceneFeature& f = rec.features()[static_cast<std::size_t>(idx)];
+      const Eigen::Vector3d a = f.born_cam_m - f.ekf.position(), b = fr.T_world_cam.translation() - f.ekf.position();
+      out.push_back(std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI);
+    }
+  }
+  return out;
+}
+
+// A feature goes to the map only once its first and current views are map_min_parallax_deg apart:
+// without the test, features converge (by their covariance) from shorter baselines.
+TEST(SceneReconstructor, FeaturesGoToTheMapOnlyUnderTheMinimumParallax) {
+  const std::vector<double> free = parallax_when_mapped(0), gated = parallax_when_mapped(5);
+  const auto below = [](const std::vector<double>& v) { return std::count_if(v.begin(), v.end(), [](double a) { return a < 5.0; }); };
+  std::printf("mapped: %zu without the parallax test (%td under 5 deg), %zu with it\n", free.size(), below(free), gated.size());
+  EXPECT_GT(below(free), 10);
+  EXPECT_GT(gated.size(), 30u);
+  EXPECT_EQ(below(gated), 0);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ SceneReconstructionLoop::SceneReconstructionLoop(hal::CameraDevice& camera, cons
     : camera_(camera), p_(p), wheels_(wheels), out_(out) {
   rec_.configure(p.reconstruction, k, base_to_optical);
   map_.configure(p.grid);
+  map_link_.configure(p.reconstruction.pool_capacity);
   odometry_.configure(p.odometry);
   odometry_.reset(p.start);
   cloud_.assign(std::max<std::size_t>(1, p.cloud_capacity), CloudPoint{});
@@ -75,10 +76,11 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
     }
     last_base_ = T_base;
     const scene::FrameResult r = rec_.step({f.timestamp_ns, f.image.data, f.image.stride_bytes, T_base});
+    if (p_.map_follows_estimates) map_link_.update(rec_.features(), rec_.newly_converged(), map_);
     for (std::int32_t idx : rec_.newly_converged()) {
       const scene::SceneFeature& feat = rec_.features()[static_cast<std::size_t>(idx)];
       const Eigen::Vector3d x = feat.ekf.position();
-      map_.add_point(x);
+      if (!p_.map_follows_estimates) map_.add_point(x);
       ++map_points_;
       int grey = 0;
       for (std::uint8_t v : feat.patch) grey += v;

@@ -15,6 +15,7 @@
 #include "control/wheel_odometry.hpp"
 #include "drivers/hal/camera_devices.hpp"
 #include "drivers/hal/mailbox.hpp"
+#include "estimation/scene_reconstruction/feature_map_link.hpp"
 #include "estimation/scene_reconstruction/obstacle_grid.hpp"
 #include "estimation/scene_reconstruction/scene_reconstructor.hpp"
 
@@ -45,6 +46,9 @@ struct SceneLoopParams {
   double corridor_half_width_m = 0.35;
   double look_ahead_m = 4.0;
   std::size_t cloud_capacity = 4096;  // the recorded cloud: the newest this many converged points
+  // The map follows the features' refined estimates (FeatureMapLink); false: a feature is mapped
+  // once, where it was when it converged.
+  bool map_follows_estimates = true;
 };
 
 class SceneReconstructionLoop final : public runtime::LoopBody {
@@ -87,6 +91,7 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
   hal::Mailbox<ObstacleReport>& out_;
   scene::SceneReconstructor rec_;
   scene::ObstacleGrid map_;
+  scene::FeatureMapLink map_link_;
   control::WheelOdometry odometry_;
   struct Stamped {
     std::int64_t t = 0;

@@ -29,11 +29,18 @@ SceneReconstructionPipeline::SceneReconstructionPipeline(const PipelineContext& 
   p.grid.min_y_m = start.y_m - 6;
   p.grid.cols = 600;
   p.grid.rows = 120;
-  // The obstacle stop acts on this map: a feature goes into it after 12 updates, not the offline
-  // tool's 6, since floor points mapped after 6 at the start (short baselines, the filter still
-  // overconfident) stood 0.25 m "high" and stopped the robot for nothing (corridor_blocked seed 1);
-  // at 20 the box on the path was never mapped before it left the view.
-  p.reconstruction.map_min_updates = 12;
+  // The obstacle stop acts on this map, so a feature goes into it once it is triangulated: seen
+  // 7 degrees apart (its first view and the current one), 4 updates and sigma < 0.05 m, and it
+  // moves with its estimate from then on (SceneLoopParams::map_follows_estimates). The angle, not a
+  // count of updates, is what keeps out the floor points of the start: from the short baselines
+  // of the robot starting off, with the camera pitching as it accelerates, they stood 0.2-0.3 m
+  // "high" with sigma 0.04 after 7 updates at 3-4.5 degrees and stopped it for good
+  // (corridor_blocked seed 1 at 5 degrees; 6 and up pass). The count of 12 that kept them out
+  // before mapped the corridor's walls too late: their features are lost after 1-6 updates as the
+  // robot closes in on them (perspective), so a wall the drifting robot heads for entered the map
+  // inside the stop distance (seed 1: 0.15 m left to the wall; now 0.31).
+  p.reconstruction.map_min_updates = 4;
+  p.reconstruction.map_min_parallax_deg = 7;
   // The corridor the footprint sweeps, with a margin for the odometry's drift since the frame.
   p.corridor_half_width_m = ctx.cfg.base.footprint_radius_m + 0.1;
   cloud_capacity_ = p.cloud_capacity;

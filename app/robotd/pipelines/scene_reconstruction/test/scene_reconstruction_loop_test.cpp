@@ -43,7 +43,8 @@ struct Rig {
     params.grid.min_y_m = -6;
     params.grid.cols = 600;
     params.grid.rows = 120;
-    params.reconstruction.map_min_updates = 12;
+    params.reconstruction.map_min_updates = 4;  // as the pipeline
+    params.reconstruction.map_min_parallax_deg = 7;
     params.cloud_capacity = cloud_capacity;
     loop = std::make_unique<SceneReconstructionLoop>(camera, d.k, d.base_to_optical, params, wheels, reports);
     loop->set_obstacle_feed(&ahead, 0.3);
@@ -101,30 +102,38 @@ TEST(SceneReconstructionLoop, StepAllocatesNothingAfterWarmUpPublishingTheMapAnd
 }
 
 TEST(SceneReconstructionLoop, TheCloudCarriesTheNewestConvergedPointsOldestFirstInTheOdomFrame) {
-  // A ring far smaller than the run's points: it wraps, and each cloud is its newest 64 points.
-  Rig rig(64);
-  std::vector<CloudPoint> last, previous;
-  int clouds = 0;
+  // A ring far smaller than the run's points: it wraps, and each cloud is its newest kRing points.
+  constexpr std::size_t kRing = 128;
+  Rig rig(kRing);
+  struct Cloud {
+    std::vector<CloudPoint> points;
+    std::uint64_t converged_so_far = 0;
+  };
+  std::vector<Cloud> clouds;
   for (std::size_t i = 0; i < drive().frames.size(); ++i) {
     rig.loop->step(rig.feed_next_frame());
     for (auto l = rig.cloud_pool.acquire_oldest(); l.valid(); l = rig.cloud_pool.acquire_oldest()) {
       const hal::ImageFrame& f = l.meta();
       ASSERT_EQ(f.image.height, 1);
       ASSERT_GT(f.image.width, 0);  // an empty cloud is not sent
-      ASSERT_LE(f.image.width, 64);
+      ASSERT_LE(f.image.width, static_cast<int>(kRing));
       EXPECT_EQ(f.image.stride_bytes, f.image.width * 16);
       EXPECT_EQ(f.timestamp_ns, drive().frame_ns[i]);
-      previous = last;
-      last.resize(static_cast<std::size_t>(f.image.width));
-      std::memcpy(last.data(), l.bytes(), last.size() * sizeof(CloudPoint));
-      ++clouds;
+      Cloud c;
+      c.points.resize(static_cast<std::size_t>(f.image.width));
+      std::memcpy(c.points.data(), l.bytes(), c.points.size() * sizeof(CloudPoint));
+      ObstacleReport o;
+      rig.reports.read(o);
+      c.converged_so_far = o.map_points;
+      clouds.push_back(std::move(c));
     }
   }
   ObstacleReport o;
   rig.reports.read(o);
-  ASSERT_GT(o.map_points, 2u * 64u);  // the ring wrapped
-  ASSERT_GE(clouds, 2);
-  ASSERT_EQ(last.size(), 64u);
+  ASSERT_GT(o.map_points, 2u * kRing);  // the ring wrapped
+  ASSERT_GE(clouds.size(), 2u);
+  const std::vector<CloudPoint>& last = clouds.back().points;
+  ASSERT_EQ(last.size(), kRing);
   // The corridor: 3 m wide, 2.6 m high, the robot driving along +x from 0 (odom = world here: the
   // odometry is exact). Every point inside, ahead of the start, grey levels of a texture.
   for (const CloudPoint& p : last) {
@@ -136,14 +145,18 @@ TEST(SceneReconstructionLoop, TheCloudCarriesTheNewestConvergedPointsOldestFirst
     EXPECT_GT(p.intensity, 0.0F);
     EXPECT_LT(p.intensity, 255.0F);
   }
-  // Oldest first: a cloud is the last one shifted by what converged since, so some suffix of the
-  // previous cloud starts the new one.
-  if (previous.size() == 64u) {
-    bool found = false;
-    for (std::size_t s = 0; s < 64 && !found; ++s)
-      found = std::memcmp(previous.data() + s, last.data(), (64 - s) * sizeof(CloudPoint)) == 0;
-    EXPECT_TRUE(found) << "the newer cloud does not continue the older one";
+  // Oldest first: a cloud is the one before shifted by the n points converged since, so (when n is
+  // under the ring's size) the previous cloud's last points from its n-th on start the new one.
+  int checked = 0;
+  for (std::size_t k = 1; k < clouds.size(); ++k) {
+    const Cloud &a = clouds[k - 1], &b = clouds[k];
+    const std::uint64_t n = b.converged_so_far - a.converged_so_far;
+    if (a.points.size() != kRing || b.points.size() != kRing || n >= kRing) continue;
+    EXPECT_EQ(std::memcmp(a.points.data() + n, b.points.data(), (kRing - n) * sizeof(CloudPoint)), 0)
+        << "cloud " << k << " does not continue the one before (" << n << " converged between them)";
+    ++checked;
   }
+  EXPECT_GT(checked, 0) << "no two full clouds less than a ring apart";
 }
 
 TEST(SceneReconstructionLoop, PointCloud2MessageIsTheSchemasLayoutAndDecodes) {
