@@ -81,6 +81,7 @@ class SceneReconstructionLoop final : public runtime::LoopBody {
   std::uint64_t frames() const { return frames_; }
   std::uint64_t frames_without_odometry() const { return no_odometry_; }
   const scene::ObstacleGrid& map() const { return map_; }
+  const scene::FeatureMapLink& map_link() const { return map_link_; }
 
  private:
   bool base_pose_at(std::int64_t t, Eigen::Isometry3d& T) const;

@@ -98,6 +98,9 @@ TEST(SceneReconstructionLoop, StepAllocatesNothingAfterWarmUpPublishingTheMapAnd
   ObstacleReport o;
   rig.reports.read(o);
   EXPECT_GT(o.map_points, 30u);
+  // The map follows the refined estimates (moves included in the zero allocations).
+  EXPECT_GT(rig.loop->map_link().moved(), 0u);
+  EXPECT_GT(rig.loop->map_link().live(), 0);
   EXPECT_EQ(allocations, 0u) << "over " << counted_steps << " steps after warm-up";
 }
 
