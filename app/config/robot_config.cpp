@@ -402,6 +402,8 @@ void apply_scenario_file(RobotConfig& cfg, const std::string& scenario_file, int
   } else {
     root.map("world").finish();
   }
+  if (root.has("world_additions") && base.empty()) root.fail("world_additions", "only a scenario that extends another adds to its world");
+  read_world_additions(root.map("world_additions"), cfg.world);
   {
     // A scenario may stand for a faster simulated base (teach_repeat_repeat_fast: wheels to 24 rad/s,
     // so that the repeat can run at 1.8 m/s). Real drives are rated in the robot file, not in a

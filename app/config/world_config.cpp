@@ -75,6 +75,21 @@ void read_camera(ConfigMap m, sim::CameraSpec& c, SensorRole role, SensorDrivers
   }
   m.finish();
 }
+// `boxes:` of `m`, appended to the world's; their textures must be among `names`.
+void read_boxes(ConfigMap& m, const std::set<std::string>& names, sim::WorldSpec& w) {
+  for (ConfigMap& e : m.maps("boxes", 10000)) {
+    sim::BoxSpec s;
+    s.size_m = xyz(e, "size_m");
+    const auto c = e.numbers("centre_m", 2, {}, -kBig, kBig);
+    if (c.empty()) e.fail("centre_m", "required key is missing ([x, y]; boxes stand on the floor)");
+    s.centre_m = {c[0], c[1], 0.5 * s.size_m[2]};
+    s.yaw_rad = e.number("yaw_deg", 0, -360, 360) * kDeg;
+    s.texture = e.required_string("texture");
+    if (!names.count(s.texture)) e.fail("texture", "texture '" + s.texture + "' is not defined under world.textures");
+    e.finish();
+    w.boxes.push_back(s);
+  }
+}
 }  // namespace
 
 void read_world(ConfigMap m, sim::WorldSpec& w) {
@@ -122,17 +137,7 @@ void read_world(ConfigMap m, sim::WorldSpec& w) {
     e.finish();
     w.walls.push_back(s);
   }
-  for (ConfigMap& e : m.maps("boxes", 10000)) {
-    sim::BoxSpec s;
-    s.size_m = xyz(e, "size_m");
-    const auto c = e.numbers("centre_m", 2, {}, -kBig, kBig);
-    if (c.empty()) e.fail("centre_m", "required key is missing ([x, y]; boxes stand on the floor)");
-    s.centre_m = {c[0], c[1], 0.5 * s.size_m[2]};
-    s.yaw_rad = e.number("yaw_deg", 0, -360, 360) * kDeg;
-    s.texture = tex(e, "texture", true);
-    e.finish();
-    w.boxes.push_back(s);
-  }
+  read_boxes(m, names, w);
   for (ConfigMap& e : m.maps("posters", 10000)) {
     sim::PosterSpec s;
     s.centre_m = xyz(e, "centre_m");
@@ -290,6 +295,13 @@ void read_sensors(ConfigMap m, sim::SensorSpecs& s, SensorDrivers* drivers) {
     i.mount = read_mount_fields(c, i.mount);
     c.finish();
   }
+  m.finish();
+}
+
+void read_world_additions(ConfigMap m, sim::WorldSpec& w) {
+  std::set<std::string> names;
+  for (const auto& t : w.textures) names.insert(t.name);
+  read_boxes(m, names, w);
   m.finish();
 }
 

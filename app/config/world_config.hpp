@@ -8,6 +8,9 @@
 namespace robot::app {
 
 void read_world(ConfigMap m, sim::WorldSpec& world);
+// `world_additions:` of a scenario that extends another: boxes added to the inherited world (an
+// obstacle on a taught route), with its textures.
+void read_world_additions(ConfigMap m, sim::WorldSpec& world);
 // The `lighting:` list of `parent` (keys in time order), replacing `keys`.
 void read_lighting(ConfigMap& parent, std::vector<sim::LightKey>& keys);
 // Reads over `sensors` (values already there are the defaults), so a scenario can override the robot.

@@ -121,6 +121,34 @@ TEST(RobotConfig, PeopleYieldToTheRobotUnlessTheScenarioSaysNot) {
   }
 }
 
+TEST(RobotConfig, AScenarioThatExtendsAnotherAddsBoxesToItsWorld) {
+  auto cfg = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+  robot::app::apply_scenario(cfg, std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/teach_repeat_repeat.yaml");
+  const std::size_t inherited = cfg.world.boxes.size();
+  auto blocked = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+  robot::app::apply_scenario(blocked, std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/teach_repeat_repeat_blocked.yaml");
+  ASSERT_EQ(blocked.world.boxes.size(), inherited + 1);  // the buildings kept, the box added
+  EXPECT_DOUBLE_EQ(blocked.world.boxes.back().centre_m[0], 12.0);
+  // Only on top of an inherited world, and with the inherited textures.
+  const std::string dir = robot::test::make_temp_dir("scn");
+  const std::string box = "world_additions:\n  boxes:\n    - {centre_m: [1, 0], size_m: [0.5, 0.5, 0.5], texture: ";
+  const std::pair<std::string, std::string> bad[] = {
+      {"name: a\nmission:\n  waypoints_m: [[1, 0]]\n" + box + "cart}\n", "only a scenario that extends another"},
+      {"name: b\nextends: teach_repeat_repeat\n" + box + "nope}\n", "world_additions.boxes[0].texture: texture 'nope' is not defined"}};
+  for (const auto& [text, why] : bad) {
+    robot::test::write_file(dir + "/teach_repeat_repeat.yaml", robot::test::read_file(std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/teach_repeat_repeat.yaml"));
+    robot::test::write_file(dir + "/teach_repeat.yaml", robot::test::read_file(std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/teach_repeat.yaml"));
+    robot::test::write_file(dir + "/bad.yaml", text);
+    auto c = load_robot_config(std::string(ROBOT_SOURCE_DIR) + "/app/config/sim.yaml");
+    try {
+      robot::app::apply_scenario(c, dir + "/bad.yaml");
+      ADD_FAILURE() << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(RobotConfig, UnknownKeyIsNamedWithItsLine) {
   const std::string msg = config_error(std::string(kMinimal) + "  max_sped_mps: 3\n");
   EXPECT_NE(msg.find("limits.max_sped_mps"), std::string::npos) << msg;

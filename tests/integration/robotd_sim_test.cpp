@@ -144,3 +144,22 @@ TEST(RobotdSim, ATeachRunWithoutAReportStillStoresTheTruePathForTheRepeat) {
   ASSERT_EQ(r.report["repeat"]["lateral_rms_m"].type, Json::Type::Number) << r.report_text;
   EXPECT_LT(r.report["repeat"]["lateral_rms_m"].num, 1.0);
 }
+
+// A box left on a taught route: the repeat steers by the forward camera, the scene reconstruction
+// on the mono camera stops the robot short of the box. Without the obstacle stop the same run
+// drives into it (box 9 at 13.8 s, seed 6).
+TEST(RobotdSim, TheRepeatRunStopsShortOfABoxLeftOnTheTaughtRoute) {
+  const std::string dir = robot::test::make_temp_dir("repeat_blocked");
+  const auto teach = run_args({ROBOTD_BIN, "--sim", "teach_repeat", "--duration", "20", "--seed", "5", "--teach", dir + "/map", "--quiet"});
+  ASSERT_EQ(teach.exit_code, 0) << teach.err;
+  const SimRun r = run_sim({"teach_repeat_repeat_blocked", "--duration", "30", "--seed", "6", "--repeat", dir + "/map"});
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  EXPECT_EQ(r.report["collisions"].num, 0) << r.report_text;
+  const Json& stop = r.report["obstacle_stop"];
+  EXPECT_EQ(stop["fed_by"].str, "scene_reconstruction");
+  EXPECT_GE(stop["stops"].num, 1);
+  EXPECT_GE(stop["true_min_clearance_m"].num, 0.3);
+  // Waiting for the box is not an intervention: the robot stays localised in front of it.
+  EXPECT_EQ(r.report["repeat"]["interventions"].num, 0);
+  EXPECT_GE(r.report["repeat"]["localised_frames"].num, 0.95 * r.report["repeat"]["frames"].num);
+}
