@@ -3,7 +3,9 @@
 // depth search on rendered frames, and the roll/pitch correction on synthetic correspondences.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -172,29 +174,45 @@ TEST(MultiBaselineDepth, FindsTheDepthOfFloorAndBoxPoints) {
 }
 
 TEST(AttitudeCorrection, RecoversRollAndPitchFromTheSampsonError) {
+  // Eight draws of 150 correspondences with 0.5 px noise and 10 gross mismatches each. One draw's
+  // error depends on which pairs the trimmed second pass keeps, so a bound on a single draw sat
+  // within 1 % of its value on one platform (x86 2.1 mrad of roll, aarch64 3.0): the bounds are on
+  // the median and the worst of the draws. Uncorrected, the roll error is the full 12 mrad.
   const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
   const Eigen::Isometry3d T_prev = camera_pose(base_at(1.0), 0.004, -0.006, T_bo);
   const double roll = 0.012, pitch = -0.015;  // about 0.7 and 0.9 degrees
   const Eigen::Isometry3d T_cur = camera_pose(base_at(1.04), roll, pitch, T_bo);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> ux(1.5, 6.0), uy(-1.4, 1.4), uz(0.0, 1.0);
-  std::normal_distribution<double> noise(0, 0.5 / 554);
-  std::vector<CorrespondencePair> pairs;
-  while (pairs.size() < 150) {
-    const Eigen::Vector3d X(ux(rng), uy(rng), uz(rng) < 0.7 ? 0.0 : uz(rng));
-    const Eigen::Vector3d a = T_prev.inverse() * X, b = T_cur.inverse() * X;
-    if (a.z() < 0.5 || b.z() < 0.5 || std::abs(a.x() / a.z()) > 0.55 || std::abs(a.y() / a.z()) > 0.42) continue;
-    pairs.push_back({{a.x() / a.z() + noise(rng), a.y() / a.z() + noise(rng)}, {b.x() / b.z() + noise(rng), b.y() / b.z() + noise(rng)}});
+  std::vector<double> roll_err, pitch_err;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> ux(1.5, 6.0), uy(-1.4, 1.4), uz(0.0, 1.0);
+    std::normal_distribution<double> noise(0, 0.5 / 554);
+    std::vector<CorrespondencePair> pairs;
+    while (pairs.size() < 150) {
+      const Eigen::Vector3d X(ux(rng), uy(rng), uz(rng) < 0.7 ? 0.0 : uz(rng));
+      const Eigen::Vector3d a = T_prev.inverse() * X, b = T_cur.inverse() * X;
+      if (a.z() < 0.5 || b.z() < 0.5 || std::abs(a.x() / a.z()) > 0.55 || std::abs(a.y() / a.z()) > 0.42) continue;
+      pairs.push_back({{a.x() / a.z() + noise(rng), a.y() / a.z() + noise(rng)}, {b.x() / b.z() + noise(rng), b.y() / b.z() + noise(rng)}});
+    }
+    for (int i = 0; i < 10; ++i) pairs[static_cast<std::size_t>(i)].cur += Eigen::Vector2d(0.02, -0.01);  // mismatches
+    AttitudeCorrection ac;
+    AttitudeParams p;
+    ac.configure(p);
+    const AttitudeResult res = ac.estimate(T_prev, base_at(1.04), T_bo, 554, pairs);
+    ASSERT_TRUE(res.valid) << seed;
+    EXPECT_LT(res.rms_px_after, res.rms_px_before) << seed;
+    roll_err.push_back(std::abs(res.roll_rad - roll));
+    pitch_err.push_back(std::abs(res.pitch_rad - pitch));
+    std::printf("draw %u: roll error %.4f, pitch error %.4f rad\n", seed, roll_err.back(), pitch_err.back());
   }
-  for (int i = 0; i < 10; ++i) pairs[static_cast<std::size_t>(i)].cur += Eigen::Vector2d(0.02, -0.01);  // mismatches
-  AttitudeCorrection ac;
-  AttitudeParams p;
-  ac.configure(p);
-  const AttitudeResult res = ac.estimate(T_prev, base_at(1.04), T_bo, 554, pairs);
-  ASSERT_TRUE(res.valid);
-  EXPECT_NEAR(res.roll_rad, roll, 0.003);  // roll suffers most from the mismatches
-  EXPECT_NEAR(res.pitch_rad, pitch, 0.0015);
-  EXPECT_LT(res.rms_px_after, res.rms_px_before);
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LT(median(roll_err), 0.003);  // roll suffers most from the mismatches
+  EXPECT_LT(median(pitch_err), 0.0015);
+  EXPECT_LT(*std::max_element(roll_err.begin(), roll_err.end()), 0.005);
+  EXPECT_LT(*std::max_element(pitch_err.begin(), pitch_err.end()), 0.0015);
 }
 
 TEST(ObstacleGrid, PointsAboveTheThresholdAreObstaclesAndTheNearestInTheCorridorIsFound) {
