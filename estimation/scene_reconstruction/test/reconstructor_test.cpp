@@ -30,12 +30,21 @@ double ramp(int i) { return std::min(1.0, i / 10.0); }
 double roll_at(int i) { return ramp(i) * 0.012 * std::sin(0.9 * i); }
 double pitch_at(int i) { return ramp(i) * 0.015 * std::sin(1.7 * i + 0.5); }
 
-DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames = 60) {
-  const render::CameraIntrinsics k = test::corridor_intrinsics();
+// The corridor drive both tests render: the camera, the renderer and the scene.
+struct CorridorDrive {
+  render::CameraIntrinsics k = test::corridor_intrinsics();
   render::Renderer r;
-  r.configure(k);
-  const render::Scene s = test::corridor_scene();
-  const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  render::Scene s = test::corridor_scene();
+  Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  CorridorDrive() { r.configure(k); }
+};
+
+DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames = 60) {
+  CorridorDrive d;
+  const render::CameraIntrinsics& k = d.k;
+  render::Renderer& r = d.r;
+  const render::Scene& s = d.s;
+  const Eigen::Isometry3d& T_bo = d.T_bo;
   ReconstructionParams p;
   p.init = init;
   p.correct_attitude = correct_attitude;
@@ -103,11 +112,11 @@ TEST(SceneReconstructor, StepAllocatesNothingAfterWarmUp) {
 
 // The parallax at the moment each feature is handed to the map (degrees), on the same drive.
 std::vector<double> parallax_when_mapped(double min_parallax_deg, int frames = 40) {
-  const render::CameraIntrinsics k = test::corridor_intrinsics();
-  render::Renderer r;
-  r.configure(k);
-  const render::Scene s = test::corridor_scene();
-  const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  CorridorDrive d;
+  const render::CameraIntrinsics& k = d.k;
+  render::Renderer& r = d.r;
+  const render::Scene& s = d.s;
+  const Eigen::Isometry3d& T_bo = d.T_bo;
   ReconstructionParams p;
   p.map_min_parallax_deg = min_parallax_deg;
   SceneReconstructor rec;
