@@ -41,15 +41,11 @@ struct CorridorDrive {
 
 DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames = 60) {
   CorridorDrive d;
-  const render::CameraIntrinsics& k = d.k;
-  render::Renderer& r = d.r;
-  const render::Scene& s = d.s;
-  const Eigen::Isometry3d& T_bo = d.T_bo;
   ReconstructionParams p;
   p.init = init;
   p.correct_attitude = correct_attitude;
   SceneReconstructor rec;
-  rec.configure(p, k, T_bo);
+  rec.configure(p, d.k, d.T_bo);
   DriveRun run;
   run.err_sum.assign(21, 0);
   run.err_n.assign(21, 0);
@@ -57,10 +53,10 @@ DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames =
   std::vector<std::uint8_t> img;
   for (int i = 0; i < frames; ++i) {
     const Eigen::Isometry3d T_wb = base_at(0.04 * i * ramp(i), 0.002 * i, 0.001 * i);
-    const Eigen::Isometry3d T_true = camera_pose(T_wb, vibrate ? roll_at(i) : 0, vibrate ? pitch_at(i) : 0, T_bo);
-    test::render_grey(r, s, T_true, img, static_cast<std::uint64_t>(i + 1));
-    const std::vector<float> depth = r.depth_z_m();
-    FrameInput in{i * 66'666'667LL, img.data(), k.width, T_wb};
+    const Eigen::Isometry3d T_true = camera_pose(T_wb, vibrate ? roll_at(i) : 0, vibrate ? pitch_at(i) : 0, d.T_bo);
+    test::render_grey(d.r, d.s, T_true, img, static_cast<std::uint64_t>(i + 1));
+    const std::vector<float> depth = d.r.depth_z_m();
+    FrameInput in{i * 66'666'667LL, img.data(), d.k.width, T_wb};
     const std::uint64_t before = runtime::thread_allocations();
     const FrameResult fr = rec.step(in);
     if (i >= 20) run.allocations_after_warmup += runtime::thread_allocations() - before;
@@ -69,7 +65,7 @@ DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames =
       if (f.state == FeatureState::Free) continue;
       if (f.born_this_frame) {
         const int u = static_cast<int>(f.born_px.x()), v = static_cast<int>(f.born_px.y());
-        const double z = depth[static_cast<std::size_t>(v * k.width + u)];
+        const double z = depth[static_cast<std::size_t>(v * d.k.width + u)];
         if (std::isfinite(z) && z < 5.0) truth[f.id] = T_true * (rec.rig().ray(f.born_px.cast<double>()) * z);
       }
       auto it = truth.find(f.id);
@@ -113,20 +109,16 @@ TEST(SceneReconstructor, StepAllocatesNothingAfterWarmUp) {
 // The parallax at the moment each feature is handed to the map (degrees), on the same drive.
 std::vector<double> parallax_when_mapped(double min_parallax_deg, int frames = 40) {
   CorridorDrive d;
-  const render::CameraIntrinsics& k = d.k;
-  render::Renderer& r = d.r;
-  const render::Scene& s = d.s;
-  const Eigen::Isometry3d& T_bo = d.T_bo;
   ReconstructionParams p;
   p.map_min_parallax_deg = min_parallax_deg;
   SceneReconstructor rec;
-  rec.configure(p, k, T_bo);
+  rec.configure(p, d.k, d.T_bo);
   std::vector<double> out;
   std::vector<std::uint8_t> img;
   for (int i = 0; i < frames; ++i) {
     const Eigen::Isometry3d T_wb = base_at(0.04 * i * ramp(i), 0.002 * i, 0.001 * i);
-    test::render_grey(r, s, camera_pose(T_wb, roll_at(i), pitch_at(i), T_bo), img, static_cast<std::uint64_t>(i + 1));
-    const FrameResult fr = rec.step({i * 66'666'667LL, img.data(), k.width, T_wb});
+    test::render_grey(d.r, d.s, camera_pose(T_wb, roll_at(i), pitch_at(i), d.T_bo), img, static_cast<std::uint64_t>(i + 1));
+    const FrameResult fr = rec.step({i * 66'666'667LL, img.data(), d.k.width, T_wb});
     for (std::int32_t idx : rec.newly_converged()) {
       const SceneFeature& f = rec.features()[static_cast<std::size_t>(idx)];
       const Eigen::Vector3d a = f.born_cam_m - f.ekf.position(), b = fr.T_world_cam.translation() - f.ekf.position();
