@@ -70,6 +70,18 @@ void obstacle_stop_section(JsonWriter& j, const RobotSystem& sys, const ControlS
   const sim::CollisionStats* st = sys.physics_runner() ? &sys.sensors().collisions().stats() : nullptr;
   if (st && st->checks > 0 && st->min_clearance_m < 1e8) j.value("true_min_clearance_m", round_to(st->min_clearance_m, 3));
   else j.null("true_min_clearance_m");
+  // The gap ahead where the robot came to rest: the stopping distance to what it stopped for.
+  if (st) {
+    j.value("halts", st->halts);
+    if (st->min_gap_ahead_at_halt_m < 1e8) j.value("true_gap_ahead_at_halt_min_m", round_to(st->min_gap_ahead_at_halt_m, 3));
+    else j.null("true_gap_ahead_at_halt_min_m");
+    if (st->last_gap_ahead_at_halt_m >= 0) j.value("true_gap_ahead_at_last_halt_m", round_to(st->last_gap_ahead_at_halt_m, 3));
+    else j.null("true_gap_ahead_at_last_halt_m");
+    if (st->halts > 0) j.value("last_halt_facing", st->last_halt_facing);
+    else j.null("last_halt_facing");
+  } else {
+    for (const char* k : {"halts", "true_gap_ahead_at_halt_min_m", "true_gap_ahead_at_last_halt_m", "last_halt_facing"}) j.null(k);
+  }
   j.end_object();
 }
 

@@ -68,6 +68,20 @@ double CollisionMonitor::clearance(double x, double y, double t_s, int& kind, st
   return best - p_.footprint_radius_m;
 }
 
+double CollisionMonitor::free_run_ahead(double x, double y, double yaw, double t_s, double max_m, int& kind, std::size_t& index) const {
+  // Sphere tracing: the clearance is the distance the footprint can move in any direction, so it
+  // is a safe step along the heading too.
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  double run = 0;
+  for (int i = 0; i < 1000 && run < max_m; ++i) {
+    const double d = clearance(x + run * c, y + run * s, t_s, kind, index);
+    if (d < 0.002) return run;
+    run += d;
+  }
+  kind = kNone;
+  return max_m;
+}
+
 void CollisionMonitor::sim_step(hal::timestamp_ns now, const GroundTruth& truth) noexcept {
   if (now < next_ns_) return;
   next_ns_ = now + period_ns_;
@@ -88,6 +102,18 @@ void CollisionMonitor::sim_step(hal::timestamp_ns now, const GroundTruth& truth)
   }
   touching_ = touching;
   last_ns_ = now;
+  const double speed = std::abs(truth.linear_mps);
+  if (speed > p_.moving_mps) moving_ = true;
+  if (moving_ && speed < p_.halted_mps) {
+    moving_ = false;
+    ++stats_.halts;
+    const double gap = free_run_ahead(truth.pose.x_m, truth.pose.y_m, truth.pose.yaw_rad, t, p_.gap_reach_m, kind, index);
+    const bool reached = gap < p_.gap_reach_m;
+    stats_.last_gap_ahead_at_halt_m = reached ? gap : -1;
+    if (reached) stats_.min_gap_ahead_at_halt_m = std::min(stats_.min_gap_ahead_at_halt_m, gap);
+    std::snprintf(stats_.last_halt_facing, sizeof stats_.last_halt_facing, "%s %zu", kind_name(kind), index);
+    if (!reached) std::snprintf(stats_.last_halt_facing, sizeof stats_.last_halt_facing, "nothing");
+  }
 }
 
 }  // namespace robot::sim

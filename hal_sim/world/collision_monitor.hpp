@@ -17,6 +17,9 @@ struct CollisionParams {
   double person_radius_m = 0.22;  // torso and arms seen from above
   double robot_height_m = 0.6;    // boxes whose bottom is above this pass over the robot
   double check_rate_hz = 100;
+  double moving_mps = 0.05;   // a robot faster than this is driving ...
+  double halted_mps = 0.005;  // ... and has halted once slower than this
+  double gap_reach_m = 10;    // a halt's gap ahead is sought this far
 };
 
 struct CollisionStats {
@@ -26,6 +29,13 @@ struct CollisionStats {
   double first_contact_s = -1;    // scenario time of the first contact, -1: none
   char first_contact_with[32] = "";  // "wall 2", "box 0", "mover 1", "person 0"
   std::uint64_t checks = 0;
+  // Where the robot came to rest after driving: the free run ahead of the footprint along its
+  // heading (how far it could still have driven before touching something), so a stop is judged by
+  // the gap to what it stopped for, not by a wall or box it passed at the side.
+  std::uint64_t halts = 0;
+  double min_gap_ahead_at_halt_m = 1e9;  // the smallest over the halts (nothing within reach: not counted)
+  double last_gap_ahead_at_halt_m = -1;  // the last halt's, -1: nothing within reach or no halt
+  char last_halt_facing[32] = "";        // what the last halt's gap ends at ("box 9")
 };
 
 // Signed distance from a point to the outline of a rectangle (centre, half sizes, yaw) seen from above.
@@ -38,6 +48,9 @@ class CollisionMonitor final : public SimSensor {
   void sim_step(hal::timestamp_ns now, const GroundTruth& truth) noexcept override;
   // The nearest thing's clearance from a footprint centred at (x, y) at scenario time t, and what it is.
   double clearance(double x_m, double y_m, double t_s, int& kind, std::size_t& index) const;
+  // How far the footprint can move from (x, y) along yaw before it touches something (at most
+  // max_m; max_m itself: nothing within reach), and what it touches.
+  double free_run_ahead(double x_m, double y_m, double yaw_rad, double t_s, double max_m, int& kind, std::size_t& index) const;
   const CollisionStats& stats() const { return stats_; }
   const CollisionParams& params() const { return p_; }
 
@@ -48,6 +61,7 @@ class CollisionMonitor final : public SimSensor {
   hal::duration_ns period_ns_;
   hal::timestamp_ns next_ns_ = 0, last_ns_ = -1;
   bool touching_ = false;
+  bool moving_ = false;
   CollisionStats stats_;
 };
 

@@ -159,6 +159,8 @@ TEST(RobotdSim, TheRepeatRunStopsShortOfABoxLeftOnTheTaughtRoute) {
   EXPECT_EQ(stop["fed_by"].str, "scene_reconstruction");
   EXPECT_GE(stop["stops"].num, 1);
   EXPECT_GE(stop["true_min_clearance_m"].num, 0.3);
+  EXPECT_EQ(stop["last_halt_facing"].str, "box 9");  // the added box, after the route's nine buildings
+  EXPECT_GE(stop["true_gap_ahead_at_last_halt_m"].num, 0.3);
   // Waiting for the box is not an intervention: the robot stays localised in front of it.
   EXPECT_EQ(r.report["repeat"]["interventions"].num, 0);
   EXPECT_GE(r.report["repeat"]["localised_frames"].num, 0.95 * r.report["repeat"]["frames"].num);
