@@ -79,7 +79,10 @@ void read_camera(ConfigMap m, sim::CameraSpec& c, SensorRole role, SensorDrivers
 void read_boxes(ConfigMap& m, const std::set<std::string>& names, sim::WorldSpec& w) {
   for (ConfigMap& e : m.maps("boxes", 10000)) {
     sim::BoxSpec s;
-    s.size_m = xyz(e, "size_m");
+    // A box of no or negative size would be drawn inside out and never touched: refused.
+    const auto size = e.numbers("size_m", 3, {}, 0.001, kBig);
+    if (size.empty()) e.fail("size_m", "required key is missing (a list of 3 numbers)");
+    s.size_m = {size[0], size[1], size[2]};
     const auto c = e.numbers("centre_m", 2, {}, -kBig, kBig);
     if (c.empty()) e.fail("centre_m", "required key is missing ([x, y]; boxes stand on the floor)");
     s.centre_m = {c[0], c[1], 0.5 * s.size_m[2]};

@@ -57,6 +57,21 @@ YAML::Node flow_seq() {
 
 }  // namespace
 
+std::string check_map_directory_writable(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return "cannot create the map directory " + dir + ": " + ec.message();
+  if (!fs::is_directory(dir, ec)) return dir + " is not a directory";
+  const std::string probe = (fs::path(dir) / ".robotd-write-probe").string();
+  std::FILE* f = std::fopen(probe.c_str(), "wb");
+  if (!f) return "cannot write into the map directory " + dir + ": " + std::strerror(errno);
+  const bool ok = std::fputc('x', f) != EOF;
+  const bool closed = std::fclose(f) == 0;
+  std::remove(probe.c_str());
+  if (!ok || !closed) return "cannot write into the map directory " + dir + ": " + std::strerror(errno);
+  return {};
+}
+
 std::string write_map_directory(const std::string& dir, KeyImageMap& map) {
   std::error_code ec;
   fs::create_directories(dir, ec);

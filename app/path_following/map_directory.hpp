@@ -15,6 +15,10 @@ namespace robot::app {
 
 // Empty string, or what went wrong (naming the file). Creates the directory.
 std::string write_map_directory(const std::string& dir, path_following::KeyImageMap& map);
+// Empty string, or why a map cannot be written into dir (creates it, writes and removes a probe
+// file): checked before a teach run drives, so an unwritable directory is refused at the start,
+// not found when the taught route is already lost.
+std::string check_map_directory_writable(const std::string& dir);
 std::string read_map_directory(const std::string& dir, path_following::KeyImageMap& map);
 // Bytes of the map's files on disk.
 std::uint64_t map_directory_bytes(const std::string& dir);

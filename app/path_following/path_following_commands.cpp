@@ -103,6 +103,7 @@ std::string run_teach(const std::string& images, const std::string& calib, doubl
   FrameSource src;
   std::string err;
   if (!(err = src.open(images, topic)).empty()) return err;
+  if (!(err = check_map_directory_writable(map_dir)).empty()) return err;
   path_following::PinholeCamera cam;
   if (!calib.empty()) {
     if (!(err = read_kitti_camera(calib, src.width(), src.height(), cam)).empty()) return err;

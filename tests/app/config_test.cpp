@@ -134,7 +134,10 @@ TEST(RobotConfig, AScenarioThatExtendsAnotherAddsBoxesToItsWorld) {
   const std::string box = "world_additions:\n  boxes:\n    - {centre_m: [1, 0], size_m: [0.5, 0.5, 0.5], texture: ";
   const std::pair<std::string, std::string> bad[] = {
       {"name: a\nmission:\n  waypoints_m: [[1, 0]]\n" + box + "cart}\n", "only a scenario that extends another"},
-      {"name: b\nextends: teach_repeat_repeat\n" + box + "nope}\n", "world_additions.boxes[0].texture: texture 'nope' is not defined"}};
+      {"name: b\nextends: teach_repeat_repeat\n" + box + "nope}\n", "world_additions.boxes[0].texture: texture 'nope' is not defined"},
+      // A box of no or negative size would never be touched.
+      {"name: c\nextends: teach_repeat_repeat\nworld_additions:\n  boxes:\n    - {centre_m: [1, 0], size_m: [-0.5, 0.5, 0.5], texture: cart}\n",
+       "world_additions.boxes[0].size_m[0]: -0.5 is out of range"}};
   for (const auto& [text, why] : bad) {
     robot::test::write_file(dir + "/teach_repeat_repeat.yaml", robot::test::read_file(std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/teach_repeat_repeat.yaml"));
     robot::test::write_file(dir + "/teach_repeat.yaml", robot::test::read_file(std::string(ROBOT_SOURCE_DIR) + "/hal_sim/scenarios/teach_repeat.yaml"));

@@ -165,3 +165,13 @@ TEST(RobotdSim, TheRepeatRunStopsShortOfABoxLeftOnTheTaughtRoute) {
   EXPECT_EQ(r.report["repeat"]["interventions"].num, 0);
   EXPECT_GE(r.report["repeat"]["localised_frames"].num, 0.95 * r.report["repeat"]["frames"].num);
 }
+
+// A teach run whose map cannot be written is refused before it drives, not found out at the end
+// with the taught route lost (it drove the whole route and exited 0).
+TEST(RobotdSim, ATeachDirectoryThatCannotBeWrittenIsRefusedBeforeTheRobotDrives) {
+  const std::string dir = robot::test::make_temp_dir("teach_unwritable");
+  robot::test::write_file(dir + "/a_file", "x");
+  const auto r = run_args({ROBOTD_BIN, "--sim", "teach_repeat", "--duration", "5", "--seed", "5", "--teach", dir + "/a_file", "--quiet"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--teach: cannot create the map directory"), std::string::npos) << r.err;
+}

@@ -51,6 +51,7 @@ TeachRepeatPipeline::TeachRepeatPipeline(const PipelineContext& ctx) {
   frame_bytes_ = static_cast<std::size_t>(fwd.calibration.intrinsics.width) * static_cast<std::size_t>(fwd.calibration.intrinsics.height);
   const path_following::PinholeCamera cam = pinhole(fwd.calibration.intrinsics);
   if (teach_) {
+    if (const std::string err = check_map_directory_writable(dir_); !err.empty()) throw ConfigError(dir_, 0, 0, flag, err);
     teach_loop_ = std::make_unique<TeachLoop>(*fwd.device, cam, status_);
     runner_ = std::make_unique<runtime::LoopRunner>(*teach_loop_, pipeline_loop_config(ctx.cfg, "teach_repeat", 2.0 * fwd.rate_hz, false));
     if (ctx.sim_world && !ctx.cfg.waypoints.empty()) {
