@@ -332,6 +332,14 @@ int main(int argc, char** argv) {
     if (positional.empty()) { std::fprintf(stderr, "robot: check-config needs a FILE\n"); return 2; }
     return check_config(positional, json);
   }
+  // The subcommands that need OpenCV reach here only when this build was made without it.
+  for (const char* needs_opencv : {"reconstruct", "calibrate", "homography", "stereo", "detect-motion", "teach", "repeat", "map-info"}) {
+    if (sub == needs_opencv) {
+      std::fprintf(stderr, "robot %s: not in this build: it needs OpenCV, which this build was made without (the cross build leaves it "
+                   "out: README, \"Cross builds\"); run it on a machine with the native build\n", sub.c_str());
+      return 2;
+    }
+  }
   std::fprintf(stderr, "robot: %s\n%s", sub.empty() ? "missing subcommand" : ("unknown subcommand '" + sub + "'").c_str(), kUsage);
   return 2;
 }
