@@ -111,8 +111,8 @@ void CollisionMonitor::sim_step(hal::timestamp_ns now, const GroundTruth& truth)
     const bool reached = gap < p_.gap_reach_m;
     stats_.last_gap_ahead_at_halt_m = reached ? gap : -1;
     if (reached) stats_.min_gap_ahead_at_halt_m = std::min(stats_.min_gap_ahead_at_halt_m, gap);
-    std::snprintf(stats_.last_halt_facing, sizeof stats_.last_halt_facing, "%s %zu", kind_name(kind), index);
-    if (!reached) std::snprintf(stats_.last_halt_facing, sizeof stats_.last_halt_facing, "nothing");
+    if (reached) std::snprintf(stats_.last_halt_facing, sizeof stats_.last_halt_facing, "%s %zu", kind_name(kind), index);
+    else std::snprintf(stats_.last_halt_facing, sizeof stats_.last_halt_facing, "nothing");
   }
 }
 
