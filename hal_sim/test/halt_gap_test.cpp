@@ -27,8 +27,10 @@ sim::WorldSpec two_boxes() {
   ahead.centre_m = {5.0, 0.0, 0.3};
   ahead.size_m = {0.5, 0.6, 0.6};
   ahead.texture = "t";
-  sim::BoxSpec beside = ahead;  // passed at 0.2 m: the smallest clearance of the run, not a stop
-  beside.centre_m = {2.0, 0.8, 0.3};
+  // Beside the halt, 0.2 m from the footprint: nearer than the box ahead, so a plain clearance at
+  // the halt would name it (0.2 m) instead of the 0.45 m left to the box the robot stopped for.
+  sim::BoxSpec beside = ahead;
+  beside.centre_m = {4.0, 0.8, 0.3};
   w.boxes = {ahead, beside};
   return w;
 }
@@ -53,7 +55,7 @@ TEST(HaltGap, AHaltIsMeasuredAgainstWhatLiesAheadNotWhatWasPassed) {
   EXPECT_NEAR(st.last_gap_ahead_at_halt_m, 0.45, 0.005);
   EXPECT_NEAR(st.min_gap_ahead_at_halt_m, 0.45, 0.005);
   EXPECT_STREQ(st.last_halt_facing, "box 0");
-  EXPECT_LT(st.min_clearance_m, 0.25);  // the box beside was nearer on the way
+  EXPECT_NEAR(st.min_clearance_m, 0.2, 0.005);  // the box beside is nearer
   EXPECT_EQ(st.contacts, 0u);
 }
 
