@@ -11,13 +11,12 @@ robot_library(robotd_core
   SOURCES robotd/control_loop.cpp robotd/base_io_loop.cpp robotd/housekeeping_loop.cpp robotd/robot_system.cpp
           robotd/run_report.cpp robotd/trajectory_plot.cpp robotd/sd_notify.cpp robotd/data_paths.cpp
           robotd/stop_signals.cpp robotd/sim_sensor_suite.cpp robotd/sim_config.cpp robotd/recorder_loop.cpp
-          robotd/robot_devices.cpp robotd/device_set.cpp robotd/replay_provider.cpp robotd/pipelines/registry.cpp
+          robotd/robot_devices.cpp robotd/device_set.cpp robotd/replay_provider.cpp robotd/truth_driver.cpp robotd/pipelines/registry.cpp
           robotd/pipelines/tof_odometry/tof_pipeline_loop.cpp robotd/pipelines/tof_odometry/odometry_fusion_loop.cpp
           robotd/pipelines/tof_odometry/tof_odometry_pipeline.cpp
           robotd/pipelines/scene_reconstruction/scene_reconstruction_loop.cpp
           robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.cpp
           robotd/pipelines/teach_repeat/teach_repeat_loop.cpp robotd/pipelines/teach_repeat/teach_repeat_pipeline.cpp
-          robotd/pipelines/teach_repeat/teach_driver.cpp
           robotd/pipelines/person_following/person_following_loop.cpp robotd/pipelines/person_following/person_following_pipeline.cpp
           robotd/pipelines/person_following/follow_report.cpp
           robotd/pipelines/arm_tracking/arm_tracking_loop.cpp robotd/pipelines/arm_tracking/arm_tracking_pipeline.cpp

@@ -4,7 +4,7 @@ robot_set_warnings(robot_test_support)
 
 robot_test(app_test
   SOURCES app/config_test.cpp app/json_writer_test.cpp app/canvas_test.cpp app/sd_notify_test.cpp app/watchdog_test.cpp
-          app/estop_edge_test.cpp app/steering_test.cpp app/obstacle_stop_test.cpp app/device_readers_test.cpp app/crc32_test.cpp app/hardware_wiring_test.cpp app/imu_config_test.cpp app/loop_placement_test.cpp app/replay_channels_test.cpp app/device_discovery_test.cpp app/operator_reset_test.cpp app/status_writer_test.cpp app/teleop_input_test.cpp app/replay_inputs_test.cpp app/replay_truth_test.cpp app/replay_time_origin_test.cpp app/odometry_fusion_wait_test.cpp
+          app/estop_edge_test.cpp app/steering_test.cpp app/obstacle_stop_test.cpp app/device_readers_test.cpp app/crc32_test.cpp app/hardware_wiring_test.cpp app/imu_config_test.cpp app/loop_placement_test.cpp app/replay_channels_test.cpp app/device_discovery_test.cpp app/operator_reset_test.cpp app/status_writer_test.cpp app/teleop_input_test.cpp app/replay_inputs_test.cpp app/replay_truth_test.cpp app/replay_time_origin_test.cpp app/odometry_fusion_wait_test.cpp app/truth_driver_test.cpp
   DEPS robot::robotd_core robot::device_discovery robot_test_support)
 target_compile_definitions(app_test PRIVATE ROBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ROBOTD_BIN="$<TARGET_FILE:robotd>" ROBOT_BIN="$<TARGET_FILE:robot>")

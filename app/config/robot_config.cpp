@@ -173,6 +173,10 @@ void check_consistency(ConfigMap& root, const RobotConfig& cfg, bool scenario) {
 void read_mission(ConfigMap m, RobotConfig& cfg, bool required) {
   cfg.mission.pass_tolerance_m = m.number("pass_tolerance_m", cfg.mission.pass_tolerance_m, 0.01, 10);
   cfg.mission.goal_tolerance_m = m.number("goal_tolerance_m", cfg.mission.goal_tolerance_m, 0.005, 5);
+  const bool on_truth = cfg.mission_driven_on == MissionDrive::GroundTruth;
+  const std::string drive = m.string("driven_on", on_truth ? "ground_truth" : "odometry", {"odometry", "ground_truth"});
+  if (m.has("driven_on")) cfg.mission_driven_on_file = m.file();
+  cfg.mission_driven_on = drive == "ground_truth" ? MissionDrive::GroundTruth : MissionDrive::Odometry;
   const auto pts = m.points("waypoints_m", required, -kBig, kBig, 1000);
   if (!pts.empty()) {
     cfg.waypoints.clear();

@@ -50,6 +50,11 @@ struct SimSettings {
   std::vector<sim::ResetEvent> reset_events;  // the operator's reset button
 };
 
+// mission.driven_on: what the waypoint mission steers on. Odometry is the robot's own estimate (the
+// autonomous case); ground_truth, in simulation only, is the simulator's true pose, for a scenario
+// whose drive stands for an operator's (a recorded dataset; app/robotd/truth_driver.hpp).
+enum class MissionDrive { Odometry, GroundTruth };
+
 struct RobotConfig {
   std::string source_file;
   std::string robot_name = "robot";
@@ -62,6 +67,8 @@ struct RobotConfig {
   double steering_timeout_s = 0.5;  // steering.timeout_s: a pipeline's command older than this stops the robot
   NetworkConfig network;            // network: the live Foxglove view and the ROS 2 link (both off by default)
   control::MissionParams mission;
+  MissionDrive mission_driven_on = MissionDrive::Odometry;
+  std::string mission_driven_on_file;  // the file that set mission.driven_on (its errors name it)
   std::vector<control::Waypoint> waypoints;
   control::WheelOdometryParams odometry;
   LoopSettings control_loop{100, 80, -1};

@@ -177,6 +177,9 @@ int sim(const std::string& scenario, double seconds, long long seed, const std::
   } catch (const robot::sim::WorldError& e) {
     std::fprintf(stderr, "robot: scenario '%s': %s\n", scenario.c_str(), e.what());
     return 2;
+  } catch (const robot::app::ConfigError& e) {  // what the robot's wiring refuses (e.g. two pipelines steering)
+    std::fprintf(stderr, "robot: %s\n", e.what());
+    return 2;
   }
 }
 

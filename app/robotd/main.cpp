@@ -172,6 +172,7 @@ int run_replay(const Args& args, const std::atomic<bool>& stop) {
   }
   if (same_robot) cfg.sim.seed = info.seed;
   cfg.waypoints.clear();
+  cfg.mission_driven_on = robot::app::MissionDrive::Odometry;  // nor driven on its truth (mission.driven_on)
   // Teach again from a recorded teach drive, or repeat a map against a recorded repeat drive.
   cfg.teach_map_dir = args.teach_dir;
   cfg.repeat_map_dir = args.repeat_dir;

@@ -107,6 +107,9 @@ RobotSystem::RobotSystem(const RobotConfig& cfg, const RunOptions& opt)
     housekeeping_->watch(*imu_runner_);
   }
   build_pipelines(has_truth && simulated);
+  // After the pipelines: one that steers (teach, repeat, following) must not lose the steering
+  // to the mission without a word.
+  if (cfg_.mission_driven_on == MissionDrive::GroundTruth) build_truth_driver(has_truth && simulated);
   if (cfg_.network.teleop()) {
     teleop_ = std::make_unique<TeleopInput>();
     const std::string owner = teleop_->claim(steering_, driver_clock, hal::from_seconds(cfg_.steering_timeout_s));
@@ -146,6 +149,25 @@ void RobotSystem::build_pipelines(bool simulated_truth) {
     for (runtime::LoopRunner* r : pipelines_.back()->watched()) housekeeping_->watch(*r);
   }
   if (obstacles_.claimed() && cfg_.obstacle_stop) control_->enable_obstacle_stop();
+}
+
+void RobotSystem::build_truth_driver(bool simulated_truth) {
+  const std::string& file = cfg_.mission_driven_on_file.empty() ? cfg_.source_file : cfg_.mission_driven_on_file;
+  const char* key = "mission.driven_on";
+  if (!simulated_truth)
+    throw ConfigError(file, 0, 0, key,
+                      "ground_truth steers the mission on the simulator's true pose, and this run has none (a robot, a replay or "
+                      "drives in another process): only a simulated run may use it; use odometry");
+  hal::Mailbox<SteeringCommand>* steering = steering_.claim("mission_on_ground_truth");
+  if (!steering)
+    throw ConfigError(file, 0, 0, key,
+                      "ground_truth drives the waypoint mission, but the " + steering_.owner() +
+                          " pipeline already steers the robot: switch one of them off");
+  const double rate_hz = cfg_.control_loop.rate_hz;
+  truth_driver_ = std::make_unique<TruthDriver>(world_->add_truth_subscriber(), *steering, cfg_.waypoints, cfg_.mission, cfg_.gains,
+                                                cfg_.limits, rate_hz);
+  truth_driver_runner_ = std::make_unique<runtime::LoopRunner>(*truth_driver_, pipeline_loop_config(cfg_, "truth_driver", rate_hz, false));
+  housekeeping_->watch(*truth_driver_runner_);
 }
 
 std::string RobotSystem::start_devices() {
@@ -235,6 +257,7 @@ std::vector<runtime::LoopRunner*> RobotSystem::all_runners() {
   for (const auto& p : pipelines_)
     if (p)
       for (runtime::LoopRunner* l : p->runners()) r.push_back(l);
+  if (truth_driver_runner_) r.push_back(truth_driver_runner_.get());
   r.push_back(control_runner_.get());
   if (recorder_runner_) r.push_back(recorder_runner_.get());
   r.push_back(housekeeping_runner_.get());

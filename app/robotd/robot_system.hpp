@@ -24,6 +24,7 @@
 #include "app/robotd/sim_sensor_suite.hpp"
 #include "app/runtime/lockstep_executor.hpp"
 #include "app/robotd/trajectory_log.hpp"
+#include "app/robotd/truth_driver.hpp"
 #include "app/runtime/loop_runner.hpp"
 #include "drivers/hal/clock.hpp"
 #include "hal_sim/sim_world.hpp"
@@ -154,8 +155,12 @@ class RobotSystem {
   std::unique_ptr<runtime::LoopRunner> imu_runner_;
   std::unique_ptr<runtime::LoopRunner> hil_runner_;
   void build_pipelines(bool simulated_truth);
+  void build_truth_driver(bool simulated_truth);
   std::unique_ptr<ImuQueue> imu_record_q_;
   std::vector<std::unique_ptr<Pipeline>> pipelines_;
+  // mission.driven_on: ground_truth: the simulated operator that steers the waypoints (or null).
+  std::unique_ptr<TruthDriver> truth_driver_;
+  std::unique_ptr<runtime::LoopRunner> truth_driver_runner_;
   std::unique_ptr<runtime::LoopRunner> physics_runner_;
   std::unique_ptr<runtime::LoopRunner> base_io_runner_;
   std::unique_ptr<runtime::LoopRunner> control_runner_;

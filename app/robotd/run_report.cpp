@@ -236,6 +236,9 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, c
   loop_section(j, "housekeeping_loop", sys.housekeeping_runner(), sys.options().mode);
   if (sys.imu_runner()) loop_section(j, "imu_loop", *sys.imu_runner(), sys.options().mode); else j.null("imu_loop");
   if (sys.hil_runner()) loop_section(j, "hil_twin_loop", *sys.hil_runner(), sys.options().mode); else j.null("hil_twin_loop");
+  // mission.driven_on: ground_truth: the simulated operator's loop (its allocations are claimed zero too).
+  if (const runtime::LoopRunner* r = sys.find_loop("truth_driver")) loop_section(j, "truth_driver_loop", *r, sys.options().mode);
+  else j.null("truth_driver_loop");
   pipeline_sections(j, sys, hk, report_dir);
   j.value("hil", cfg.drivers.hil);
   device_section(j, "base", &sys.devices().base_device());

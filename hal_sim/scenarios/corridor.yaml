@@ -8,6 +8,11 @@ mission:
   pass_tolerance_m: 0.4
   goal_tolerance_m: 0.1
   waypoints_m: [[10.0, 0.0], [20.0, 0.0], [30.0, 0.0]]
+  # The recording is a dataset for the scene reconstruction, not a test of the drive: the route is
+  # steered on the simulator's true pose, standing for an operator with a joystick. On odometry the
+  # systematic wheel errors curve the path off the axis (up to 30 degrees by 40 s), to a wall 10-18 m
+  # on (seeds 1, 4, 5, 6), and the recording sees little of the corridor.
+  driven_on: ground_truth
 sim:
   start_pose: [0.0, 0.0, 0.0]
 sensors:

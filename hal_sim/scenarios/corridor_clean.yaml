@@ -8,6 +8,11 @@ mission:
   pass_tolerance_m: 0.4
   goal_tolerance_m: 0.1
   waypoints_m: [[10.0, 0.0], [20.0, 0.0], [30.0, 0.0]]
+  # The recording is a dataset for the scene reconstruction, not a test of the drive: the route is
+  # steered on the simulator's true pose, standing for an operator with a joystick, as in corridor
+  # (there the wheel errors curve an odometry drive into a wall), so that the two datasets cover the
+  # same drive and differ only in the disturbances.
+  driven_on: ground_truth
 sim:
   start_pose: [0.0, 0.0, 0.0]
   systematic_errors: false

@@ -115,6 +115,21 @@ TEST(RobotdSim, DefaultPatrolRunsEverySensorWithoutAllocating) {
   EXPECT_EQ(r.report.at("control_loop.allocations_after_warmup").num, 0.0);
 }
 
+// corridor drives on the simulator's truth (mission.driven_on): the simulated operator steers, in a
+// loop of its own that allocates nothing once warm, as any real-time loop body.
+TEST(RobotdSim, CorridorIsDrivenOnGroundTruthWithoutAllocating) {
+  const SimRun r = run_sim({"corridor", "--duration", "4"});
+  ASSERT_EQ(r.proc.exit_code, 0) << r.proc.err;
+  EXPECT_EQ(r.report.at("mission.steered_by").str, "mission_on_ground_truth");
+  EXPECT_GT(r.report.at("truth_driver_loop.cycles").num, 300.0);
+  ROBOT_CHECK_ALLOCATION_COUNTING(r.report.at("allocation_counting.active").b, r.report.at("allocation_counting.counts_malloc").b);
+  EXPECT_EQ(r.report.at("truth_driver_loop.allocations_after_warmup").num, 0.0);
+  EXPECT_EQ(r.report.at("control_loop.allocations_after_warmup").num, 0.0);
+  const SimRun square = run_sim({"square", "--duration", "1"});
+  EXPECT_EQ(square.report.at("mission.steered_by").str, "waypoints");
+  EXPECT_EQ(square.report["truth_driver_loop"].type, Json::Type::Null);
+}
+
 TEST(RobotdSim, WritesAPlotNextToTheReport) {
   const std::string dir = robot::test::make_temp_dir("plot");
   const auto p = run_args({ROBOTD_BIN, "--sim", "--duration", "5", "--report", dir, "--quiet"});

@@ -55,12 +55,12 @@ TeachRepeatPipeline::TeachRepeatPipeline(const PipelineContext& ctx) {
     teach_loop_ = std::make_unique<TeachLoop>(*fwd.device, cam, status_);
     runner_ = std::make_unique<runtime::LoopRunner>(*teach_loop_, pipeline_loop_config(ctx.cfg, "teach_repeat", 2.0 * fwd.rate_hz, false));
     if (ctx.sim_world && !ctx.cfg.waypoints.empty()) {
-      // Simulation: the teacher drives the scenario's route by sight (teach_driver.hpp).
+      // Simulation: the teacher drives the scenario's route by sight (truth_driver.hpp).
       hal::Mailbox<SteeringCommand>* steering = ctx.steering.claim("teach_repeat");
       if (!steering)
         throw ConfigError(dir_, 0, 0, flag, "another pipeline (" + ctx.steering.owner() + ") already steers the robot");
       const double rate_hz = ctx.cfg.control_loop.rate_hz;
-      driver_ = std::make_unique<TeachDriver>(ctx.sim_world->add_truth_subscriber(), *steering, ctx.cfg.waypoints, ctx.cfg.mission,
+      driver_ = std::make_unique<TruthDriver>(ctx.sim_world->add_truth_subscriber(), *steering, ctx.cfg.waypoints, ctx.cfg.mission,
                                               ctx.cfg.gains, ctx.cfg.limits, rate_hz);
       driver_runner_ = std::make_unique<runtime::LoopRunner>(*driver_, pipeline_loop_config(ctx.cfg, "teach_driver", rate_hz, false));
     }

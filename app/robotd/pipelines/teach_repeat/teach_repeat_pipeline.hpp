@@ -1,7 +1,7 @@
 #pragma once
 // robotd's visual teach and repeat (robotd --teach DIR / --repeat DIR): the forward camera's
 // frame-driven loop (teach_repeat_loop.hpp). In simulation a teacher drives the teach run
-// (teach_driver.hpp). Teach writes the map directory when the run ends
+// (app/robotd/truth_driver.hpp). Teach writes the map directory when the run ends
 // (with, in simulation, the teach run's true path for evaluating later repeats); repeat claims the
 // steering and drives the route from the map alone. Report sections `teach` and `repeat`:
 // key images, tracked points, current node, and in simulation the lateral error of the true path
@@ -11,8 +11,8 @@
 #include <string>
 
 #include "app/robotd/pipelines/pipeline.hpp"
-#include "app/robotd/pipelines/teach_repeat/teach_driver.hpp"
 #include "app/robotd/pipelines/teach_repeat/teach_repeat_loop.hpp"
+#include "app/robotd/truth_driver.hpp"
 
 namespace robot::app {
 
@@ -47,7 +47,7 @@ class TeachRepeatPipeline final : public Pipeline {
   std::unique_ptr<TeachLoop> teach_loop_;
   std::unique_ptr<RepeatLoop> repeat_loop_;
   std::unique_ptr<runtime::LoopRunner> runner_;
-  std::unique_ptr<TeachDriver> driver_;  // simulation: the teacher (teach_driver.hpp)
+  std::unique_ptr<TruthDriver> driver_;  // simulation: the teacher (truth_driver.hpp)
   std::unique_ptr<runtime::LoopRunner> driver_runner_;
   mutable bool map_written_ = false;
   const TrajectoryLog* truth_ = nullptr;  // the simulated run's truth, for the map's true path

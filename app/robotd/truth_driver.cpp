@@ -1,8 +1,8 @@
-#include "app/robotd/pipelines/teach_repeat/teach_driver.hpp"
+#include "app/robotd/truth_driver.hpp"
 
 namespace robot::app {
 
-TeachDriver::TeachDriver(hal::Mailbox<sim::GroundTruth>& truth, hal::Mailbox<SteeringCommand>& steering,
+TruthDriver::TruthDriver(hal::Mailbox<sim::GroundTruth>& truth, hal::Mailbox<SteeringCommand>& steering,
                          const std::vector<control::Waypoint>& waypoints, const control::MissionParams& mission,
                          const control::UnicycleGains& gains, const control::UnicycleLimits& limits, double rate_hz)
     : truth_(truth), steering_(steering), period_s_(1.0 / rate_hz) {
@@ -10,7 +10,7 @@ TeachDriver::TeachDriver(hal::Mailbox<sim::GroundTruth>& truth, hal::Mailbox<Ste
   controller_.configure(gains, limits);
 }
 
-void TeachDriver::step(hal::timestamp_ns now) noexcept {
+void TruthDriver::step(hal::timestamp_ns now) noexcept {
   if (truth_.read(last_)) have_truth_ = true;
   SteeringCommand cmd;
   cmd.timestamp_ns = now;
