@@ -131,6 +131,9 @@ std::string run_kitti_sequence(const std::string& dir, const std::string& poses_
   p.fast.grid_rows = 8;
   p.fast.threshold = 20;
   p.attitude.min_translation_m = 0.2;
+  // Real optics and 1.2 m between frames: the tracks are not the simulated 0.2 px (robot reconstruct
+  // measures those against ground truth; here there is none), so the filter keeps the cautious 1 px.
+  p.ekf.pixel_sigma = 1.0;
   if (!opt.multi_baseline) {
     p.init = scene::DepthInit::ConstantDepth;
     p.constant_depth_m = 10.0;

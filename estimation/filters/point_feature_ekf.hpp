@@ -12,6 +12,9 @@ struct PointEkfParams {
   double pixel_sigma = 1.0;         // measurement noise, px (corner jitter and quantisation)
   double process_sigma_m = 0.0005;  // per update: the point is static, but the odometry is not perfect
   double gate_chi2 = 16.0;          // innovation gate (2 dof); a measurement outside is refused
+  // The gate's measurement noise, when above pixel_sigma: a filter told its pixels are good to
+  // 0.2 px would otherwise refuse every sighting in a frame whose pose is off by a pixel.
+  double gate_floor_px = 0;
 };
 
 // Ideal pinhole: pixel = (fx x/z + cx, fy y/z + cy) of the point in the camera optical frame.

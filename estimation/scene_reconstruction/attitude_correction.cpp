@@ -22,12 +22,24 @@ double sampson(const Eigen::Matrix3d& E, const Eigen::Vector2d& a, const Eigen::
 }
 
 
+namespace {
+Eigen::Vector2d project(const Eigen::Isometry3d& T_cam_world, const Eigen::Vector3d& X) {
+  const Eigen::Vector3d c = T_cam_world * X;
+  return {c.x() / c.z(), c.y() / c.z()};
+}
+}  // namespace
+
 AttitudeResult AttitudeCorrection::estimate(const Eigen::Isometry3d& T_wc_prev, const Eigen::Isometry3d& T_wb,
-                                            const Eigen::Isometry3d& T_bo, double f, std::span<const CorrespondencePair> pairs) const {
+                                            const Eigen::Isometry3d& T_bo, double f, std::span<const CorrespondencePair> pairs,
+                                            std::span<const AnchorPoint> anchors) const {
   AttitudeResult res;
   res.pairs = static_cast<int>(pairs.size());
+  res.anchors = static_cast<int>(anchors.size());
   if (res.pairs < p_.min_pairs) return res;
-  if ((camera_pose(T_wb, 0, 0, T_bo).translation() - T_wc_prev.translation()).norm() < p_.min_translation_m) return res;
+  // The base's travel since the last frame (the rocking turns about base_link, so the previous
+  // camera less its mount is the previous base's origin). Not the camera centres' distance: a degree
+  // of pitch moves the camera, 1.15 m up, by 2 cm, and driving at 0.4 m/s moves it 2.7 cm a frame.
+  if ((T_wb.translation() - (T_wc_prev * T_bo.inverse()).translation()).norm() < p_.min_translation_m) return res;
   Eigen::Vector2d th(0, 0);
   const double s2 = p_.pixel_sigma * p_.pixel_sigma, ps2 = p_.prior_sigma_rad * p_.prior_sigma_rad;
   auto rms = [&](const Eigen::Vector2d& a) {
@@ -45,18 +57,34 @@ AttitudeResult AttitudeCorrection::estimate(const Eigen::Isometry3d& T_wc_prev, 
   // pairs beyond trim_px dropped: a mismatch a dozen pixels off otherwise still leans on roll.
   for (int it = 0; it < 2 * p_.iterations; ++it) {
     const bool trimming = it >= p_.iterations;
-    const Eigen::Matrix3d E0 = essential_between(T_wc_prev, camera_pose(T_wb, th.x(), th.y(), T_bo));
-    const Eigen::Matrix3d Er = essential_between(T_wc_prev, camera_pose(T_wb, th.x() + kEps, th.y(), T_bo));
-    const Eigen::Matrix3d Ep = essential_between(T_wc_prev, camera_pose(T_wb, th.x(), th.y() + kEps, T_bo));
+    const Eigen::Isometry3d T0 = camera_pose(T_wb, th.x(), th.y(), T_bo);
+    const Eigen::Isometry3d Tr = camera_pose(T_wb, th.x() + kEps, th.y(), T_bo);
+    const Eigen::Isometry3d Tp = camera_pose(T_wb, th.x(), th.y() + kEps, T_bo);
+    const Eigen::Matrix3d E0 = essential_between(T_wc_prev, T0), Er = essential_between(T_wc_prev, Tr),
+                          Ep = essential_between(T_wc_prev, Tp);
     Eigen::Matrix2d H = Eigen::Matrix2d::Identity() / ps2;
     Eigen::Vector2d g = th / ps2;
     for (const CorrespondencePair& c : pairs) {
       const double r = f * sampson(E0, c.prev, c.cur);
-      const Eigen::Vector2d J((f * sampson(Er, c.prev, c.cur) - r) / kEps, (f * sampson(Ep, c.prev, c.cur) - r) / kEps);
       if (trimming && std::abs(r) > p_.trim_px) continue;
+      const Eigen::Vector2d J((f * sampson(Er, c.prev, c.cur) - r) / kEps, (f * sampson(Ep, c.prev, c.cur) - r) / kEps);
       const double w = std::abs(r) <= p_.huber_px ? 1.0 : p_.huber_px / std::abs(r);
       H += w * J * J.transpose() / s2;
       g += w * J * r / s2;
+    }
+    const Eigen::Isometry3d C0 = T0.inverse(), Cr = Tr.inverse(), Cp = Tp.inverse();
+    for (const AnchorPoint& a : anchors) {
+      if ((C0 * a.world).z() < 0.1) continue;
+      const Eigen::Vector2d p0 = project(C0, a.world);
+      const Eigen::Vector2d r = f * (p0 - a.cur);
+      const double rn = r.norm() / a.sigma_px;
+      if (trimming && rn > p_.anchor_trim_sigmas) continue;
+      Eigen::Matrix2d J;
+      J.col(0) = f * (project(Cr, a.world) - p0) / kEps;
+      J.col(1) = f * (project(Cp, a.world) - p0) / kEps;
+      const double w = (rn <= p_.huber_px ? 1.0 : p_.huber_px / rn) / (a.sigma_px * a.sigma_px);
+      H += w * J.transpose() * J;
+      g += w * J.transpose() * r;
     }
     const Eigen::Vector2d dx = -H.ldlt().solve(g);
     th += dx;

@@ -4,7 +4,8 @@
 // T_world_base(odometry) * R(roll, pitch) * T_base_optical; the two angles of the new frame are
 // found by Gauss-Newton on the Sampson error of the frame-to-frame correspondences, the previous
 // frame's pose held fixed. The translation comes from the odometry and is used only for its
-// direction (the epipolar constraint has no scale), so only the two angles vary. A Huber weight
+// direction (the epipolar constraint has no scale), so only the two angles vary. Features whose 3D
+// estimates have converged add their reprojection (anchors, below). A Huber weight
 // keeps a few mismatches from steering it and a weak prior towards level keeps the angles bounded
 // when the geometry says little; a second pass drops the pairs the first leaves far off (slow driving, few features). Allocation-free.
 #include <span>
@@ -26,10 +27,21 @@ struct AttitudeParams {
   // estimate leaks towards level by this fraction per frame.
   double level_leak = 0.05;
   int iterations = 6;
+  // Anchors: residuals beyond this many of their sigmas are dropped in the second pass.
+  double anchor_trim_sigmas = 3.0;
 };
 
 struct CorrespondencePair {
   Eigen::Vector2d prev, cur;  // ideal normalised coordinates (x/z, y/z)
+};
+
+// A feature whose 3D estimate has converged, with its match in the new frame. For forward motion
+// the epipolar constraint leaves one combination of roll and pitch nearly free (it moves the image
+// along the epipolar lines): the reprojection of points known in 3D pins it.
+struct AnchorPoint {
+  Eigen::Vector3d world;   // the feature's estimate
+  Eigen::Vector2d cur;     // its match, ideal normalised coordinates
+  double sigma_px = 1.0;   // of the reprojection residual
 };
 
 struct AttitudeResult {
@@ -37,6 +49,7 @@ struct AttitudeResult {
   double roll_rad = 0, pitch_rad = 0;
   double rms_px_before = 0, rms_px_after = 0;
   int pairs = 0;
+  int anchors = 0;
 };
 
 // The camera pose for a base pose and body roll/pitch.
@@ -46,7 +59,8 @@ class AttitudeCorrection {
  public:
   void configure(const AttitudeParams& p) { p_ = p; }
   AttitudeResult estimate(const Eigen::Isometry3d& T_world_cam_prev, const Eigen::Isometry3d& T_world_base,
-                          const Eigen::Isometry3d& T_base_optical, double focal_px, std::span<const CorrespondencePair> pairs) const;
+                          const Eigen::Isometry3d& T_base_optical, double focal_px, std::span<const CorrespondencePair> pairs,
+                          std::span<const AnchorPoint> anchors = {}) const;
 
  private:
   AttitudeParams p_;

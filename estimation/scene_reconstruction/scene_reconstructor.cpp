@@ -36,6 +36,7 @@ void SceneReconstructor::configure(const ReconstructionParams& p, const render::
   refined_.reserve(static_cast<std::size_t>(p.pool_capacity));
   query_feature_.reserve(static_cast<std::size_t>(p.pool_capacity));
   pairs_.reserve(static_cast<std::size_t>(p.pool_capacity));
+  anchors_.reserve(static_cast<std::size_t>(p.pool_capacity));
   corner_used_.reserve(static_cast<std::size_t>(max_c));
   cell_count_.assign(static_cast<std::size_t>(p.fast.grid_cols * p.fast.grid_rows), 0);
   converged_.reserve(static_cast<std::size_t>(p.pool_capacity));
@@ -72,74 +73,11 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
     candidates_.push_back({px, rig_.ideal_from_pixel(px.cast<double>()).cast<float>()});
   }
 
-  // Queries: every feature whose estimate projects into the new view.
-  const filters::PinholeK& K = rig_.ideal;
-  const Eigen::Matrix3d E = essential_between(T_prev, T_pred);
-  queries_.clear();
-  query_feature_.clear();
   std::span<SceneFeature> feats = pool_.all();
-  const Eigen::Isometry3d T_pred_inv = T_pred.inverse();
-  for (std::size_t i = 0; i < feats.size(); ++i) {
-    SceneFeature& f = feats[i];
-    f.updated_this_frame = f.born_this_frame = false;
-    if (f.state == FeatureState::Free) continue;
-    Eigen::Vector2d pred;
-    if (!rig_.project_into(f.ekf.position(), T_pred_inv, pred) || pred.x() < 0 || pred.y() < 0 || pred.x() > rig_.width() - 1 ||
-        pred.y() > rig_.height() - 1)
-      continue;
-    MatchQuery q;
-    q.predicted_px = pred.cast<float>();
-    q.patch = &f.patch;
-    q.epipolar_line.setZero();
-    if (f.state == FeatureState::Active && have_prev && f.last_seen_frame + 1 == frame_) {
-      q.last_px = f.px;
-      const Eigen::Vector2d x1 = normalised(rig_, f.px);
-      const Eigen::Vector3d l = E * Eigen::Vector3d(x1.x(), x1.y(), 1);
-      // The line in ideal pixels: a (u - cx) / fx + b (v - cy) / fy + c = 0.
-      Eigen::Vector3d lp(l.x() / K.fx, l.y() / K.fy, l.z() - l.x() * K.cx / K.fx - l.y() * K.cy / K.fy);
-      const double n = std::hypot(lp.x(), lp.y());
-      if (n > 1e-12 && (T_pred.translation() - T_prev.translation()).norm() > 1e-3) q.epipolar_line = lp / n;
-    } else {
-      q.last_px = q.predicted_px;  // lost for a while: search around where the estimate says
-    }
-    queries_.push_back(q);
-    query_feature_.push_back(static_cast<std::int32_t>(i));
-  }
-  const std::span<const std::int32_t> match = matcher_.match(queries_, candidates_, in.pixels, in.stride);
-
-  // Sub-pixel positions: each match of a feature seen in the last frame refined against that frame.
-  refined_.clear();
-  for (std::size_t q = 0; q < match.size(); ++q) {
-    Eigen::Vector2f p(-1, -1);
-    if (match[q] >= 0) {
-      p = candidates_[static_cast<std::size_t>(match[q])].px;
-      const SceneFeature& f = feats[static_cast<std::size_t>(query_feature_[q])];
-      if (p_.subpixel && have_prev && f.state == FeatureState::Active && f.last_seen_frame + 1 == frame_)
-        vision::refine_translation(history_.at(0).pixels, rig_.width(), in.pixels, in.stride, rig_.width(), rig_.height(), f.px, p);
-    }
-    refined_.push_back(p);
-  }
-  // Roll and pitch of this frame from the correspondences of the features seen in the last one.
-  pairs_.clear();
-  for (std::size_t q = 0; q < match.size(); ++q) {
-    if (match[q] < 0 || queries_[q].epipolar_line.squaredNorm() == 0) continue;
-    const SceneFeature& f = feats[static_cast<std::size_t>(query_feature_[q])];
-    pairs_.push_back({normalised(rig_, f.px), normalised(rig_, refined_[q])});
-  }
-  Eigen::Isometry3d T_cur = T_pred;
-  if (p_.correct_attitude && have_prev) {
-    r.attitude = attitude_.estimate(T_prev, in.T_world_base, rig_.base_to_optical, K.fx, pairs_);
-    // Without a valid estimate the last attitude is kept (the body is still tilted as it was).
-    if (r.attitude.valid) {
-      roll_ = r.attitude.roll_rad;
-      pitch_ = r.attitude.pitch_rad;
-    }
-    roll_ *= 1.0 - p_.attitude.level_leak;
-    pitch_ *= 1.0 - p_.attitude.level_leak;
-    r.attitude.roll_rad = roll_;
-    r.attitude.pitch_rad = pitch_;
-    T_cur = camera_pose(in.T_world_base, roll_, pitch_, rig_.base_to_optical);
-  }
+  for (SceneFeature& f : feats) f.updated_this_frame = f.born_this_frame = false;
+  const Eigen::Isometry3d T_cur = match_and_correct(in, T_pred, T_prev, have_prev, r);
+  const std::span<const std::int32_t> match = match_;
+  const filters::PinholeK& K = rig_.ideal;
   r.T_world_cam = T_cur;
   history_.push(in.pixels, in.stride, in.timestamp_ns, frame_, T_cur);
 
@@ -150,7 +88,7 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
   const int ch = (rig_.height() + p_.fast.grid_rows - 1) / p_.fast.grid_rows;
   for (std::size_t q = 0; q < match.size(); ++q) {
     SceneFeature& f = feats[static_cast<std::size_t>(query_feature_[q])];
-    if (match[q] < 0) continue;
+    if (match[q] < 0 || refined_[q].x() < 0) continue;
     const MatchCandidate& c = candidates_[static_cast<std::size_t>(match[q])];
     corner_used_[static_cast<std::size_t>(match[q])] = 1;
     const Eigen::Vector2f px = refined_[q];
@@ -191,6 +129,93 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
   add_features(corners, in.pixels, in.stride, r);
   r.healthy = r.tracked >= 20;
   return r;
+}
+
+void SceneReconstructor::build_queries(const Eigen::Isometry3d& T_pred, const Eigen::Isometry3d& T_prev, bool have_prev) {
+  const filters::PinholeK& K = rig_.ideal;
+  const Eigen::Matrix3d E = essential_between(T_prev, T_pred);
+  queries_.clear();
+  query_feature_.clear();
+  std::span<SceneFeature> feats = pool_.all();
+  const Eigen::Isometry3d T_pred_inv = T_pred.inverse();
+  for (std::size_t i = 0; i < feats.size(); ++i) {
+    SceneFeature& f = feats[i];
+    if (f.state == FeatureState::Free) continue;
+    Eigen::Vector2d pred;
+    if (!rig_.project_into(f.ekf.position(), T_pred_inv, pred) || pred.x() < 0 || pred.y() < 0 || pred.x() > rig_.width() - 1 ||
+        pred.y() > rig_.height() - 1)
+      continue;
+    MatchQuery q;
+    q.predicted_px = pred.cast<float>();
+    q.patch = &f.patch;
+    q.epipolar_line.setZero();
+    if (f.state == FeatureState::Active && have_prev && f.last_seen_frame + 1 == frame_) {
+      q.last_px = f.px;
+      const Eigen::Vector2d x1 = normalised(rig_, f.px);
+      const Eigen::Vector3d l = E * Eigen::Vector3d(x1.x(), x1.y(), 1);
+      // The line in ideal pixels: a (u - cx) / fx + b (v - cy) / fy + c = 0.
+      Eigen::Vector3d lp(l.x() / K.fx, l.y() / K.fy, l.z() - l.x() * K.cx / K.fx - l.y() * K.cy / K.fy);
+      const double n = std::hypot(lp.x(), lp.y());
+      if (n > 1e-12 && (T_pred.translation() - T_prev.translation()).norm() > 1e-3) q.epipolar_line = lp / n;
+    } else {
+      q.last_px = q.predicted_px;  // lost for a while: search around where the estimate says
+    }
+    queries_.push_back(q);
+    query_feature_.push_back(static_cast<std::int32_t>(i));
+  }
+}
+
+void SceneReconstructor::match_and_refine(const FrameInput& in, bool have_prev) {
+  match_ = matcher_.match(queries_, candidates_, in.pixels, in.stride);
+  std::span<const SceneFeature> feats = pool_.all();
+  // Sub-pixel positions: each match of a feature seen in the last frame refined against that frame.
+  refined_.clear();
+  for (std::size_t q = 0; q < match_.size(); ++q) {
+    Eigen::Vector2f p(-1, -1);
+    if (match_[q] >= 0) {
+      p = candidates_[static_cast<std::size_t>(match_[q])].px;
+      const SceneFeature& f = feats[static_cast<std::size_t>(query_feature_[q])];
+      if (p_.subpixel && have_prev && f.state == FeatureState::Active && f.last_seen_frame + 1 == frame_ &&
+          !vision::refine_translation(history_.at(0).pixels, rig_.width(), in.pixels, in.stride, rig_.width(), rig_.height(), f.px, p) &&
+          p_.drop_unrefined)
+        p = Eigen::Vector2f(-1, -1);
+    }
+    refined_.push_back(p);
+  }
+  // The correspondences of the features seen in the last frame, for the attitude.
+  pairs_.clear();
+  anchors_.clear();
+  for (std::size_t q = 0; q < match_.size(); ++q) {
+    if (match_[q] < 0 || refined_[q].x() < 0 || queries_[q].epipolar_line.squaredNorm() == 0) continue;
+    const SceneFeature& f = feats[static_cast<std::size_t>(query_feature_[q])];
+    const Eigen::Vector2d cur = normalised(rig_, refined_[q]);
+    pairs_.push_back({normalised(rig_, f.px), cur});
+    if (p_.anchor_min_updates < 0 || f.updates < p_.anchor_min_updates) continue;
+    const double s2 = f.ekf.covariance().diagonal().maxCoeff();
+    if (!(s2 < p_.anchor_max_sigma_m * p_.anchor_max_sigma_m)) continue;
+    const double depth = std::max(0.3, (f.ekf.position() - history_.at(0).T_world_cam.translation()).norm());
+    const double spread_px = rig_.ideal.fx * std::sqrt(s2) / depth;
+    anchors_.push_back({f.ekf.position(), cur,
+                        std::sqrt(p_.ekf.pixel_sigma * p_.ekf.pixel_sigma + spread_px * spread_px + p_.anchor_floor_px * p_.anchor_floor_px)});
+  }
+}
+
+Eigen::Isometry3d SceneReconstructor::match_and_correct(const FrameInput& in, const Eigen::Isometry3d& T_pred,
+                                                        const Eigen::Isometry3d& T_prev, bool have_prev, FrameResult& r) {
+  build_queries(T_pred, T_prev, have_prev);
+  match_and_refine(in, have_prev);
+  if (!p_.correct_attitude || !have_prev) return T_pred;
+  r.attitude = attitude_.estimate(T_prev, in.T_world_base, rig_.base_to_optical, rig_.ideal.fx, pairs_, anchors_);
+  // Without a valid estimate the last attitude is kept (the body is still tilted as it was).
+  if (r.attitude.valid) {
+    roll_ = r.attitude.roll_rad;
+    pitch_ = r.attitude.pitch_rad;
+  }
+  roll_ *= 1.0 - p_.attitude.level_leak;
+  pitch_ *= 1.0 - p_.attitude.level_leak;
+  r.attitude.roll_rad = roll_;
+  r.attitude.pitch_rad = pitch_;
+  return camera_pose(in.T_world_base, roll_, pitch_, rig_.base_to_optical);
 }
 
 bool SceneReconstructor::initial_position(int x, int y, Eigen::Vector3d& xw, Eigen::Matrix3d& P, FrameResult& r) {

@@ -31,10 +31,18 @@ struct ReconstructionParams {
   GuidedMatchParams matching;
   DepthSearchParams depth;
   AttitudeParams attitude;
-  filters::PointEkfParams ekf;
+  // The refined matches are good to about 0.2 px (`robot reconstruct`: tracking error against the
+  // true projections 0.2 px, a frame after birth 0.1 px); a filter told 1 px trusts the depth
+  // search's start too long. Its gate still allows for the frame's pose error (a few tenths of a
+  // degree of attitude: a pixel or two).
+  filters::PointEkfParams ekf{.pixel_sigma = 0.2, .gate_floor_px = 0.6};
   DepthInit init = DepthInit::MultiBaseline;
   bool correct_attitude = true;
   bool subpixel = true;          // matches refined to sub-pixel against the previous frame
+  // A match whose refinement fails (no fit within 1.5 px of the corner, an edge) is dropped rather
+  // than used at the corner's whole pixel: those are most of the tracks that end several pixels
+  // off (a neighbouring corner), and the filter would take them at its sub-pixel weight.
+  bool drop_unrefined = true;
   double constant_depth_m = 3.0, constant_depth_sigma_m = 2.0;
   double ground_plane_sigma_ratio = 0.3;
   // The search's own sigma (its basin's width) is optimistic where the poses are a little off; the
@@ -52,6 +60,13 @@ struct ReconstructionParams {
   // starting off, the camera pitching as it accelerates) it is confident and wrong, while the
   // angle says how well the depth is triangulated whatever the filter thinks.
   double map_min_parallax_deg = 0;
+  // Features that pin the attitude by their reprojection (AnchorPoint): this many updates at least,
+  // the largest standard deviation of the estimate below anchor_max_sigma_m; their residual's sigma
+  // is the pixel noise, the estimate's own spread in the image and anchor_floor_px for the
+  // odometry's error since they were seen (negative anchor_min_updates: no anchors).
+  int anchor_min_updates = 8;
+  double anchor_max_sigma_m = 0.05;
+  double anchor_floor_px = 1.0;
 };
 
 struct FrameInput {
@@ -83,6 +98,10 @@ class SceneReconstructor {
 
  private:
   void add_features(std::span<const vision::FastCorner> corners, const std::uint8_t* img, int stride, FrameResult& r);
+  void build_queries(const Eigen::Isometry3d& T_pred, const Eigen::Isometry3d& T_prev, bool have_prev);
+  void match_and_refine(const FrameInput& in, bool have_prev);
+  Eigen::Isometry3d match_and_correct(const FrameInput& in, const Eigen::Isometry3d& T_pred, const Eigen::Isometry3d& T_prev,
+                                      bool have_prev, FrameResult& r);
   bool initial_position(int x, int y, Eigen::Vector3d& xw, Eigen::Matrix3d& P, FrameResult& r);
   void store_patch(SceneFeature& f, const std::uint8_t* img, int stride, int x, int y) const;
 
@@ -98,9 +117,11 @@ class SceneReconstructor {
   double roll_ = 0, pitch_ = 0;  // the last frame's corrected attitude
   std::vector<MatchCandidate> candidates_;
   std::vector<MatchQuery> queries_;
+  std::span<const std::int32_t> match_;   // per query: its corner or -1 (the matcher's storage)
   std::vector<Eigen::Vector2f> refined_;  // per query: the sub-pixel position of its match
   std::vector<std::int32_t> query_feature_;
   std::vector<CorrespondencePair> pairs_;
+  std::vector<AnchorPoint> anchors_;
   std::vector<std::uint8_t> corner_used_;
   std::vector<std::int32_t> cell_count_;
   std::vector<std::int32_t> converged_;

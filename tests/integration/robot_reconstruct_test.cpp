@@ -1,6 +1,6 @@
 // `robot reconstruct` on a simulated corridor drive reports how well the roll/pitch correction
 // follows the body's rocking, against ground truth and beside the rocking itself (the nominal
-// mount's error, which the scenario's vibration sets).
+// mount's error, which the scenario's vibration sets), and the tracking error beside KLT's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,12 +23,14 @@ TEST(RobotReconstruct, TheAttitudeCorrectionIsMeasuredAgainstTheRockingItFollows
   EXPECT_LT(a["uncorrected_roll"].num, 1.0);
   EXPECT_GT(a["uncorrected_pitch"].num, 0.3);
   EXPECT_LT(a["uncorrected_pitch"].num, 1.0);
-  // The corrected attitude is measured on every frame (whether the correction helps depends on the
-  // drive: on 40 s corridor runs it halves the pitch error on seeds 2 and 3 and makes roll worse on
-  // seeds 1, 4, 5 and 6, where the robot ends facing a wall; a test on one seed would not say more).
-  EXPECT_TRUE(std::isfinite(a["roll"].num));
-  EXPECT_TRUE(std::isfinite(a["pitch"].num));
-  EXPECT_LT(a["roll"].num, 2.0);
-  EXPECT_LT(a["pitch"].num, 2.0);
+  // The correction follows the rocking (measured here: 0.26 against 0.57 degrees of roll, 0.35
+  // against 0.55 of pitch; the first second is the robot accelerating from rest).
+  EXPECT_LT(a["roll"].num, 0.75 * a["uncorrected_roll"].num);
+  EXPECT_LT(a["pitch"].num, 0.8 * a["uncorrected_pitch"].num);
   EXPECT_GT(j["frames"].num, 140);
+  // The guided matcher's refined tracks against OpenCV's pyramidal Lucas-Kanade on the same
+  // features (0.21 against 0.38 px here): without dropping the matches whose refinement fails they
+  // were level (0.45 against 0.44 px on 40 s of seed 2).
+  EXPECT_GT(j["tracking_pairs"].num, 5000);
+  EXPECT_LT(j["tracking_error_px"].num, 0.8 * j["klt_tracking_error_px"].num);
 }

@@ -101,6 +101,31 @@ TEST(PointFeatureEkf, ConvergesFromAWrongDepthAsTheCameraMoves) {
   EXPECT_LT((ekf.position() - truth).norm(), 0.05);
 }
 
+TEST(PointFeatureEkf, TheGateFloorAdmitsAPixelOfPoseErrorButNotAMismatch) {
+  // A converged filter told its pixels are good to 0.2 px: without a floor its gate (chi2 16, 4
+  // sigma) refuses a sighting 1.5 px off, which is a frame whose pose is a few tenths of a degree off.
+  const filters::PinholeK k{554, 554, 319.5, 239.5};
+  const Eigen::Vector3d x(3.0, 0.4, 0.0);
+  const Eigen::Isometry3d T = base_at(0.5) * test::corridor_base_to_optical();
+  Eigen::Vector2d z;
+  ASSERT_TRUE(filters::PointFeatureEkf::project(x, T, k, z));
+  filters::PointEkfParams tight;
+  tight.pixel_sigma = 0.2;
+  filters::PointEkfParams floored = tight;
+  floored.gate_floor_px = 0.6;
+  auto converged = [&] {
+    filters::PointFeatureEkf e;
+    e.init(x, Eigen::Matrix3d::Identity() * 1e-6);
+    return e;
+  };
+  filters::PointFeatureEkf a = converged(), b = converged(), c = converged();
+  EXPECT_FALSE(a.update(z + Eigen::Vector2d(1.5, 0), T, k, tight));
+  EXPECT_TRUE(b.update(z + Eigen::Vector2d(1.5, 0), T, k, floored));
+  EXPECT_FALSE(c.update(z + Eigen::Vector2d(5.0, 0), T, k, floored));  // a neighbouring corner
+  // The update itself still weighs the sighting at 0.2 px.
+  EXPECT_GT((b.position() - x).norm(), 0.0);
+}
+
 TEST(GuidedMatcher, CheapestHypothesisWinsAndEachCornerOnce) {
   GuidedMatcher m;
   GuidedMatchParams p;
@@ -213,6 +238,82 @@ TEST(AttitudeCorrection, RecoversRollAndPitchFromTheSampsonError) {
   EXPECT_LT(median(pitch_err), 0.0015);
   EXPECT_LT(*std::max_element(roll_err.begin(), roll_err.end()), 0.005);
   EXPECT_LT(*std::max_element(pitch_err.begin(), pitch_err.end()), 0.0015);
+}
+
+// Correspondences and anchors of one frame pair: points on the floor and on boxes ahead of a camera
+// driving straight on, with this much pixel noise; every third point is also an anchor, its 3D
+// estimate off by anchor_noise_m (its sigma as the reconstructor states it).
+struct PairDraw {
+  std::vector<CorrespondencePair> pairs;
+  std::vector<AnchorPoint> anchors;
+};
+PairDraw draw_pairs(unsigned seed, const Eigen::Isometry3d& T_prev, const Eigen::Isometry3d& T_cur, double anchor_noise_m,
+                    std::size_t n = 150, double noise_px = 0.5) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(1.5, 6.0), uy(-1.4, 1.4), uz(0.0, 1.0);
+  std::normal_distribution<double> noise(0, noise_px / 554), an(0, anchor_noise_m);
+  PairDraw d;
+  while (d.pairs.size() < n) {
+    const Eigen::Vector3d X(ux(rng), uy(rng), uz(rng) < 0.7 ? 0.0 : uz(rng));
+    const Eigen::Vector3d a = T_prev.inverse() * X, b = T_cur.inverse() * X;
+    if (a.z() < 0.5 || b.z() < 0.5 || std::abs(a.x() / a.z()) > 0.55 || std::abs(a.y() / a.z()) > 0.42) continue;
+    const Eigen::Vector2d cur(b.x() / b.z() + noise(rng), b.y() / b.z() + noise(rng));
+    d.pairs.push_back({{a.x() / a.z() + noise(rng), a.y() / a.z() + noise(rng)}, cur});
+    const double spread_px = 554 * anchor_noise_m / (X - T_cur.translation()).norm();
+    if (d.pairs.size() % 3 == 0)
+      d.anchors.push_back({X + Eigen::Vector3d(an(rng), an(rng), an(rng)), cur, std::sqrt(noise_px * noise_px + spread_px * spread_px)});
+  }
+  return d;
+}
+
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+TEST(AttitudeCorrection, AnchorsPinTheAttitudeOnAShortBaseline) {
+  // Creeping (1.5 cm between frames): the rocking turns the body about base_link, so a degree moves
+  // the camera (1.15 m up) by as much as the baseline, the translation's direction swings with the
+  // angles and the Sampson error's minimum is a long, curved valley; on most draws the estimate
+  // stops half-way (even without noise). A third of the points known in 3D to 5 mm fix the frame's
+  // attitude absolutely. Eight draws at 0.3 px of noise; the error is the larger of the two angles'.
+  const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  const Eigen::Isometry3d T_prev = camera_pose(base_at(1.0), 0.004, -0.006, T_bo);
+  const double roll = 0.012, pitch = -0.015;
+  const Eigen::Isometry3d T_cur = camera_pose(base_at(1.015), roll, pitch, T_bo);
+  std::vector<double> sampson_only, anchored;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const PairDraw d = draw_pairs(seed, T_prev, T_cur, 0.005, 90, 0.3);
+    AttitudeCorrection ac;
+    ac.configure(AttitudeParams{});
+    const AttitudeResult a = ac.estimate(T_prev, base_at(1.015), T_bo, 554, d.pairs);
+    const AttitudeResult b = ac.estimate(T_prev, base_at(1.015), T_bo, 554, d.pairs, d.anchors);
+    ASSERT_TRUE(a.valid && b.valid) << seed;
+    EXPECT_EQ(b.anchors, static_cast<int>(d.anchors.size()));
+    sampson_only.push_back(std::max(std::abs(a.roll_rad - roll), std::abs(a.pitch_rad - pitch)));
+    anchored.push_back(std::max(std::abs(b.roll_rad - roll), std::abs(b.pitch_rad - pitch)));
+    std::printf("draw %u: Sampson only %.4f rad, with %zu anchors %.4f rad\n", seed, sampson_only.back(), d.anchors.size(),
+                anchored.back());
+  }
+  EXPECT_LT(median_of(anchored), 0.2 * median_of(sampson_only));
+  EXPECT_LT(*std::max_element(anchored.begin(), anchored.end()), *std::max_element(sampson_only.begin(), sampson_only.end()));
+}
+
+TEST(AttitudeCorrection, TheTravelIsTheBasesNotTheCameraCentresWhichThePitchMoves) {
+  // 2.7 cm of driving (0.4 m/s at 15 Hz) while the body pitches back by a degree between the two
+  // frames: the camera, 1.15 m up, ends up nearly where the level camera would be. The
+  // correspondences say plenty; refusing the frame for "no translation" kept the old tilt.
+  const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  const Eigen::Isometry3d T_prev = camera_pose(base_at(1.0), 0.0, 0.0175, T_bo);
+  const Eigen::Isometry3d T_cur = camera_pose(base_at(1.027), 0.0, 0.0, T_bo);
+  ASSERT_LT((camera_pose(base_at(1.027), 0, 0, T_bo).translation() - T_prev.translation()).norm(), 0.01);
+  const PairDraw d = draw_pairs(5, T_prev, T_cur, 0.0);
+  AttitudeCorrection ac;
+  ac.configure(AttitudeParams{});
+  const AttitudeResult r = ac.estimate(T_prev, base_at(1.027), T_bo, 554, d.pairs);
+  ASSERT_TRUE(r.valid);
+  EXPECT_LT(std::abs(r.pitch_rad), 0.003);
+  EXPECT_FALSE(ac.estimate(T_prev, base_at(1.0 + 0.005), T_bo, 554, d.pairs).valid);  // 5 mm: too little to say
 }
 
 TEST(ObstacleGrid, PointsAboveTheThresholdAreObstaclesAndTheNearestInTheCorridorIsFound) {

@@ -23,6 +23,9 @@ struct DriveRun {
   double mean(int i) const { return err_n[static_cast<std::size_t>(i)] > 0 ? err_sum[static_cast<std::size_t>(i)] / err_n[static_cast<std::size_t>(i)] : NAN; }
   int tracked_last = 0;
   std::uint64_t allocations_after_warmup = 0;
+  // Tracked positions against the true projections of the points the features were born on.
+  double track_err_sum = 0;
+  std::uint64_t track_n = 0, track_far = 0;  // far: more than 2 px off (a neighbouring corner)
 };
 
 // The body rocks once it drives (it starts at rest, level): up to 0.7 degrees of roll, 0.9 of pitch.
@@ -39,11 +42,15 @@ struct CorridorDrive {
   CorridorDrive() { r.configure(k); }
 };
 
-DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames = 60) {
+DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames = 60, bool drop_unrefined = true) {
   CorridorDrive d;
   ReconstructionParams p;
+  p.drop_unrefined = drop_unrefined;
   p.init = init;
   p.correct_attitude = correct_attitude;
+  // Uncorrected, the poses are a degree off: the filter needs its measurements at 1 px, not at the
+  // 0.2 px the refined tracks are good to, or it refuses them all.
+  if (!correct_attitude) p.ekf.pixel_sigma = 1.0;
   SceneReconstructor rec;
   rec.configure(p, d.k, d.T_bo);
   DriveRun run;
@@ -69,6 +76,15 @@ DriveRun drive(DepthInit init, bool correct_attitude, bool vibrate, int frames =
         if (std::isfinite(z) && z < 5.0) truth[f.id] = T_true * (rec.rig().ray(f.born_px.cast<double>()) * z);
       }
       auto it = truth.find(f.id);
+      if (it != truth.end() && f.updated_this_frame) {
+        Eigen::Vector2d px;
+        if (rec.rig().project(it->second, T_true, px)) {
+          const double e = (f.px.cast<double>() - px).norm();
+          run.track_err_sum += e;
+          ++run.track_n;
+          run.track_far += e > 2.0 ? 1 : 0;
+        }
+      }
       if (it == truth.end() || !(f.born_this_frame || f.updated_this_frame) || f.updates > 20) continue;
       run.err_sum[static_cast<std::size_t>(f.updates)] += (f.ekf.position() - it->second).norm();
       run.err_n[static_cast<std::size_t>(f.updates)] += 1;
@@ -98,6 +114,24 @@ TEST(SceneReconstructor, RollPitchCorrectionReducesTheErrorUnderVibration) {
   const DriveRun raw = drive(DepthInit::MultiBaseline, false, true);
   std::printf("iteration 10: corrected %.3f m, uncorrected %.3f m\n", corrected.mean(10), raw.mean(10));
   EXPECT_LT(corrected.mean(10), 0.8 * raw.mean(10));
+}
+
+TEST(SceneReconstructor, MatchesWhoseRefinementFailsAreDroppedNotUsedAtTheCornersPixel) {
+  // A refinement that finds no fit within 1.5 px of the matched corner means the corner is a
+  // neighbour of the feature's (or an edge): kept at its whole pixel, it is a track a pixel or more
+  // off. This drive rocks the camera by up to 0.6 degrees a frame (harder than the corridor
+  // scenario, where `robot reconstruct` measures 0.45 px kept against 0.23 px dropped), so many
+  // tracks are off either way; the dropped ones are the worst.
+  const DriveRun dropped = drive(DepthInit::MultiBaseline, true, true);
+  const DriveRun kept = drive(DepthInit::MultiBaseline, true, true, 60, false);
+  const auto mean = [](const DriveRun& r) { return r.track_err_sum / static_cast<double>(std::max<std::uint64_t>(1, r.track_n)); };
+  const auto far = [](const DriveRun& r) { return static_cast<double>(r.track_far) / static_cast<double>(std::max<std::uint64_t>(1, r.track_n)); };
+  std::printf("tracking error: dropped %.3f px (%.1f %% over 2 px, %llu tracks), kept %.3f px (%.1f %%, %llu)\n", mean(dropped),
+              100 * far(dropped), static_cast<unsigned long long>(dropped.track_n), mean(kept), 100 * far(kept),
+              static_cast<unsigned long long>(kept.track_n));
+  ASSERT_GT(dropped.track_n, 1000u);
+  EXPECT_LT(mean(dropped), 0.95 * mean(kept));
+  EXPECT_LT(far(dropped), 0.85 * far(kept));
 }
 
 TEST(SceneReconstructor, StepAllocatesNothingAfterWarmUp) {
