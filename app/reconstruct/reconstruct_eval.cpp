@@ -113,8 +113,8 @@ void ReconstructEval::process(const EvalFrame& f) {
   // through the true camera (so the odometry's drift does not move the boxes).
   for (std::int32_t idx : rec.newly_converged()) {
     const Eigen::Vector3d x = rec.features()[static_cast<std::size_t>(idx)].ekf.position();
-    odom_map_.add_point(x);
-    cloud_.push_back(x);
+    odom_map_.add_point(hybrid_result.T_odom_world * x);
+    cloud_.push_back(hybrid_result.T_odom_world * x);
     if (f.has_truth) world_map_.add_point(f.T_world_cam_true * (hybrid_result.T_world_cam.inverse() * x));
   }
   if (f.has_truth)

@@ -4,10 +4,13 @@
 // T_world_base(odometry) * R(roll, pitch) * T_base_optical; the two angles of the new frame are
 // found by Gauss-Newton on the Sampson error of the frame-to-frame correspondences, the previous
 // frame's pose held fixed. The translation comes from the odometry and is used only for its
-// direction (the epipolar constraint has no scale), so only the two angles vary. Features whose 3D
-// estimates have converged add their reprojection (anchors, below). A Huber weight
-// keeps a few mismatches from steering it and a weak prior towards level keeps the angles bounded
-// when the geometry says little; a second pass drops the pairs the first leaves far off (slow driving, few features). Allocation-free.
+// direction (the epipolar constraint has no scale). Departures from the published method, each for
+// what the simulated base does and the method's odometry does not: features whose 3D estimates have
+// converged add their reprojection (anchors, below), and the odometry's heading increment is
+// corrected beside the two angles (a wheel a per cent small turns the odometry by up to a degree a
+// second on a straight drive, which the tilted camera would read as roll). A Huber weight keeps a
+// few mismatches from steering it and a weak prior towards level keeps the angles bounded when the
+// geometry says little; a second pass drops the pairs the first leaves far off. Allocation-free.
 #include <span>
 
 #include <Eigen/Geometry>
@@ -27,6 +30,10 @@ struct AttitudeParams {
   // estimate leaks towards level by this fraction per frame.
   double level_leak = 0.05;
   int iterations = 6;
+  // The heading increment's error beside the two angles (the odometry's yaw is off too), with
+  // this prior (0.23 degrees a frame; a per cent of wheel radius is 0.05 degrees a frame at 0.6 m/s).
+  bool estimate_yaw = true;
+  double yaw_prior_sigma_rad = 0.004;
   // Anchors: residuals beyond this many of their sigmas are dropped in the second pass.
   double anchor_trim_sigmas = 3.0;
 };
@@ -47,6 +54,7 @@ struct AnchorPoint {
 struct AttitudeResult {
   bool valid = false;
   double roll_rad = 0, pitch_rad = 0;
+  double yaw_rad = 0;  // the odometry's heading error since the last frame (estimate_yaw)
   double rms_px_before = 0, rms_px_after = 0;
   int pairs = 0;
   int anchors = 0;

@@ -14,7 +14,8 @@ void FeatureMapLink::reset() {
   moved_ = 0;
 }
 
-int FeatureMapLink::update(std::span<const SceneFeature> features, std::span<const std::int32_t> newly_converged, ObstacleGrid& map) {
+int FeatureMapLink::update(std::span<const SceneFeature> features, std::span<const std::int32_t> newly_converged, ObstacleGrid& map,
+                           const Eigen::Isometry3d& T_odom_world) {
   const std::size_t n = std::min(features.size(), links_.size());
   for (std::size_t i = 0; i < n; ++i) {
     Link& l = links_[i];
@@ -26,17 +27,18 @@ int FeatureMapLink::update(std::span<const SceneFeature> features, std::span<con
       continue;
     }
     if (!f.updated_this_frame) continue;
-    const GridContribution now = map.contribution_of(f.ekf.position());
+    const Eigen::Vector3d x = T_odom_world * f.ekf.position();
+    const GridContribution now = map.contribution_of(x);
     if (now == l.c) continue;
     map.remove(l.c);
-    l.c = map.add_point(f.ekf.position());
+    l.c = map.add_point(x);
     ++moved_;
   }
   int added = 0;
   for (std::int32_t idx : newly_converged) {
     if (idx < 0 || static_cast<std::size_t>(idx) >= n) continue;
     const SceneFeature& f = features[static_cast<std::size_t>(idx)];
-    links_[static_cast<std::size_t>(idx)] = {f.id, map.add_point(f.ekf.position())};
+    links_[static_cast<std::size_t>(idx)] = {f.id, map.add_point(T_odom_world * f.ekf.position())};
     ++added;
   }
   return added;

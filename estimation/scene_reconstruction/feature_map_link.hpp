@@ -11,6 +11,8 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "estimation/scene_reconstruction/feature_pool.hpp"
 #include "estimation/scene_reconstruction/obstacle_grid.hpp"
 
@@ -22,7 +24,8 @@ class FeatureMapLink {
   void reset();
   // After each SceneReconstructor::step, with its features() and newly_converged(): the mapped
   // features updated in that step are moved, the newly converged added. Returns how many were added.
-  int update(std::span<const SceneFeature> features, std::span<const std::int32_t> newly_converged, ObstacleGrid& map);
+  int update(std::span<const SceneFeature> features, std::span<const std::int32_t> newly_converged, ObstacleGrid& map,
+             const Eigen::Isometry3d& T_odom_world = Eigen::Isometry3d::Identity());
 
   std::uint64_t moved() const { return moved_; }        // contributions moved to another cell or class
   int live() const;                                     // features whose contribution still follows them

@@ -48,6 +48,8 @@ void SceneReconstructor::reset() {
   history_.reset();
   frame_ = 0;
   roll_ = pitch_ = 0;
+  have_base_ = false;
+  T_odom_world_.setIdentity();
 }
 
 void SceneReconstructor::store_patch(SceneFeature& f, const std::uint8_t* img, int stride, int x, int y) const {
@@ -62,7 +64,10 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
   r.frame = ++frame_;
   converged_.clear();
   // The prediction keeps the last frame's tilt: vibration is fast, but pitching under braking is not.
-  const Eigen::Isometry3d T_pred = camera_pose(in.T_world_base, roll_, pitch_, rig_.base_to_optical);
+  // The base in the reconstruction's frame: the odometry's motion since the last frame on top of the
+  // last frame's base, whose heading the images corrected. Without the correction it is the odometry.
+  Eigen::Isometry3d T_base = have_base_ ? Eigen::Isometry3d(last_base_ * (last_odom_.inverse() * in.T_world_base)) : in.T_world_base;
+  const Eigen::Isometry3d T_pred = camera_pose(T_base, roll_, pitch_, rig_.base_to_optical);
   const bool have_prev = history_.size() > 0;
   const Eigen::Isometry3d T_prev = have_prev ? history_.at(0).T_world_cam : T_pred;
   const std::span<const vision::FastCorner> corners = fast_.detect(in.pixels, in.stride);
@@ -75,7 +80,12 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
 
   std::span<SceneFeature> feats = pool_.all();
   for (SceneFeature& f : feats) f.updated_this_frame = f.born_this_frame = false;
-  const Eigen::Isometry3d T_cur = match_and_correct(in, T_pred, T_prev, have_prev, r);
+  const Eigen::Isometry3d T_cur = match_and_correct(in, T_base, T_pred, T_prev, have_prev, r);
+  last_odom_ = in.T_world_base;
+  last_base_ = T_base;
+  have_base_ = true;
+  T_odom_world_ = in.T_world_base * T_base.inverse();
+  r.T_odom_world = T_odom_world_;
   const std::span<const std::int32_t> match = match_;
   const filters::PinholeK& K = rig_.ideal;
   r.T_world_cam = T_cur;
@@ -200,22 +210,23 @@ void SceneReconstructor::match_and_refine(const FrameInput& in, bool have_prev) 
   }
 }
 
-Eigen::Isometry3d SceneReconstructor::match_and_correct(const FrameInput& in, const Eigen::Isometry3d& T_pred,
+Eigen::Isometry3d SceneReconstructor::match_and_correct(const FrameInput& in, Eigen::Isometry3d& T_base, const Eigen::Isometry3d& T_pred,
                                                         const Eigen::Isometry3d& T_prev, bool have_prev, FrameResult& r) {
   build_queries(T_pred, T_prev, have_prev);
   match_and_refine(in, have_prev);
   if (!p_.correct_attitude || !have_prev) return T_pred;
-  r.attitude = attitude_.estimate(T_prev, in.T_world_base, rig_.base_to_optical, rig_.ideal.fx, pairs_, anchors_);
+  r.attitude = attitude_.estimate(T_prev, T_base, rig_.base_to_optical, rig_.ideal.fx, pairs_, anchors_);
   // Without a valid estimate the last attitude is kept (the body is still tilted as it was).
   if (r.attitude.valid) {
     roll_ = r.attitude.roll_rad;
     pitch_ = r.attitude.pitch_rad;
+    T_base.linear() = T_base.linear() * Eigen::AngleAxisd(r.attitude.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   }
   roll_ *= 1.0 - p_.attitude.level_leak;
   pitch_ *= 1.0 - p_.attitude.level_leak;
   r.attitude.roll_rad = roll_;
   r.attitude.pitch_rad = pitch_;
-  return camera_pose(in.T_world_base, roll_, pitch_, rig_.base_to_optical);
+  return camera_pose(T_base, roll_, pitch_, rig_.base_to_optical);
 }
 
 bool SceneReconstructor::initial_position(int x, int y, Eigen::Vector3d& xw, Eigen::Matrix3d& P, FrameResult& r) {

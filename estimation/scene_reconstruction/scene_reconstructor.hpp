@@ -1,6 +1,8 @@
 #pragma once
 // Hybrid monocular scene reconstruction: camera poses from the wheel odometry and the camera's
-// extrinsics (roll and pitch corrected per frame on the Sampson error), FAST corners in every
+// extrinsics (roll, pitch and the odometry's heading increment corrected per frame on the Sampson
+// error and the converged features' reprojection: the features live in that corrected frame,
+// FrameResult::T_odom_world carries them into the odometry's), FAST corners in every
 // frame, guided matching of the tracked features to them, a multi-baseline correlation search for
 // the depth of each new feature and one 3-state EKF per feature that refines it from then on. The
 // search's outliers are corrected by the filters; the filters' slow convergence from a guessed
@@ -81,6 +83,9 @@ struct FrameResult {
   int corners = 0, tracked = 0, lost = 0, retired = 0, new_features = 0, depth_refused = 0, gated = 0;
   AttitudeResult attitude;
   Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();  // corrected
+  // The reconstruction's frame ("world": the features, T_world_cam) in the odometry's: they part
+  // as the images correct the odometry's heading.
+  Eigen::Isometry3d T_odom_world = Eigen::Isometry3d::Identity();
   bool healthy = false;  // enough features tracked for the poses and points to be trusted
 };
 
@@ -94,14 +99,16 @@ class SceneReconstructor {
   // Features that met the map's convergence test in the last step (indices into features()).
   std::span<const std::int32_t> newly_converged() const { return {converged_.data(), converged_.size()}; }
   const CameraRig& rig() const { return rig_; }
+  // The features' frame in the odometry's, as of the last step (FrameResult::T_odom_world).
+  const Eigen::Isometry3d& odom_from_world() const { return T_odom_world_; }
   const ReconstructionParams& params() const { return p_; }
 
  private:
   void add_features(std::span<const vision::FastCorner> corners, const std::uint8_t* img, int stride, FrameResult& r);
   void build_queries(const Eigen::Isometry3d& T_pred, const Eigen::Isometry3d& T_prev, bool have_prev);
   void match_and_refine(const FrameInput& in, bool have_prev);
-  Eigen::Isometry3d match_and_correct(const FrameInput& in, const Eigen::Isometry3d& T_pred, const Eigen::Isometry3d& T_prev,
-                                      bool have_prev, FrameResult& r);
+  Eigen::Isometry3d match_and_correct(const FrameInput& in, Eigen::Isometry3d& T_base, const Eigen::Isometry3d& T_pred,
+                                      const Eigen::Isometry3d& T_prev, bool have_prev, FrameResult& r);
   bool initial_position(int x, int y, Eigen::Vector3d& xw, Eigen::Matrix3d& P, FrameResult& r);
   void store_patch(SceneFeature& f, const std::uint8_t* img, int stride, int x, int y) const;
 
@@ -115,6 +122,9 @@ class SceneReconstructor {
   FrameHistory history_;
   std::uint32_t frame_ = 0;
   double roll_ = 0, pitch_ = 0;  // the last frame's corrected attitude
+  bool have_base_ = false;
+  Eigen::Isometry3d last_odom_ = Eigen::Isometry3d::Identity(), last_base_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_odom_world_ = Eigen::Isometry3d::Identity();
   std::vector<MatchCandidate> candidates_;
   std::vector<MatchQuery> queries_;
   std::span<const std::int32_t> match_;   // per query: its corner or -1 (the matcher's storage)

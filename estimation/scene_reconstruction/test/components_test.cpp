@@ -222,6 +222,7 @@ TEST(AttitudeCorrection, RecoversRollAndPitchFromTheSampsonError) {
     for (int i = 0; i < 10; ++i) pairs[static_cast<std::size_t>(i)].cur += Eigen::Vector2d(0.02, -0.01);  // mismatches
     AttitudeCorrection ac;
     AttitudeParams p;
+    p.estimate_yaw = false;  // the odometry's heading is exact here (the next test is about it)
     ac.configure(p);
     const AttitudeResult res = ac.estimate(T_prev, base_at(1.04), T_bo, 554, pairs);
     ASSERT_TRUE(res.valid) << seed;
@@ -299,6 +300,38 @@ TEST(AttitudeCorrection, AnchorsPinTheAttitudeOnAShortBaseline) {
   EXPECT_LT(*std::max_element(anchored.begin(), anchored.end()), *std::max_element(sampson_only.begin(), sampson_only.end()));
 }
 
+TEST(AttitudeCorrection, AHeadingErrorOfTheOdometryIsCorrectedNotReadAsRoll) {
+  // The base really turned 0.15 degrees less than the odometry says between the frames (a wheel a
+  // per cent small does that in a few frames). Estimated beside roll and pitch, the heading error is
+  // found and roll stays right; left out, the camera tilted 30 degrees down reads it partly as roll.
+  const Eigen::Isometry3d T_bo = test::corridor_base_to_optical();
+  const Eigen::Isometry3d T_prev = camera_pose(base_at(1.0), 0.004, -0.006, T_bo);
+  const double roll = 0.012, pitch = -0.015, heading_error = 0.0026;
+  const Eigen::Isometry3d odom = base_at(1.04);
+  Eigen::Isometry3d truth = odom;
+  truth.linear() = truth.linear() * Eigen::AngleAxisd(heading_error, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Isometry3d T_cur = camera_pose(truth, roll, pitch, T_bo);
+  std::vector<double> with_yaw, without, yaw_err;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const PairDraw d = draw_pairs(seed, T_prev, T_cur, 0.005);
+    AttitudeParams p;
+    AttitudeCorrection ac;
+    ac.configure(p);
+    const AttitudeResult a = ac.estimate(T_prev, odom, T_bo, 554, d.pairs, d.anchors);
+    p.estimate_yaw = false;
+    ac.configure(p);
+    const AttitudeResult b = ac.estimate(T_prev, odom, T_bo, 554, d.pairs, d.anchors);
+    ASSERT_TRUE(a.valid && b.valid) << seed;
+    with_yaw.push_back(std::abs(a.roll_rad - roll));
+    without.push_back(std::abs(b.roll_rad - roll));
+    yaw_err.push_back(std::abs(a.yaw_rad - heading_error));
+    std::printf("draw %u: roll error %.4f rad with the heading estimated (its error %.4f), %.4f without\n", seed, with_yaw.back(),
+                yaw_err.back(), without.back());
+  }
+  EXPECT_LT(median_of(with_yaw), 0.5 * median_of(without));
+  EXPECT_LT(median_of(yaw_err), 0.0005);
+}
+
 TEST(AttitudeCorrection, TheTravelIsTheBasesNotTheCameraCentresWhichThePitchMoves) {
   // 2.7 cm of driving (0.4 m/s at 15 Hz) while the body pitches back by a degree between the two
   // frames: the camera, 1.15 m up, ends up nearly where the level camera would be. The
@@ -363,6 +396,39 @@ TEST(ObstacleGrid, RemoveTakesBackWhatAddPointAdded) {
 
 // A mapped feature whose estimate is refined moves its contribution with it; one that is retired
 // leaves its last contribution; a slot reused by another feature does not take the old one's back.
+TEST(FeatureMapLink, FeaturesGoToTheMapThroughTheReconstructionsFrameInOdom) {
+  // The reconstruction corrected the odometry's heading by 2 degrees: a box point 3 m ahead in its
+  // frame lies 10 cm to the side in odom, where the robot's pose is; and as the correction grows,
+  // the point's cell follows it at its next update.
+  ObstacleGrid g;
+  g.configure(ObstacleGridParams{});
+  std::vector<SceneFeature> feats(2);  // a cell is an obstacle from two points
+  for (std::size_t i = 0; i < feats.size(); ++i) {
+    feats[i].state = FeatureState::Active;
+    feats[i].id = static_cast<std::uint32_t>(i + 1);
+    feats[i].ekf.init({3.0, 0.0, 0.4 + 0.1 * static_cast<double>(i)}, Eigen::Matrix3d::Identity() * 1e-4);
+    feats[i].updated_this_frame = true;
+  }
+  auto turned = [](double deg) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return T;
+  };
+  FeatureMapLink link;
+  link.configure(2);
+  const std::int32_t converged[] = {0, 1};
+  link.update(feats, converged, g, turned(2.0));
+  int c = 0, r = 0;
+  ASSERT_TRUE(g.cell_of(3.0 * std::cos(2.0 * M_PI / 180), 3.0 * std::sin(2.0 * M_PI / 180), c, r));
+  EXPECT_TRUE(g.is_obstacle(c, r));
+  ASSERT_TRUE(g.cell_of(3.0, 0.0, c, r));
+  EXPECT_FALSE(g.is_seen(c, r));
+  link.update(feats, {}, g, turned(6.0));
+  ASSERT_TRUE(g.cell_of(3.0 * std::cos(6.0 * M_PI / 180), 3.0 * std::sin(6.0 * M_PI / 180), c, r));
+  EXPECT_TRUE(g.is_obstacle(c, r));
+  EXPECT_EQ(link.moved(), 2u);
+}
+
 TEST(FeatureMapLink, TheMapFollowsTheFeaturesEstimatesUntilTheyAreRetired) {
   ObstacleGrid g;
   ObstacleGridParams p;

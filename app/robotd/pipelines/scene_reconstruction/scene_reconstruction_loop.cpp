@@ -76,10 +76,11 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
     }
     last_base_ = T_base;
     const scene::FrameResult r = rec_.step({f.timestamp_ns, f.image.data, f.image.stride_bytes, T_base});
-    if (p_.map_follows_estimates) map_link_.update(rec_.features(), rec_.newly_converged(), map_);
+    // The map is in odom (where the robot's pose is); the features in the reconstruction's frame.
+    if (p_.map_follows_estimates) map_link_.update(rec_.features(), rec_.newly_converged(), map_, r.T_odom_world);
     for (std::int32_t idx : rec_.newly_converged()) {
       const scene::SceneFeature& feat = rec_.features()[static_cast<std::size_t>(idx)];
-      const Eigen::Vector3d x = feat.ekf.position();
+      const Eigen::Vector3d x = r.T_odom_world * feat.ekf.position();
       if (!p_.map_follows_estimates) map_.add_point(x);
       ++map_points_;
       int grey = 0;
