@@ -1,11 +1,16 @@
 # The corridor with a box on the path: the robot must slow, stop at least 0.3 m before it and never
 # touch it, with the scene reconstruction feeding the safety supervisor's obstacle stop. The mission's
 # goal lies behind the box, so the run ends at the time limit with the robot waiting in front of it.
+# An operator drives it at the box (the mission steered on the simulator's true pose): what is under
+# test is the stop, and on odometry alone the wheel errors of some seeds' bases (1, 6) turn the robot
+# into the corridor's wall before it reaches the box. corridor_blocked_autonomous is the same run
+# steered on odometry.
 name: corridor_blocked
 description: The corridor with a 0.6 m box on the path 10 m ahead; obstacle stop from the mono camera.
 limits:
   max_speed_mps: 0.6
 mission:
+  driven_on: ground_truth
   pass_tolerance_m: 0.4
   goal_tolerance_m: 0.1
   waypoints_m: [[14.0, 0.0]]

@@ -76,10 +76,12 @@ TEST(RobotConfig, MissionDrivenOnDefaultsToOdometryAndTakesGroundTruth) {
   EXPECT_EQ(cfg.mission_driven_on_file, file);
   app::apply_scenario(cfg, scenario_file("  driven_on: odometry\n"));
   EXPECT_EQ(cfg.mission_driven_on, app::MissionDrive::Odometry);
-  // The shipped corridor datasets drive on the truth; the closed-loop obstacle stop stays autonomous.
+  // The shipped corridor datasets and the obstacle-stop run drive on the truth (an operator);
+  // corridor_blocked_autonomous steers on odometry.
   EXPECT_EQ(app::load_sim_config("corridor").mission_driven_on, app::MissionDrive::GroundTruth);
   EXPECT_EQ(app::load_sim_config("corridor_clean").mission_driven_on, app::MissionDrive::GroundTruth);
-  EXPECT_EQ(app::load_sim_config("corridor_blocked").mission_driven_on, app::MissionDrive::Odometry);
+  EXPECT_EQ(app::load_sim_config("corridor_blocked").mission_driven_on, app::MissionDrive::GroundTruth);
+  EXPECT_EQ(app::load_sim_config("corridor_blocked_autonomous").mission_driven_on, app::MissionDrive::Odometry);
 }
 
 TEST(RobotConfig, MissionDrivenOnAnythingElseIsAnErrorNamingTheKey) {
