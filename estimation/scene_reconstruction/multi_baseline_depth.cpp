@@ -80,6 +80,11 @@ DepthEstimate MultiBaselineDepth::search(const CameraRig& rig, const FrameHistor
   double fbest_i = i0 + step * best, fbest = cmin;
   double fc[2 * kFine + 1];
   for (int j = -kFine; j <= kFine; ++j) {
+    // The sweep's ends and middle are coarse hypotheses, already costed (the same inverse depths).
+    if (j % kFine == 0 && best + j / kFine >= 0 && best + j / kFine < n) {
+      fc[j + kFine] = cost_[static_cast<std::size_t>(best + j / kFine)];
+      continue;
+    }
     const double inv = i0 + step * (best + static_cast<double>(j) / kFine);
     fc[j + kFine] = inv > 0 ? cost_at(rig, h, x, y, ray, inv, frames) : std::numeric_limits<double>::infinity();
   }
