@@ -205,10 +205,12 @@ std::string run_report_json(const RobotSystem& sys, const RunOutcome& outcome, c
     j.value("distance_travelled_m", gt.distance_m);
     j.value("final_goal_error_m", std::hypot(gt.pose.x_m - final_wp.x_m, gt.pose.y_m - final_wp.y_m));
     j.value("odometry_final_error_m", std::hypot(gt.pose.x_m - snap.odom_pose.x_m, gt.pose.y_m - snap.odom_pose.y_m));
+    j.value("odometry_final_heading_error_deg", std::remainder(snap.odom_pose.yaw_rad - gt.pose.yaw_rad, 2 * M_PI) * 180.0 / M_PI);
   } else {
     j.value("distance_travelled_m", snap.odom_distance_m);
     j.null("final_goal_error_m");
     j.null("odometry_final_error_m");
+    j.null("odometry_final_heading_error_deg");
   }
   collision_section(j, sys);
   obstacle_stop_section(j, sys, snap);

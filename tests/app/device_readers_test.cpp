@@ -34,3 +34,21 @@ TEST(DeviceReaders, TwoPipelinesOnTheMonoCameraAreRefused) {
   cfg.arm_tracking = false;
   EXPECT_NO_THROW(app::RobotSystem(cfg, opt));
 }
+
+TEST(DeviceReaders, TheObstacleStopWithoutTheMonoCameraIsRefusedNotDropped) {
+  // A scenario (or robot file) that switches the scene reconstruction on and the camera off: the
+  // robot would drive with no obstacle stop and say nothing.
+  app::RobotConfig cfg = app::load_sim_config("corridor_blocked");
+  ASSERT_TRUE(cfg.scene_reconstruction);
+  cfg.sensors.mono.enabled = false;
+  app::RunOptions opt;
+  opt.print_status = false;
+  try {
+    app::RobotSystem sys(cfg, opt);
+    FAIL() << "the scene reconstruction started without its camera";
+  } catch (const app::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("estimators.scene_reconstruction"), std::string::npos) << what;
+    EXPECT_NE(what.find("mono_camera"), std::string::npos) << what;
+  }
+}

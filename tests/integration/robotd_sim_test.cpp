@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "tests/support/allocation_counting.hpp"
 #include "tests/support/mini_json.hpp"
@@ -189,4 +190,24 @@ TEST(RobotdSim, ATeachDirectoryThatCannotBeWrittenIsRefusedBeforeTheRobotDrives)
   const auto r = run_args({ROBOTD_BIN, "--sim", "teach_repeat", "--duration", "5", "--seed", "5", "--teach", dir + "/a_file", "--quiet"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--teach: cannot create the map directory"), std::string::npos) << r.err;
+}
+
+// The scene reconstruction corrects the wheel odometry's heading from the images: on seed 1's base
+// (its wheels drift the odometry's yaw by most of a degree a second) the correction it reports
+// matches the odometry's true heading error at the end; on seed 2's, whose odometry holds its
+// heading, it stays small.
+TEST(RobotdSim, TheSceneReconstructionMeasuresTheOdometrysHeadingDrift) {
+  const SimRun drifting = run_sim({"corridor_blocked_autonomous", "--seed", "1", "--duration", "20"});
+  ASSERT_EQ(drifting.proc.exit_code, 0) << drifting.proc.err;
+  const double truth = drifting.report["odometry_final_heading_error_deg"].num;
+  const double seen = drifting.report["scene_reconstruction"]["odometry_heading_correction_deg"].num;
+  std::printf("seed 1: odometry heading error %.2f deg, the images' correction %.2f deg\n", truth, seen);
+  EXPECT_GT(std::abs(truth), 5.0);
+  EXPECT_LT(std::abs(seen + truth), 0.25 * std::abs(truth));
+  const SimRun holding = run_sim({"corridor_blocked", "--seed", "2", "--duration", "20"});
+  ASSERT_EQ(holding.proc.exit_code, 0) << holding.proc.err;
+  const double truth2 = holding.report["odometry_final_heading_error_deg"].num;
+  const double seen2 = holding.report["scene_reconstruction"]["odometry_heading_correction_deg"].num;
+  std::printf("seed 2: odometry heading error %.2f deg, the images' correction %.2f deg\n", truth2, seen2);
+  EXPECT_LT(std::abs(seen2 + truth2), 1.0);
 }

@@ -101,6 +101,7 @@ void SceneReconstructionLoop::step(hal::timestamp_ns) noexcept {
     o.healthy = r.healthy;
     o.mean_tracked = tracked_sum_ / static_cast<double>(frames_);
     o.unhealthy_frames = unhealthy_;
+    o.heading_correction_rad = -std::atan2(r.T_odom_world.linear()(1, 0), r.T_odom_world.linear()(0, 0));
     out_.publish(o);
     if (map_feed_ && (last_map_ns_ < 0 || f.timestamp_ns - last_map_ns_ >= map_interval_ns_)) publish_map(f.timestamp_ns);
     if (cloud_feed_ && (last_cloud_ns_ < 0 || f.timestamp_ns - last_cloud_ns_ >= cloud_interval_ns_)) publish_cloud(f.timestamp_ns);

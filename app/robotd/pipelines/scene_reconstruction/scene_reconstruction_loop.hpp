@@ -29,6 +29,9 @@ struct ObstacleReport {
   double mean_tracked = 0;
   std::uint64_t unhealthy_frames = 0;
   bool healthy = false;
+  // The images' correction of the odometry's heading so far (the reconstruction's frame in odom):
+  // how far the wheel odometry's yaw has drifted since the start, as the camera sees it.
+  double heading_correction_rad = 0;
 };
 
 // A point of the recorded cloud (/scene_reconstruction/points): a converged feature's position in

@@ -1,5 +1,8 @@
 #include "app/robotd/pipelines/scene_reconstruction/scene_reconstruction_pipeline.hpp"
 
+#include <cmath>
+
+#include "app/config/config_error.hpp"
 #include "app/recording/ros_messages.hpp"
 
 #include <stdexcept>
@@ -8,9 +11,9 @@
 
 namespace robot::app {
 
-bool scene_reconstruction_wanted(const RobotConfig& cfg, const DeviceSet& devices) {
-  return cfg.scene_reconstruction && devices.mono.device;
-}
+// Switched on, it is wanted whatever the devices: it feeds the obstacle stop, and a robot told to
+// stop for obstacles must not start without the camera that sees them (the constructor refuses).
+bool scene_reconstruction_wanted(const RobotConfig& cfg, const DeviceSet&) { return cfg.scene_reconstruction; }
 
 std::unique_ptr<Pipeline> make_scene_reconstruction_pipeline(const PipelineContext& ctx) {
   return std::make_unique<SceneReconstructionPipeline>(ctx);
@@ -18,6 +21,10 @@ std::unique_ptr<Pipeline> make_scene_reconstruction_pipeline(const PipelineConte
 
 SceneReconstructionPipeline::SceneReconstructionPipeline(const PipelineContext& ctx) {
   const CameraSlot& mono = ctx.devices.mono;
+  if (!mono.device)
+    throw ConfigError("", 0, 0, "estimators.scene_reconstruction",
+                      "the scene reconstruction feeds the obstacle stop and needs the mono camera (sensors.mono_camera), "
+                      "which is disabled or absent");
   claim_reader(ctx, mono.device, "scene_reconstruction", "mono camera");
   SceneLoopParams p;
   p.odometry.wheel_radius_m = ctx.cfg.base.wheel_radius_m;
@@ -110,6 +117,7 @@ void SceneReconstructionPipeline::report(JsonWriter& j, const ReportView&) const
   j.value("healthy", o.healthy);
   j.value("mean_tracked_per_frame", o.mean_tracked);
   j.value("unhealthy_frames", o.unhealthy_frames);
+  j.value("odometry_heading_correction_deg", o.heading_correction_rad * 180.0 / M_PI);
   if (o.nearest.found) {
     j.value("nearest_obstacle_m", o.nearest.distance_m);
     j.begin_object("nearest_obstacle");  // where the last frame put it (odom frame)
