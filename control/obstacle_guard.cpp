@@ -5,7 +5,7 @@
 
 namespace robot::control {
 
-ObstacleGuardState ObstacleGuard::evaluate(hal::timestamp_ns now) const {
+ObstacleGuardState ObstacleGuard::evaluate(hal::timestamp_ns now) {
   ObstacleGuardState s;
   if (!p_.enabled) return s;
   const bool fresh = last_.timestamp_ns > 0 && now - last_.timestamp_ns <= hal::from_seconds(p_.timeout_s) &&
@@ -13,6 +13,13 @@ ObstacleGuardState ObstacleGuard::evaluate(hal::timestamp_ns now) const {
   if (!fresh || !last_.healthy || !std::isfinite(last_.clearance_m)) {
     s.blind = true;
     s.speed_cap_mps = p_.blind_speed_mps;
+    if (blind_since_ns_ < 0) blind_since_ns_ = now;
+    if (now - blind_since_ns_ > hal::from_seconds(p_.blind_stop_after_s)) {
+      s.blind_stop = true;
+      s.speed_cap_mps = 0;
+    }
+  } else {
+    blind_since_ns_ = -1;
   }
   if (fresh && last_.healthy && last_.found && std::isfinite(last_.clearance_m)) {
     const double room = std::max(0.0, last_.clearance_m - p_.stop_distance_m);

@@ -54,6 +54,32 @@ TEST(ObstacleGuard, BrakingProfileToTheStopDistance) {
   EXPECT_TRUE(g.evaluate(kT).stopping);
 }
 
+TEST(ObstacleGuard, BlindForLongItStopsUntilTheEstimatorSeesAgain) {
+  // A featureless scene: every report unhealthy. Creeping at the blind cap, the robot reached and
+  // pushed a box it never saw (found by a hostile test); after blind_stop_after_s it stops.
+  control::ObstacleGuard g;
+  g.configure(enabled_params());
+  for (int i = 0; i <= 30; ++i) {
+    const hal::timestamp_ns t = kT + i * hal::kNsPerS / 10;
+    g.on_report(report(false, 0, t, /*healthy=*/false));
+    const control::ObstacleGuardState s = g.evaluate(t);
+    EXPECT_TRUE(s.blind);
+    EXPECT_FALSE(s.blind_stop) << i;
+    EXPECT_EQ(s.speed_cap_mps, 0.15) << i;
+  }
+  const hal::timestamp_ns later = kT + 31 * hal::kNsPerS / 10;
+  g.on_report(report(false, 0, later, false));
+  EXPECT_TRUE(g.evaluate(later).blind_stop);
+  EXPECT_EQ(g.evaluate(later).speed_cap_mps, 0.0);
+  EXPECT_TRUE(g.evaluate(later).stopping);
+  // Seeing again (a healthy report with a clear corridor): free, and the blind clock starts afresh.
+  g.on_report(report(false, 0, later + 1, true));
+  EXPECT_FALSE(g.evaluate(later + 1).blind);
+  EXPECT_TRUE(std::isinf(g.evaluate(later + 1).speed_cap_mps));
+  g.on_report(report(false, 0, later + 2, false));
+  EXPECT_EQ(g.evaluate(later + 2).speed_cap_mps, 0.15);
+}
+
 TEST(ObstacleGuard, NotSeeingIsNotSeeingNothing) {
   control::ObstacleGuard g;
   g.configure(enabled_params());

@@ -172,7 +172,9 @@ TEST(RobotTool, RtCheckRunsTheLoopsBesideTheBareLoopQuietAndLoaded) {
     for (const char* loop : {"control", "base_io", "bare"}) {
       const double cycles = phase[loop]["cycles"].num + phase[loop]["skipped_periods"].num;
       EXPECT_GE(cycles, 98) << loop;  // 1 s at 100 Hz
-      EXPECT_LE(cycles, 103) << loop;
+      // A machine loaded by other work stretches the phase's end by a few periods (105 seen while
+      // a second test suite ran); a double count would be twice as many.
+      EXPECT_LE(cycles, 108) << loop;
       EXPECT_GE(phase[loop]["late_max_us"].num, phase[loop]["late_p99_us"].num - 1) << loop;
     }
     EXPECT_GT(phase["p99_ratio"].num, 0);
