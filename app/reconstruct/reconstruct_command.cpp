@@ -26,6 +26,7 @@ namespace {
 
 const char* kUsage =
     "usage: robot reconstruct FILE.mcap [--json] [--map MAP.png] [--cloud POINTS.ply] [--scenario NAME]\n"
+    "  (--scenario: the world to score against; by default the one the recording names)\n"
     "       robot reconstruct --images DIR --poses FILE --calib FILE [--cloud POINTS.ply] [--json]\n"
     "  hybrid monocular reconstruction (multi-baseline depth + one EKF per feature) on the mono camera\n"
     "  of a recording, against ground truth, beside its two baselines and OpenCV's pyramidal LK;\n"
@@ -87,10 +88,14 @@ int run_mcap(const std::string& path, const std::string& scenario, const std::st
   Eigen::Isometry3d T_bo = Eigen::Isometry3d::Identity();
   std::vector<std::pair<std::int64_t, Eigen::Isometry3d>> cam_truth;
   std::uint64_t images = 0, malformed = 0;
+  std::string recorded_scenario;
   err = reader.read([&](const rec::McapMessageView& m) {
     const std::string& topic = m.channel->topic;
     std::int64_t stamp = 0;
-    if (topic == "/camera/mono/camera_info") {
+    if (topic == "/robotd/run_info") {
+      rec::RunInfo info;
+      if (rec::decode_run_info(m.data, m.size, stamp, info) && info.simulated) recorded_scenario = info.scenario;
+    } else if (topic == "/camera/mono/camera_info") {
       rec::CameraInfo ci;
       if (!rec::decode_camera_info(m.data, m.size, stamp, ci)) return ++malformed, true;
       k.width = static_cast<int>(ci.width);
@@ -118,9 +123,15 @@ int run_mcap(const std::string& path, const std::string& scenario, const std::st
   if (!have_mount) return fail(path + ": no mono camera mount (/calibration/mono_optical) in this recording");
   if (log.wheels.size() < 2) return fail(path + ": no wheel readings (/wheels/joint_states) for the odometry");
 
+  // The world to score against: the one the recording names, unless the user says otherwise (a
+  // corridor_blocked recording scored against the corridor counted its box as a phantom).
+  const std::string world = !scenario.empty() ? scenario : !recorded_scenario.empty() ? recorded_scenario : "corridor";
+  if (!scenario.empty() && !recorded_scenario.empty() && scenario != recorded_scenario)
+    std::fprintf(stderr, "robot reconstruct: %s was recorded in scenario '%s'; scoring against '%s' as asked\n", path.c_str(),
+                 recorded_scenario.c_str(), scenario.c_str());
   RobotConfig world_cfg, robot_cfg;
   try {
-    world_cfg = load_sim_config(scenario);
+    world_cfg = load_sim_config(world);
     robot_cfg = load_sim_config("");
   } catch (const ConfigError& e) {
     return fail(e.what());
@@ -129,7 +140,7 @@ int run_mcap(const std::string& path, const std::string& scenario, const std::st
   try {
     scene = sim::build_world(world_cfg.world);
   } catch (const std::exception& e) {
-    return fail(std::string("scenario '") + scenario + "': " + e.what());
+    return fail(std::string("scenario '") + world + "': " + e.what());
   }
 
   // The odometry with the nominal geometry (the base's true one differs: its systematic errors),
@@ -214,7 +225,7 @@ int run_mcap(const std::string& path, const std::string& scenario, const std::st
 }  // namespace
 
 int reconstruct_command(int argc, char** argv) {
-  std::string file, images, poses, calib, map_png, cloud_ply, scenario = "corridor";
+  std::string file, images, poses, calib, map_png, cloud_ply, scenario;  // scenario: the recording's by default
   bool json = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -35,3 +35,19 @@ TEST(RobotReconstruct, TheAttitudeCorrectionIsMeasuredAgainstTheRockingItFollows
   EXPECT_GT(j["tracking_pairs"].num, 5000);
   EXPECT_LT(j["tracking_error_px"].num, 0.8 * j["klt_tracking_error_px"].num);
 }
+
+// The world a recording is scored against is the one it names (/robotd/run_info): a corridor_blocked
+// recording scored against the corridor counted its box on the path as phantom cells. Another world
+// given with --scenario is used, and the mismatch said.
+TEST(RobotReconstruct, TheRecordingsOwnScenarioIsTheDefaultWorld) {
+  const std::string dir = robot::test::make_temp_dir("reconstruct");
+  ASSERT_EQ(run_args({ROBOTD_BIN, "--sim", "corridor_blocked", "--duration", "3", "--seed", "2", "--record", dir + "/b.mcap", "--quiet"})
+                .exit_code,
+            0);
+  const auto own = run_args({ROBOT_BIN, "reconstruct", dir + "/b.mcap", "--json"});
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  EXPECT_EQ(own.err.find("recorded in scenario"), std::string::npos) << own.err;
+  const auto other = run_args({ROBOT_BIN, "reconstruct", dir + "/b.mcap", "--scenario", "corridor", "--json"});
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_NE(other.err.find("recorded in scenario 'corridor_blocked'; scoring against 'corridor'"), std::string::npos) << other.err;
+}

@@ -9,9 +9,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 extern char** environ;
 
@@ -29,10 +31,34 @@ void write_file(const std::string& path, const std::string& text) {
   f << text;
 }
 
+namespace {
+// The directories this test process made, removed when it exits: left behind, the suite's runs
+// filled the disk (5600 directories, 35 GB, over a few weeks of runs). ROBOT_KEEP_TEST_DIRS=1 keeps
+// them for a look after a failure. Only the process that made them removes them (a forked child
+// that fails to exec leaves by _exit, but a test that forks and returns must not take them).
+struct TempDirs {
+  pid_t owner = getpid();
+  std::vector<std::string> dirs;
+  ~TempDirs() {
+    if (getpid() != owner || std::getenv("ROBOT_KEEP_TEST_DIRS")) return;
+    for (const std::string& d : dirs) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  }
+};
+TempDirs& temp_dirs() {
+  static TempDirs t;
+  return t;
+}
+}  // namespace
+
 std::string make_temp_dir(const std::string& tag) {
   std::string t = "/tmp/robotd-test-" + tag + "-XXXXXX";
   char* d = mkdtemp(t.data());
-  return d ? std::string(d) : std::string("/tmp");
+  if (!d) return std::string("/tmp");
+  temp_dirs().dirs.emplace_back(d);
+  return std::string(d);
 }
 
 int spawn(const std::vector<std::string>& argv, const std::string& err_path) {
