@@ -243,7 +243,8 @@ std::string ReconstructEval::json() const {
   // How well the roll/pitch correction follows the body's rocking (against ground truth), beside the
   // rocking itself (the nominal mount's error).
   j.begin_object("attitude_rms_error_deg");
-  const double n = std::max(1.0, attitude_n_);
+  // No frame scored: null, not a perfect 0.
+  const double n = attitude_n_ > 0 ? attitude_n_ : NAN;
   j.value("roll", std::sqrt(attitude_sq_.x() / n) * 180 / M_PI);
   j.value("pitch", std::sqrt(attitude_sq_.y() / n) * 180 / M_PI);
   j.value("uncorrected_roll", std::sqrt(uncorrected_sq_.x() / n) * 180 / M_PI);
