@@ -41,7 +41,7 @@ DepthEstimate MultiBaselineDepth::search(const CameraRig& rig, const FrameHistor
     out.refusal = DepthEstimate::Refusal::OutOfView;
     return out;
   }
-  const Eigen::Vector3d ray = rig.ray({static_cast<double>(x), static_cast<double>(y)});
+  const Eigen::Vector3d ray = rig.ray_at(x, y);
   for (int k = 1; k <= frames; ++k) cam_world_[static_cast<std::size_t>(k)] = h.at(k * p_.frame_stride).T_world_cam.inverse();
   const double i0 = 1.0 / p_.max_depth_m, i1 = 1.0 / p_.min_depth_m;
   const int n = p_.hypotheses;

@@ -75,7 +75,7 @@ FrameResult SceneReconstructor::step(const FrameInput& in) {
   candidates_.clear();
   for (const vision::FastCorner& c : corners) {
     const Eigen::Vector2f px(c.x, c.y);
-    candidates_.push_back({px, rig_.ideal_from_pixel(px.cast<double>()).cast<float>()});
+    candidates_.push_back({px, rig_.ideal_from_pixel_at(c.x, c.y).cast<float>()});
   }
 
   std::span<SceneFeature> feats = pool_.all();
@@ -231,7 +231,7 @@ Eigen::Isometry3d SceneReconstructor::match_and_correct(const FrameInput& in, Ei
 
 bool SceneReconstructor::initial_position(int x, int y, Eigen::Vector3d& xw, Eigen::Matrix3d& P, FrameResult& r) {
   const Eigen::Isometry3d& T = history_.at(0).T_world_cam;
-  const Eigen::Vector3d ray = rig_.ray({static_cast<double>(x), static_cast<double>(y)});
+  const Eigen::Vector3d ray = rig_.ray_at(x, y);
   double depth = p_.constant_depth_m, sigma = p_.constant_depth_sigma_m;
   switch (p_.init) {
     case DepthInit::MultiBaseline: {
