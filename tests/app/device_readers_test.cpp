@@ -8,6 +8,20 @@
 
 using namespace robot;
 
+namespace {
+// The message of the configuration error starting a robot with cfg raises ("" if none).
+std::string config_error_of(const app::RobotConfig& cfg) {
+  app::RunOptions opt;
+  opt.print_status = false;
+  try {
+    app::RobotSystem sys(cfg, opt);
+  } catch (const app::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
 TEST(DeviceReaders, TheSecondClaimNamesTheFirstReader) {
   app::DeviceReaders r;
   int camera = 0, other = 0;
@@ -20,19 +34,13 @@ TEST(DeviceReaders, TwoPipelinesOnTheMonoCameraAreRefused) {
   app::RobotConfig cfg = app::load_sim_config("arm");
   cfg.scene_reconstruction = true;
   cfg.arm_tracking = true;
-  app::RunOptions opt;
-  opt.print_status = false;
-  try {
-    app::RobotSystem sys(cfg, opt);
-    FAIL() << "two readers of the mono camera were accepted";
-  } catch (const app::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("arm_tracking"), std::string::npos) << what;
-    EXPECT_NE(what.find("scene_reconstruction"), std::string::npos) << what;
-    EXPECT_NE(what.find("mono camera"), std::string::npos) << what;
-  }
+  const std::string what = config_error_of(cfg);
+  ASSERT_FALSE(what.empty()) << "two readers of the mono camera were accepted";
+  EXPECT_NE(what.find("arm_tracking"), std::string::npos) << what;
+  EXPECT_NE(what.find("scene_reconstruction"), std::string::npos) << what;
+  EXPECT_NE(what.find("mono camera"), std::string::npos) << what;
   cfg.arm_tracking = false;
-  EXPECT_NO_THROW(app::RobotSystem(cfg, opt));
+  EXPECT_EQ(config_error_of(cfg), "");
 }
 
 TEST(DeviceReaders, TheObstacleStopWithoutTheMonoCameraIsRefusedNotDropped) {
@@ -41,14 +49,8 @@ TEST(DeviceReaders, TheObstacleStopWithoutTheMonoCameraIsRefusedNotDropped) {
   app::RobotConfig cfg = app::load_sim_config("corridor_blocked");
   ASSERT_TRUE(cfg.scene_reconstruction);
   cfg.sensors.mono.enabled = false;
-  app::RunOptions opt;
-  opt.print_status = false;
-  try {
-    app::RobotSystem sys(cfg, opt);
-    FAIL() << "the scene reconstruction started without its camera";
-  } catch (const app::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("estimators.scene_reconstruction"), std::string::npos) << what;
-    EXPECT_NE(what.find("mono_camera"), std::string::npos) << what;
-  }
+  const std::string what = config_error_of(cfg);
+  ASSERT_FALSE(what.empty()) << "the scene reconstruction started without its camera";
+  EXPECT_NE(what.find("estimators.scene_reconstruction"), std::string::npos) << what;
+  EXPECT_NE(what.find("mono_camera"), std::string::npos) << what;
 }
