@@ -80,7 +80,6 @@ AttitudeResult AttitudeCorrection::estimate(const Eigen::Isometry3d& T_wc_prev, 
     const Eigen::Matrix3d E0 = essential_between(T_wc_prev, T0);
     Eigen::Matrix3d H = prior_info.asDiagonal();
     V3 g = prior_info.cwiseProduct(th);
-    if (n_par == 2) g.z() = 0;
     for (const CorrespondencePair& c : pairs) {
       const double r = f * sampson(E0, c.prev, c.cur);
       if (trimming && std::abs(r) > p_.trim_px) continue;
